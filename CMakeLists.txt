@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(granmovie VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C compiler
+
+# Targets carry their own usage requirements; nothing here is set globally
+# except the language standard and the output folder for executables.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(GRANMOVIE_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+
+include(cmake/granmovie_helpers.cmake)
+
+add_subdirectory(sim)
+add_subdirectory(tools)
+
+if(GRANMOVIE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

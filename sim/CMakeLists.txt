@@ -1,0 +1,17 @@
+# granmovie::frame — the plain Frame value shared by sim and render (no dependencies).
+add_library(granmovie_frame INTERFACE)
+target_include_directories(granmovie_frame INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(granmovie::frame ALIAS granmovie_frame)
+
+# granmovie::sim — the event-driven core. Links Eigen only.
+add_library(granmovie_sim
+  src/event_queue.cpp
+  src/initial_state.cpp
+  src/scene.cpp
+  src/simulation.cpp)
+target_include_directories(granmovie_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(granmovie_sim PUBLIC granmovie::frame Eigen3::Eigen PRIVATE granmovie::warnings)
+add_library(granmovie::sim ALIAS granmovie_sim)
+
+add_subdirectory(scene)
+add_subdirectory(io)

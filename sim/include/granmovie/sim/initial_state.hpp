@@ -1,0 +1,43 @@
+#pragma once
+// The initial state: random non-overlapping positions and Maxwellian velocities.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "granmovie/sim/random.hpp"
+#include "granmovie/sim/scene.hpp"
+
+namespace granmovie::sim {
+
+struct InitialState {
+  std::vector<Eigen::Vector2d> position;  // m
+  std::vector<Eigen::Vector2d> velocity;  // m/s
+  std::vector<std::int32_t> species;
+};
+
+// Thrown when the request cannot be met (e.g. an area fraction too high for random insertion).
+struct InfeasibleError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Random sequential insertion on a cell grid: large disks first, each candidate
+// checked against the disks in the 3x3 cells around it only, so the cost is
+// O(N) per pass at moderate densities. Random insertion jams near area fraction
+// 0.547 (monodisperse); above `max_random_area_fraction` the request is refused
+// at once, and a placement that stalls below it fails with a clear message.
+inline constexpr double max_random_area_fraction = 0.5;
+std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vector<std::int32_t>& species,
+                                              Rng& rng);
+
+// Gaussian components of variance T/m, total momentum removed, then scaled so
+// that the kinetic energy is exactly N T (T = m <v^2> / 2 per particle in 2D).
+std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& mass, double temperature, Rng& rng);
+
+// Species index per particle, in scene order (species 0 first).
+std::vector<std::int32_t> species_list(const Scene& scene);
+
+InitialState make_initial_state(const Scene& scene);
+
+}  // namespace granmovie::sim

@@ -1,0 +1,30 @@
+#pragma once
+// Results the simulation measures while it runs (DESIGN.md section 3).
+
+#include <cstdint>
+#include <vector>
+
+namespace granmovie::sim {
+
+// Per-species profiles over horizontal bins, [species][bin], flattened row-major.
+struct Profiles {
+  int species = 0, bins = 0;
+  std::vector<double> z;                    // bin centres (m)
+  std::vector<double> density;              // <n_k(bin)> / N_k * bins  (1 = uniform)
+  std::vector<double> density_error;        // standard error from block averaging
+  std::vector<double> temperature;          // <m_k |v|^2 / 2> of species k in the bin
+  std::vector<double> temperature_error;
+  std::int64_t samples = 0;
+  int blocks = 0;
+};
+
+// Time series, one row per [series] interval.
+struct Series {
+  int species = 0;
+  std::vector<double> time;                 // s
+  std::vector<double> temperature;          // [M][species] at the sample time
+  std::vector<std::int64_t> collisions;     // cumulative since t = 0
+  std::vector<double> pressure;             // over the interval ending at the sample time
+};
+
+}  // namespace granmovie::sim

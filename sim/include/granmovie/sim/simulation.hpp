@@ -1,0 +1,94 @@
+#pragma once
+// Simulation: the exact event-driven dynamics of the paper's model.
+//
+// Disks fly freely between events. Four kinds of event come from particles —
+// a pair collision (Eq. 1), a linked-cell crossing (bookkeeping only), a
+// reservoir-line crossing (Eq. 2) and a crossing of a passive band line (see
+// below) — and four are scheduled: frame, profile sample, series sample, end.
+// Every event kind has a predict and a resolve.
+//
+// Design, after Lubachevsky and after Smallenburg's EDMD:
+//  - one pending event per particle: the earliest of its best collision and its
+//    next crossing, kept in a tournament-tree EventQueue with one slot per
+//    particle and one per scheduled kind;
+//  - local clocks: a particle is advanced only when an event touches it;
+//  - stale predictions are found by counters: a particle's counter grows
+//    whenever its trajectory changes, and a predicted collision stores the
+//    partner's counter; a mismatch when it comes due means "re-predict";
+//  - a cell crossing keeps the particle's collision prediction and scans only
+//    the cells that came into its neighbourhood;
+//  - the clock is re-origined every few events per particle, so that times stay
+//    small and keep their precision in arbitrarily long runs.
+// Reservoir lines are tracked like cells: each particle knows the band (the gap
+// between two lines) it is in, so a particle sitting on a line is never
+// ambiguous. Gaps longer than half the box are split by passive lines, so that
+// a band's two ends can always be told apart under periodic wrapping.
+
+#include <Eigen/Core>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "granmovie/frame.hpp"
+#include "granmovie/sim/event_queue.hpp"
+#include "granmovie/sim/observables.hpp"
+#include "granmovie/sim/random.hpp"
+#include "granmovie/sim/run_stats.hpp"
+#include "granmovie/sim/scene.hpp"
+
+namespace granmovie::sim {
+
+struct Progress {
+  double time = 0, end_time = 0;  // s, simulated
+  RunStats stats;                 // so far; wall_seconds = elapsed
+};
+
+// What a run reports while it goes. Any callback may be empty.
+struct RunCallbacks {
+  std::function<void(const Frame&)> frame;
+  std::function<void(const Progress&)> progress;  // about twice a second of wall time
+  const std::atomic<bool>* stop = nullptr;        // set to stop the run early
+};
+
+enum class RunStatus { Completed, Stopped };
+
+class Simulation {
+ public:
+  // Builds the initial state (random placement, Maxwellian velocities) from the scene.
+  explicit Simulation(const Scene& scene);
+  // Starts from given positions and velocities (tests, restarts). Species per particle.
+  Simulation(const Scene& scene, std::vector<Eigen::Vector2d> position, std::vector<Eigen::Vector2d> velocity,
+             std::vector<std::int32_t> species);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Runs to the scene's end time (warm-up + duration).
+  RunStatus run(const RunCallbacks& callbacks = {});
+  // Runs until the given simulated time (s), or fewer if the scene ends first.
+  RunStatus run_until(double time, const RunCallbacks& callbacks = {});
+
+  std::size_t size() const;
+  double time() const;  // s, simulated
+  const RunStats& stats() const;
+  // All particles at the current time (positions wrapped into the box).
+  Frame frame() const;
+  double kinetic_energy() const;                    // sum m v^2 / 2, mass-unit (m/s)^2
+  std::vector<double> species_temperature() const;  // <m v^2 / 2> per species
+  Eigen::Vector2d momentum() const;
+  double mass(std::size_t particle) const;
+  double radius(std::size_t particle) const;
+  // Smallest (distance / (a_i + a_j)) over all pairs, by brute force (tests).
+  double min_contact_ratio() const;
+
+  Profiles profiles() const;  // empty (bins = 0) without [profiles]
+  const Series& series() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace granmovie::sim

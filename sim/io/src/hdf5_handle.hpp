@@ -1,0 +1,60 @@
+#pragma once
+// RAII over HDF5's C identifiers, and error checks that turn a failed call into
+// an exception carrying HDF5's own message. Private to granmovie::io.
+
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+namespace granmovie::io::detail {
+
+// One identifier and the function that closes it. Never throws on close.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle() = default;
+  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = H5I_INVALID_HID; }
+  Handle& operator=(Handle&& other) noexcept {
+    if (this != &other) {
+      reset();
+      id_ = other.id_;
+      closer_ = other.closer_;
+      other.id_ = H5I_INVALID_HID;
+    }
+    return *this;
+  }
+  ~Handle() { reset(); }
+  void reset() noexcept {
+    if (id_ >= 0 && closer_) closer_(id_);
+    id_ = H5I_INVALID_HID;
+  }
+  hid_t get() const { return id_; }
+  operator hid_t() const { return id_; }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  Closer closer_ = nullptr;
+};
+
+// Silences HDF5's automatic error printing once per process; errors are reported by exceptions.
+void quiet_errors();
+// Throws std::runtime_error("<context>: <what>: <HDF5 message>") when status < 0.
+herr_t check(herr_t status, const std::string& context, const std::string& what);
+hid_t check_id(hid_t id, const std::string& context, const std::string& what);
+
+Handle file_handle(hid_t id, const std::string& context, const std::string& what);
+Handle group_handle(hid_t id, const std::string& context, const std::string& what);
+Handle dataset_handle(hid_t id, const std::string& context, const std::string& what);
+Handle space_handle(hid_t id, const std::string& context, const std::string& what);
+Handle type_handle(hid_t id, const std::string& context, const std::string& what);
+Handle attribute_handle(hid_t id, const std::string& context, const std::string& what);
+Handle plist_handle(hid_t id, const std::string& context, const std::string& what);
+
+// A variable-length UTF-8 string type.
+Handle string_type(const std::string& context);
+
+}  // namespace granmovie::io::detail

@@ -1,0 +1,177 @@
+#include "granmovie/io/run_writer.hpp"
+
+#include <system_error>
+
+#include "hdf5_file.hpp"
+
+namespace granmovie::io {
+
+using namespace detail;
+
+std::string program_version() { return GRANMOVIE_VERSION; }
+
+struct RunWriter::Impl {
+  std::filesystem::path final_path, partial_path;
+  std::string context;  // the file name, for messages
+  std::size_t particles = 0;
+  Handle file;
+  Handle frame_time, frame_position, frame_velocity;
+  hsize_t frames = 0;
+  bool finished = false;
+
+  Handle create_frames(const char* name, int rank, hsize_t n, hsize_t chunk_rows) {
+    const hsize_t dims[3] = {0, n, 2}, max[3] = {H5S_UNLIMITED, n, 2}, chunk[3] = {chunk_rows, std::max<hsize_t>(n, 1), 2};
+    Handle space = space_handle(H5Screate_simple(rank, dims, max), context, name);
+    Handle plist = plist_handle(H5Pcreate(H5P_DATASET_CREATE), context, name);
+    check(H5Pset_chunk(plist, rank, chunk), context, name);
+    return dataset_handle(H5Dcreate2(file, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, plist, H5P_DEFAULT), context,
+                          std::string("create ") + name);
+  }
+
+  void append(const Handle& dataset, int rank, const double* data, const char* name) {
+    const hsize_t size[3] = {frames + 1, particles, 2};
+    check(H5Dset_extent(dataset, size), context, std::string("extend ") + name);
+    Handle space = space_handle(H5Dget_space(dataset), context, name);
+    const hsize_t start[3] = {frames, 0, 0}, count[3] = {1, particles, 2};
+    check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), context, name);
+    Handle memory = space_handle(H5Screate_simple(rank, count, nullptr), context, name);
+    check(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory, space, H5P_DEFAULT, data), context,
+          std::string("write ") + name);
+  }
+};
+
+RunWriter::RunWriter(const std::filesystem::path& path, const sim::Scene& scene, const std::vector<std::int32_t>& species)
+    : impl_(std::make_unique<Impl>()) {
+  quiet_errors();
+  auto& s = *impl_;
+  s.final_path = path;
+  s.partial_path = path;
+  s.partial_path += ".partial";
+  s.context = path.string();
+  s.particles = species.size();
+  s.file = file_handle(H5Fcreate(s.partial_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), s.context,
+                       "cannot create " + s.partial_path.string());
+  write_attribute(s.file, "format", std::string("granmovie-run"), s.context);
+  write_attribute(s.file, "format_version", static_cast<long long>(format_version), s.context);
+  write_attribute(s.file, "program_version", program_version(), s.context);
+  write_attribute(s.file, "scene", scene.text, s.context);
+  write_attribute(s.file, "complete", 0LL, s.context);
+
+  const std::size_t S = scene.species.size();
+  std::vector<std::string> names;
+  std::vector<double> radius, mass;
+  for (std::size_t k = 0; k < S; ++k) {
+    names.push_back(scene.species[k].name);
+    radius.push_back(scene.species[k].radius);
+    mass.push_back(scene.species_mass(k));
+  }
+  Handle box = make_group(s.file, "box", s.context);
+  write_dataset(box, "size", {2}, std::vector<double>{scene.width, scene.height}, s.context);
+  Handle sp = make_group(s.file, "species", s.context);
+  write_strings(sp, "name", names, s.context);
+  write_dataset(sp, "radius", {S}, radius, s.context);
+  write_dataset(sp, "mass", {S}, mass, s.context);
+  Handle particles = make_group(s.file, "particles", s.context);
+  write_dataset(particles, "species", {species.size()}, species, s.context);
+  Handle res = make_group(s.file, "reservoirs", s.context);
+  std::vector<double> z, temperature;
+  for (const auto& r : scene.reservoirs) {
+    z.push_back(r.z);
+    temperature.push_back(r.temperature);
+  }
+  write_dataset(res, "z", {z.size()}, z, s.context);
+  write_dataset(res, "temperature", {temperature.size()}, temperature, s.context);
+
+  if (scene.frame_interval) {
+    Handle frames = make_group(s.file, "frames", s.context);
+    // About 4 MiB per chunk of positions, at least one frame.
+    const hsize_t rows = std::max<hsize_t>(1, (hsize_t{1} << 22) / (16 * std::max<std::size_t>(s.particles, 1)));
+    s.frame_time = s.create_frames("frames/time", 1, 0, 1024);
+    s.frame_position = s.create_frames("frames/position", 3, s.particles, rows);
+    s.frame_velocity = s.create_frames("frames/velocity", 3, s.particles, rows);
+  }
+  check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), s.context, "flush");
+}
+
+RunWriter::~RunWriter() = default;
+
+const std::filesystem::path& RunWriter::partial_path() const { return impl_->partial_path; }
+
+void RunWriter::write_frame(const Frame& frame) {
+  auto& s = *impl_;
+  if (!s.frame_time.get() || s.file.get() < 0) throw IoError(s.context + ": the run file has no frames group");
+  if (frame.size() != s.particles) throw IoError(s.context + ": frame has the wrong number of particles");
+  const hsize_t one[1] = {s.frames + 1};
+  check(H5Dset_extent(s.frame_time, one), s.context, "extend frames/time");
+  {
+    Handle space = space_handle(H5Dget_space(s.frame_time), s.context, "frames/time");
+    const hsize_t start[1] = {s.frames}, count[1] = {1};
+    check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), s.context, "frames/time");
+    Handle memory = space_handle(H5Screate_simple(1, count, nullptr), s.context, "frames/time");
+    check(H5Dwrite(s.frame_time, H5T_NATIVE_DOUBLE, memory, space, H5P_DEFAULT, &frame.time), s.context,
+          "write frames/time");
+  }
+  s.append(s.frame_position, 3, frame.position.data()->data(), "frames/position");
+  std::vector<std::array<double, 2>> zero;
+  const auto* velocity = frame.velocity.size() == s.particles ? &frame.velocity : nullptr;
+  if (!velocity) {
+    zero.assign(s.particles, {0.0, 0.0});
+    velocity = &zero;
+  }
+  s.append(s.frame_velocity, 3, velocity->data()->data(), "frames/velocity");
+  ++s.frames;
+}
+
+std::filesystem::path RunWriter::finish(const sim::Profiles& profiles, const sim::Series& series,
+                                        const sim::RunStats& stats, bool complete) {
+  auto& s = *impl_;
+  if (s.finished) throw IoError(s.context + ": finished twice");
+  s.finished = true;
+  if (profiles.bins > 0) {
+    Handle g = make_group(s.file, "profiles", s.context);
+    const std::size_t S = static_cast<std::size_t>(profiles.species), B = static_cast<std::size_t>(profiles.bins);
+    write_dataset(g, "z", {B}, profiles.z, s.context);
+    write_dataset(g, "density", {S, B}, profiles.density, s.context);
+    write_dataset(g, "density_error", {S, B}, profiles.density_error, s.context);
+    write_dataset(g, "temperature", {S, B}, profiles.temperature, s.context);
+    write_dataset(g, "temperature_error", {S, B}, profiles.temperature_error, s.context);
+    write_attribute(g, "samples", static_cast<long long>(profiles.samples), s.context);
+    write_attribute(g, "blocks", static_cast<long long>(profiles.blocks), s.context);
+  }
+  if (series.species > 0 && !series.time.empty()) {
+    Handle g = make_group(s.file, "series", s.context);
+    const std::size_t M = series.time.size(), S = static_cast<std::size_t>(series.species);
+    write_dataset(g, "time", {M}, series.time, s.context);
+    write_dataset(g, "temperature", {M, S}, series.temperature, s.context);
+    write_dataset(g, "collisions", {M}, series.collisions, s.context);
+    write_dataset(g, "pressure", {M}, series.pressure, s.context);
+  }
+  Handle g = make_group(s.file, "stats", s.context);
+  write_attribute(g, "collisions", static_cast<long long>(stats.collisions), s.context);
+  write_attribute(g, "events", static_cast<long long>(stats.events), s.context);
+  write_attribute(g, "cell_crossings", static_cast<long long>(stats.cell_crossings), s.context);
+  write_attribute(g, "reservoir_crossings", static_cast<long long>(stats.reservoir_crossings), s.context);
+  write_attribute(g, "band_kicks", static_cast<long long>(stats.band_kicks), s.context);
+  write_attribute(g, "stale_events", static_cast<long long>(stats.stale_events), s.context);
+  write_attribute(g, "overlaps", static_cast<long long>(stats.overlaps), s.context);
+  write_attribute(g, "tc_elastic", static_cast<long long>(stats.tc_elastic), s.context);
+  write_attribute(g, "wall_seconds", stats.wall_seconds, s.context);
+  g.reset();
+  if (complete) {
+    // Overwrite the attribute written as 0 at creation.
+    check(H5Adelete(s.file, "complete"), s.context, "complete");
+    write_attribute(s.file, "complete", 1LL, s.context);
+  }
+  s.frame_time.reset();
+  s.frame_position.reset();
+  s.frame_velocity.reset();
+  check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), s.context, "flush");
+  s.file.reset();
+  if (!complete) return s.partial_path;
+  std::error_code error;
+  std::filesystem::rename(s.partial_path, s.final_path, error);
+  if (error) throw IoError(s.context + ": cannot rename " + s.partial_path.string() + ": " + error.message());
+  return s.final_path;
+}
+
+}  // namespace granmovie::io

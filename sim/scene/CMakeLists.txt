@@ -1,0 +1,5 @@
+# granmovie::scene — scene files (TOML) to validated Scene values.
+add_library(granmovie_scene src/scene_file.cpp)
+target_include_directories(granmovie_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(granmovie_scene PUBLIC granmovie::sim PRIVATE tomlplusplus::tomlplusplus granmovie::warnings)
+add_library(granmovie::scene ALIAS granmovie_scene)

@@ -1,0 +1,456 @@
+#include "granmovie/scene/scene_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace granmovie::scene {
+namespace {
+
+using sim::Scene;
+
+// Where a node came from, as "file:line" (or the --set text for an override).
+std::string where(const toml::source_region& region, const std::string& fallback) {
+  std::string path = region.path ? *region.path : fallback;
+  if (path.rfind("--set", 0) == 0) return path;
+  std::ostringstream out;
+  out << path;
+  if (region.begin.line > 0) out << ':' << region.begin.line;
+  return out.str();
+}
+
+[[noreturn]] void fail(const toml::source_region& region, const std::string& source, const std::string& key,
+                       const std::string& message) {
+  throw SceneError(where(region, source) + ": " + key + ": " + message);
+}
+
+std::string format_number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+std::string type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date or time";
+  }
+}
+
+// Reads one table, remembering which keys were used, so that finish() can
+// reject any key the scene format does not know.
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string path, const std::string& source)
+      : table_(table), path_(std::move(path)), source_(source) {}
+
+  std::string key(std::string_view name) const { return path_.empty() ? std::string(name) : path_ + "." + std::string(name); }
+
+  const toml::node* node(std::string_view name) {
+    used_.insert(std::string(name));
+    return table_.get(name);
+  }
+
+  [[noreturn]] void fail_at(const toml::node* n, std::string_view name, const std::string& message) const {
+    fail(n ? n->source() : table_.source(), source_, key(name), message);
+  }
+
+  const toml::node& require(std::string_view name, const std::string& expected) {
+    const toml::node* n = node(name);
+    if (!n) fail_at(nullptr, name, "missing; expected " + expected);
+    return *n;
+  }
+
+  // A real number with a check; integers are accepted.
+  std::optional<double> number(std::string_view name, const std::string& expected,
+                               const std::function<bool(double)>& ok = {}) {
+    const toml::node* n = node(name);
+    if (!n) return std::nullopt;
+    return number_of(*n, name, expected, ok);
+  }
+
+  double number_of(const toml::node& n, std::string_view name, const std::string& expected,
+                   const std::function<bool(double)>& ok) const {
+    double v;
+    if (auto f = n.as_floating_point()) v = f->get();
+    else if (auto i = n.as_integer()) v = static_cast<double>(i->get());
+    else fail_at(&n, name, "expected " + expected + ", got " + type_name(n));
+    if (!std::isfinite(v) || (ok && !ok(v))) fail_at(&n, name, "expected " + expected + ", got " + format_number(v));
+    return v;
+  }
+
+  double number_or(std::string_view name, double fallback, const std::string& expected,
+                   const std::function<bool(double)>& ok = {}) {
+    return number(name, expected, ok).value_or(fallback);
+  }
+
+  std::optional<std::int64_t> integer(std::string_view name, const std::string& expected,
+                                      const std::function<bool(std::int64_t)>& ok = {}) {
+    const toml::node* n = node(name);
+    if (!n) return std::nullopt;
+    auto i = n->as_integer();
+    if (!i) fail_at(n, name, "expected " + expected + ", got " + type_name(*n));
+    if (ok && !ok(i->get())) fail_at(n, name, "expected " + expected + ", got " + std::to_string(i->get()));
+    return i->get();
+  }
+
+  std::optional<std::string> string(std::string_view name, const std::string& expected) {
+    const toml::node* n = node(name);
+    if (!n) return std::nullopt;
+    auto s = n->as_string();
+    if (!s) fail_at(n, name, "expected " + expected + ", got " + type_name(*n));
+    return s->get();
+  }
+
+  std::optional<Rgb> color(std::string_view name) {
+    const toml::node* n = node(name);
+    if (!n) return std::nullopt;
+    auto s = n->as_string();
+    if (!s) fail_at(n, name, "expected a colour \"#rrggbb\", got " + type_name(*n));
+    try {
+      return parse_color(s->get());
+    } catch (const std::invalid_argument&) {
+      fail_at(n, name, "expected a colour \"#rrggbb\", got \"" + s->get() + "\"");
+    }
+  }
+
+  const toml::table* table(std::string_view name) {
+    const toml::node* n = node(name);
+    if (!n) return nullptr;
+    if (!n->is_table()) fail_at(n, name, "expected a table [" + key(name) + "], got " + type_name(*n));
+    return n->as_table();
+  }
+
+  const toml::array* array_of_tables(std::string_view name) {
+    const toml::node* n = node(name);
+    if (!n) return nullptr;
+    const toml::array* a = n->as_array();
+    if (!a || !std::all_of(a->begin(), a->end(), [](const toml::node& e) { return e.is_table(); }))
+      fail_at(n, name, "expected an array of tables [[" + key(name) + "]], got " + type_name(*n));
+    return a;
+  }
+
+  // Every key not read is unknown to the format.
+  void finish(const std::vector<std::string_view>& known) const {
+    for (auto&& [k, v] : table_) {
+      if (used_.count(std::string(k.str()))) continue;
+      std::string list;
+      for (auto name : known) list += (list.empty() ? "" : ", ") + std::string(name);
+      fail(k.source().begin.line > 0 ? k.source() : v.source(), source_, key(k.str()),
+           "unknown key (known here: " + list + ")");
+    }
+  }
+
+ private:
+  const toml::table& table_;
+  std::string path_;
+  const std::string& source_;
+  std::set<std::string> used_;
+};
+
+const auto positive = [](double v) { return v > 0; };
+const auto non_negative = [](double v) { return v >= 0; };
+
+void read_box(TableReader& top, Scene& scene, const std::string& source) {
+  const toml::table* box = top.table("box");
+  if (!box) top.fail_at(nullptr, "box", "missing; expected a table [box] with width and height (m)");
+  TableReader r(*box, "box", source);
+  r.require("width", "a positive number (m)");
+  r.require("height", "a positive number (m)");
+  scene.width = *r.number("width", "a positive number (m)", positive);
+  scene.height = *r.number("height", "a positive number (m)", positive);
+  r.finish({"width", "height"});
+}
+
+void read_species(TableReader& top, Scene& scene, const std::string& source) {
+  const toml::array* list = top.array_of_tables("species");
+  if (!list || list->empty())
+    top.fail_at(top.node("species"), "species", "missing; expected at least one [[species]] with radius and count");
+  std::set<std::string> names;
+  for (std::size_t k = 0; k < list->size(); ++k) {
+    const toml::table& t = *list->get(k)->as_table();
+    TableReader r(t, "species[" + std::to_string(k) + "]", source);
+    sim::SpeciesSpec s;
+    s.name = r.string("name", "a string").value_or("species" + std::to_string(k));
+    if (s.name.empty() || !names.insert(s.name).second)
+      r.fail_at(r.node("name"), "name", "expected a unique, non-empty name, got \"" + s.name + "\"");
+    r.require("radius", "a positive number (m)");
+    s.radius = *r.number("radius", "a positive number (m)", positive);
+    r.require("count", "a non-negative integer");
+    s.count = *r.integer("count", "a non-negative integer below 2^31", [](std::int64_t v) { return v >= 0 && v < (1LL << 31); });
+    s.mass = r.number("mass", "a positive number (mass units)", positive);
+    s.color = r.color("color").value_or(k == 0 ? Rgb{0, 0, 0} : Rgb{200, 200, 200});
+    r.finish({"name", "radius", "count", "mass", "color"});
+    scene.species.push_back(s);
+  }
+  const auto total = scene.particle_count();
+  if (total < 1) top.fail_at(top.node("species"), "species", "expected at least one particle in all, got 0");
+  if (total >= (1LL << 31)) top.fail_at(top.node("species"), "species", "expected fewer than 2^31 particles in all");
+}
+
+void read_collisions(TableReader& top, Scene& scene, const std::string& source) {
+  const toml::table* t = top.table("collisions");
+  if (!t) return;
+  TableReader r(*t, "collisions", source);
+  scene.restitution = r.number_or("restitution", 1.0, "a number in [0, 1]", [](double v) { return v >= 0 && v <= 1; });
+  scene.mass_exponent = r.number_or("mass_exponent", 3.0, "a number in [0, 10]", [](double v) { return v >= 0 && v <= 10; });
+  scene.tc = r.number_or("tc", 0.0, "a non-negative time (s)", non_negative);
+  r.finish({"restitution", "mass_exponent", "tc"});
+}
+
+void read_reservoirs(TableReader& top, Scene& scene, const std::string& source) {
+  const toml::array* list = top.array_of_tables("reservoir");
+  if (!list) return;
+  for (std::size_t j = 0; j < list->size(); ++j) {
+    TableReader r(*list->get(j)->as_table(), "reservoir[" + std::to_string(j) + "]", source);
+    sim::ReservoirSpec res;
+    const std::string in_box = "a height in [0, box.height) = [0, " + format_number(scene.height) + ") m";
+    r.require("z", in_box);
+    res.z = *r.number("z", in_box, [&](double v) { return v >= 0 && v < scene.height; });
+    res.temperature = r.number_or("temperature", 1.0, "a positive temperature", positive);
+    if (auto sign = r.string("sign", "\"random\", \"keep\" or \"reverse\"")) {
+      if (*sign == "random") res.sign = sim::SignMode::Random;
+      else if (*sign == "keep") res.sign = sim::SignMode::Keep;
+      else if (*sign == "reverse") res.sign = sim::SignMode::Reverse;
+      else r.fail_at(r.node("sign"), "sign", "expected \"random\", \"keep\" or \"reverse\", got \"" + *sign + "\"");
+    }
+    const std::string band = "a non-negative distance below half the box height (m)";
+    res.collision_band = r.number("collision_band", band, [&](double v) { return v >= 0 && v < 0.5 * scene.height; });
+    r.finish({"z", "temperature", "sign", "collision_band"});
+    for (const auto& other : scene.reservoirs)
+      if (other.z == res.z) r.fail_at(r.node("z"), "z", "expected distinct heights; another reservoir is at " + format_number(res.z));
+    scene.reservoirs.push_back(res);
+  }
+}
+
+void read_run(TableReader& top, Scene& scene, const std::string& source) {
+  if (const toml::table* t = top.table("initial")) {
+    TableReader r(*t, "initial", source);
+    scene.seed = static_cast<std::uint64_t>(r.integer("seed", "a non-negative integer", [](std::int64_t v) { return v >= 0; }).value_or(1));
+    scene.initial_temperature = r.number_or("temperature", 1.0, "a positive temperature", positive);
+    r.finish({"seed", "temperature"});
+  }
+  const toml::table* t = top.table("run");
+  if (!t) top.fail_at(nullptr, "run", "missing; expected a table [run] with duration (s)");
+  TableReader r(*t, "run", source);
+  scene.warmup = r.number_or("warmup", 0.0, "a non-negative time (s)", non_negative);
+  r.require("duration", "a positive time (s)");
+  scene.duration = *r.number("duration", "a positive time (s)", positive);
+  r.finish({"warmup", "duration"});
+}
+
+void read_sampling(TableReader& top, Scene& scene, const std::string& source) {
+  const std::string interval = "a positive time no longer than run.duration (s)";
+  auto interval_ok = [&](double v) { return v > 0 && v <= scene.duration; };
+  if (const toml::table* t = top.table("frames")) {
+    TableReader r(*t, "frames", source);
+    r.require("interval", interval);
+    scene.frame_interval = r.number("interval", interval, interval_ok);
+    r.finish({"interval"});
+  }
+  if (const toml::table* t = top.table("profiles")) {
+    TableReader r(*t, "profiles", source);
+    sim::ProfileSpec p;
+    p.bins = static_cast<int>(r.integer("bins", "an integer in [1, 100000]", [](std::int64_t v) { return v >= 1 && v <= 100000; }).value_or(80));
+    r.require("interval", interval);
+    p.interval = *r.number("interval", interval, interval_ok);
+    p.blocks = static_cast<int>(r.integer("blocks", "an integer in [2, 1000]", [](std::int64_t v) { return v >= 2 && v <= 1000; }).value_or(16));
+    r.finish({"bins", "interval", "blocks"});
+    scene.profiles = p;
+  }
+  if (const toml::table* t = top.table("series")) {
+    TableReader r(*t, "series", source);
+    r.require("interval", interval);
+    scene.series_interval = r.number("interval", interval, interval_ok);
+    r.finish({"interval"});
+  }
+}
+
+void read_render(TableReader& top, Scene& scene, const std::string& source) {
+  const toml::table* t = top.table("render");
+  if (!t) return;
+  TableReader r(*t, "render", source);
+  auto& render = scene.render;
+  const std::string size = "an integer number of pixels in [1, 16384]";
+  auto size_ok = [](std::int64_t v) { return v >= 1 && v <= 16384; };
+  render.width = static_cast<int>(r.integer("width", size, size_ok).value_or(render.width));
+  render.height = static_cast<int>(r.integer("height", size, size_ok).value_or(render.height));
+  render.background = r.color("background").value_or(render.background);
+  render.reservoir_color = r.color("reservoir_color").value_or(render.reservoir_color);
+  render.reservoir_width = r.number_or("reservoir_width", render.reservoir_width, "a non-negative width (px)", non_negative);
+  render.outline = r.color("outline");
+  render.outline_width = r.number_or("outline_width", render.outline_width, "a non-negative width (px)", non_negative);
+  r.finish({"width", "height", "background", "reservoir_color", "reservoir_width", "outline", "outline_width"});
+}
+
+void read_output(TableReader& top, Scene& scene, const std::string& source) {
+  const toml::table* t = top.table("output");
+  if (!t) return;
+  TableReader r(*t, "output", source);
+  auto& out = scene.output;
+  out.hdf5 = r.string("hdf5", "a file name").value_or(out.hdf5);
+  if (out.hdf5.empty()) r.fail_at(r.node("hdf5"), "hdf5", "expected a file name, got an empty string");
+  out.snapshot = r.string("snapshot", "a file name").value_or("");
+  if (const toml::node* n = r.node("snapshot_times")) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail_at(n, "snapshot_times", "expected an array of times (s), got " + type_name(*n));
+    for (const toml::node& e : *a)
+      out.snapshot_times.push_back(r.number_of(e, "snapshot_times", "a time in [0, warmup + duration] (s)",
+                                               [&](double v) { return v >= 0 && v <= scene.end_time(); }));
+  }
+  out.movie = r.string("movie", "a file name").value_or("");
+  out.fps = r.number_or("fps", out.fps, "a frame rate in (0, 240]", [](double v) { return v > 0 && v <= 240; });
+  r.finish({"hdf5", "snapshot", "snapshot_times", "movie", "fps"});
+}
+
+// Disks must fit: with the minimum-image convention a pair interacts through
+// one image only, which needs every box side >= 2 (a_i + a_j) = 4 a_max.
+void check_fit(TableReader& top, const Scene& scene) {
+  const double need = 4.0 * scene.largest_radius();
+  for (auto [name, side] : {std::pair{"width", scene.width}, std::pair{"height", scene.height}})
+    if (side < need) {
+      top.fail_at(top.table("box")->get(name), std::string("box.") + name,
+                  "expected at least 4 x the largest radius = " + format_number(need) + " m (disks larger than the box), got " +
+                      format_number(side));
+    }
+  if (scene.area_fraction() >= 0.9069)
+    top.fail_at(top.node("species"), "species",
+                "the disks cover " + format_number(scene.area_fraction()) +
+                    " of the box, above the close-packing limit 0.9069");
+}
+
+// --- overrides ------------------------------------------------------------
+
+toml::table* child_table(toml::table& parent, const std::string& name, const std::string& spec) {
+  toml::node* n = parent.get(name);
+  if (!n) {
+    parent.insert_or_assign(name, toml::table{});
+    n = parent.get(name);
+  }
+  if (n->is_table()) return n->as_table();
+  throw SceneError("--set " + spec + ": " + name + " is not a table");
+}
+
+void apply_override(toml::table& root, const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError("--set " + spec + ": expected table.key=value");
+  const std::string path = spec.substr(0, eq), value = spec.substr(eq + 1);
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); }))
+    throw SceneError("--set " + spec + ": expected table.key=value");
+
+  toml::table* target = &root;
+  std::size_t at = 0;
+  while (at + 1 < parts.size()) {
+    const std::string& name = parts[at];
+    if (toml::array* a = target->get(name) ? target->get(name)->as_array() : nullptr) {
+      // [[species]] or [[reservoir]]: the next part is an index or a species name.
+      if (at + 2 >= parts.size()) throw SceneError("--set " + spec + ": expected " + name + ".<index>.key=value");
+      const std::string& which = parts[at + 1];
+      toml::table* found = nullptr;
+      for (std::size_t k = 0; k < a->size() && !found; ++k) {
+        toml::table* t = a->get(k)->as_table();
+        if (!t) continue;
+        const auto* nm = t->get("name") ? t->get("name")->as_string() : nullptr;
+        if (std::to_string(k) == which || (nm && nm->get() == which)) found = t;
+      }
+      if (!found) throw SceneError("--set " + spec + ": no " + name + " \"" + which + "\" (give an index from 0 or a name)");
+      target = found;
+      at += 2;
+    } else {
+      target = child_table(*target, name, spec);
+      ++at;
+    }
+  }
+  const std::string label = "--set " + spec;
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value, label);
+  } catch (const toml::parse_error&) {
+    parsed = toml::parse("v = \"\"", label);
+    parsed.insert_or_assign("v", value);
+  }
+  parsed.get("v")->visit([&](auto&& node) { target->insert_or_assign(parts.back(), std::move(node)); });
+}
+
+Scene build(toml::table& root, const std::string& source, const std::vector<std::string>& overrides) {
+  for (const auto& spec : overrides) apply_override(root, spec);
+  Scene scene;
+  scene.source = source;
+  TableReader top(root, "", source);
+  scene.title = top.string("title", "a string").value_or("");
+  read_box(top, scene, source);
+  read_species(top, scene, source);
+  read_collisions(top, scene, source);
+  read_reservoirs(top, scene, source);
+  read_run(top, scene, source);
+  read_sampling(top, scene, source);
+  read_render(top, scene, source);
+  read_output(top, scene, source);
+  top.finish({"title", "box", "species", "collisions", "reservoir", "initial", "run", "frames", "profiles", "series",
+              "render", "output"});
+  check_fit(top, scene);
+  std::ostringstream text;
+  text << root;
+  scene.text = text.str();
+  return scene;
+}
+
+}  // namespace
+
+Rgb parse_color(std::string_view text) {
+  if (text.size() != 7 || text[0] != '#') throw std::invalid_argument("colour");
+  auto hex = [&](std::size_t at) {
+    int v = 0;
+    for (std::size_t k = at; k < at + 2; ++k) {
+      const char c = text[k];
+      v *= 16;
+      if (c >= '0' && c <= '9') v += c - '0';
+      else if (c >= 'a' && c <= 'f') v += c - 'a' + 10;
+      else if (c >= 'A' && c <= 'F') v += c - 'A' + 10;
+      else throw std::invalid_argument("colour");
+    }
+    return static_cast<std::uint8_t>(v);
+  };
+  return Rgb{hex(1), hex(3), hex(5)};
+}
+
+Scene parse_scene(std::string_view text, const std::string& source, const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << source << ':' << e.source().begin.line << ": " << e.description();
+    throw SceneError(msg.str());
+  }
+  return build(root, source, overrides);
+}
+
+Scene load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path.string() + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), path.string(), overrides);
+}
+
+}  // namespace granmovie::scene

@@ -1,0 +1,122 @@
+#include "granmovie/sim/initial_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace granmovie::sim {
+
+std::vector<std::int32_t> species_list(const Scene& scene) {
+  std::vector<std::int32_t> species;
+  species.reserve(static_cast<std::size_t>(scene.particle_count()));
+  for (std::size_t k = 0; k < scene.species.size(); ++k)
+    species.insert(species.end(), static_cast<std::size_t>(scene.species[k].count), static_cast<std::int32_t>(k));
+  return species;
+}
+
+std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vector<std::int32_t>& species,
+                                              Rng& rng) {
+  const double nu = scene.area_fraction();
+  if (nu > max_random_area_fraction) {
+    std::ostringstream msg;
+    msg << "area fraction " << nu << " is above " << max_random_area_fraction
+        << ", beyond what random insertion can place (it jams near 0.547)";
+    throw InfeasibleError(msg.str());
+  }
+  const std::size_t n = species.size();
+  std::vector<Eigen::Vector2d> position(n);
+  const double a_max = scene.largest_radius();
+  // Grid of cells no smaller than the largest contact distance: any disk that
+  // could overlap a candidate sits in the 3x3 cells around it.
+  const int nx = std::max(1, static_cast<int>(scene.width / (2.0 * a_max)));
+  const int nz = std::max(1, static_cast<int>(scene.height / (2.0 * a_max)));
+  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz));
+  auto cell_of = [&](const Eigen::Vector2d& r) {
+    const int cx = std::min(nx - 1, static_cast<int>(r.x() / scene.width * nx));
+    const int cz = std::min(nz - 1, static_cast<int>(r.y() / scene.height * nz));
+    return std::pair{cx, cz};
+  };
+  auto radius_of = [&](std::size_t i) { return scene.species[static_cast<std::size_t>(species[i])].radius; };
+
+  // Largest disks first: they are the hardest to fit.
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return radius_of(a) > radius_of(b); });
+
+  const std::int64_t attempts_per_disk = 20000;
+  for (std::size_t placed = 0; placed < n; ++placed) {
+    const std::size_t i = order[placed];
+    const double ai = radius_of(i);
+    bool ok = false;
+    for (std::int64_t attempt = 0; attempt < attempts_per_disk && !ok; ++attempt) {
+      const Eigen::Vector2d r(rng.uniform() * scene.width, rng.uniform() * scene.height);
+      const auto [cx, cz] = cell_of(r);
+      ok = true;
+      for (int dz = -1; dz <= 1 && ok; ++dz)
+        for (int dx = -1; dx <= 1 && ok; ++dx) {
+          const int x = (cx + dx + nx) % nx, z = (cz + dz + nz) % nz;
+          for (std::uint32_t j : grid[static_cast<std::size_t>(z) * nx + x]) {
+            Eigen::Vector2d d = r - position[j];
+            d.x() -= scene.width * std::nearbyint(d.x() / scene.width);
+            d.y() -= scene.height * std::nearbyint(d.y() / scene.height);
+            const double sigma = ai + radius_of(j);
+            if (d.squaredNorm() < sigma * sigma) {
+              ok = false;
+              break;
+            }
+          }
+        }
+      if (ok) {
+        position[i] = r;
+        const auto [x, z] = cell_of(r);
+        grid[static_cast<std::size_t>(z) * nx + x].push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+    if (!ok) {
+      std::ostringstream msg;
+      msg << "random insertion stalled: placed " << placed << " of " << n << " disks (area fraction " << nu
+          << "); lower the area fraction or the size ratio";
+      throw InfeasibleError(msg.str());
+    }
+  }
+  return position;
+}
+
+std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& mass, double temperature, Rng& rng) {
+  const std::size_t n = mass.size();
+  std::vector<Eigen::Vector2d> v(n);
+  Eigen::Vector2d momentum = Eigen::Vector2d::Zero();
+  double total_mass = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = std::sqrt(temperature / mass[i]);
+    v[i] = Eigen::Vector2d(s * rng.normal(), s * rng.normal());
+    momentum += mass[i] * v[i];
+    total_mass += mass[i];
+  }
+  if (n == 0) return v;
+  const Eigen::Vector2d drift = momentum / total_mass;
+  double energy = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] -= drift;
+    energy += 0.5 * mass[i] * v[i].squaredNorm();
+  }
+  if (energy > 0) {
+    const double scale = std::sqrt(static_cast<double>(n) * temperature / energy);
+    for (auto& vi : v) vi *= scale;
+  }
+  return v;
+}
+
+InitialState make_initial_state(const Scene& scene) {
+  Rng rng(scene.seed);
+  InitialState state;
+  state.species = species_list(scene);
+  state.position = random_positions(scene, state.species, rng);
+  std::vector<double> mass(state.species.size());
+  for (std::size_t i = 0; i < mass.size(); ++i) mass[i] = scene.species_mass(static_cast<std::size_t>(state.species[i]));
+  state.velocity = maxwellian_velocities(mass, scene.initial_temperature, rng);
+  return state;
+}
+
+}  // namespace granmovie::sim

@@ -1,0 +1,44 @@
+#include "granmovie/sim/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace granmovie::sim {
+
+std::int64_t Scene::particle_count() const {
+  std::int64_t n = 0;
+  for (const auto& s : species) n += s.count;
+  return n;
+}
+
+double Scene::largest_radius() const {
+  double a = 0;
+  for (const auto& s : species) a = std::max(a, s.radius);
+  return a;
+}
+
+double Scene::smallest_radius() const {
+  double a = species.empty() ? 0 : species.front().radius;
+  for (const auto& s : species) a = std::min(a, s.radius);
+  return a;
+}
+
+double Scene::species_mass(std::size_t k) const {
+  const auto& s = species.at(k);
+  if (s.mass) return *s.mass;
+  return std::pow(s.radius / smallest_radius(), mass_exponent);
+}
+
+double Scene::area_fraction() const {
+  double covered = 0;
+  for (const auto& s : species) covered += static_cast<double>(s.count) * std::numbers::pi * s.radius * s.radius;
+  return covered / (width * height);
+}
+
+double Scene::collision_band(std::size_t reservoir) const {
+  const auto& band = reservoirs.at(reservoir).collision_band;
+  return band ? *band : largest_radius();
+}
+
+}  // namespace granmovie::sim

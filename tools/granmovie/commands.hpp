@@ -1,0 +1,15 @@
+#pragma once
+// The granmovie subcommands: each registers its options on the CLI11 app and
+// returns the function that runs it (exit code: 0 ok, 1 check failed, 2 bad
+// input or I/O error; 130/143 when stopped by SIGINT/SIGTERM).
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace granmovie::tools {
+
+using Command = std::function<int()>;
+
+Command add_run_command(CLI::App& app);
+
+}  // namespace granmovie::tools

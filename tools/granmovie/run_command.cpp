@@ -1,0 +1,110 @@
+// granmovie run SCENE.toml [-o DIR] [--set table.key=value]... [--quiet]
+// Simulates a scene and writes DIR/<output.hdf5> (DESIGN.md section 3).
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "granmovie/io/run_writer.hpp"
+#include "granmovie/scene/scene_file.hpp"
+#include "granmovie/sim/initial_state.hpp"
+#include "granmovie/sim/simulation.hpp"
+#include "terminal.hpp"
+
+namespace granmovie::tools {
+namespace {
+
+struct RunOptions {
+  std::string scene;
+  std::string out_dir = ".";
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+std::string progress_text(const sim::Progress& p) {
+  const double rate = p.stats.wall_seconds > 0 ? static_cast<double>(p.stats.collisions) / p.stats.wall_seconds : 0;
+  const double speed = p.stats.wall_seconds > 0 ? p.time / p.stats.wall_seconds : 0;  // simulated s per wall s
+  const double left = speed > 0 ? (p.end_time - p.time) / speed : 0;
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, "t = %.4g / %.4g s  %scollisions/s  %s left", p.time, p.end_time,
+                human_count(rate).c_str(), human_seconds(left).c_str());
+  return buffer;
+}
+
+void print_summary(const sim::Simulation& simulation, const sim::RunStats& s, const std::filesystem::path& file) {
+  const double wall = s.wall_seconds > 0 ? s.wall_seconds : 1e-9;
+  std::ostringstream out;
+  out << "simulated " << simulation.time() << " s of " << simulation.size() << " disks in " << s.wall_seconds
+      << " s\n"
+      << "  collisions " << s.collisions << " (" << human_count(static_cast<double>(s.collisions) / wall) << "/s), events " << s.events
+      << " (" << human_count(static_cast<double>(s.events) / wall) << "/s)\n"
+      << "  cell crossings " << s.cell_crossings << ", reservoir crossings " << s.reservoir_crossings
+      << ", kicks near lines " << s.band_kicks << ", stale predictions " << s.stale_events << "\n"
+      << "  kinetic energy " << simulation.kinetic_energy() << ", overlaps corrected " << s.overlaps;
+  if (s.tc_elastic > 0) out << ", TC-elastic collisions " << s.tc_elastic;
+  out << "\n  wrote " << file.string() << '\n';
+  std::cout << out.str();
+}
+
+int run(const RunOptions& options) {
+  sim::Scene scene;
+  try {
+    scene = scene::load_scene_file(options.scene, options.overrides);
+  } catch (const scene::SceneError& e) {
+    std::cerr << "granmovie run: " << e.what() << '\n';
+    return 2;
+  }
+  const std::filesystem::path dir = options.out_dir;
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) {
+    std::cerr << "granmovie run: cannot create the output folder " << dir << ": " << error.message() << '\n';
+    return 2;
+  }
+
+  std::unique_ptr<sim::Simulation> simulation;
+  try {
+    simulation = std::make_unique<sim::Simulation>(scene);
+  } catch (const sim::InfeasibleError& e) {
+    std::cerr << "granmovie run: " << options.scene << ": initial state: " << e.what() << '\n';
+    return 2;
+  }
+  std::vector<std::int32_t> species = simulation->frame().species;
+  io::RunWriter writer(dir / scene.output.hdf5, scene, species);
+
+  const auto& stop = install_stop_handlers();
+  ProgressLine line(!options.quiet);
+  sim::RunCallbacks callbacks;
+  if (scene.frame_interval) callbacks.frame = [&](const Frame& f) { writer.write_frame(f); };
+  callbacks.progress = [&](const sim::Progress& p) { line.show(progress_text(p)); };
+  callbacks.stop = &stop;
+
+  const sim::RunStatus status = simulation->run(callbacks);
+  line.clear();
+  const bool complete = status == sim::RunStatus::Completed;
+  const auto written = writer.finish(simulation->profiles(), simulation->series(), simulation->stats(), complete);
+  if (!complete) {
+    std::cerr << "granmovie run: stopped at t = " << simulation->time() << " s; the partial run is in "
+              << written.string() << " (attribute complete = 0)\n";
+    return 128 + stop_signal();
+  }
+  if (!options.quiet) print_summary(*simulation, simulation->stats(), written);
+  return 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Simulate a scene and write its run file (HDF5)");
+  cmd->add_option("scene", options->scene, "Scene file (TOML)")->required();
+  cmd->add_option("-o,--output", options->out_dir, "Output folder (created if missing)");
+  cmd->add_option("--set", options->overrides, "Override a scene key: table.key=value (repeatable)");
+  cmd->add_flag("-q,--quiet", options->quiet, "No progress and no summary");
+  return [options] { return run(*options); };
+}
+
+}  // namespace granmovie::tools

@@ -1,0 +1,67 @@
+#include "terminal.hpp"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace granmovie::tools {
+namespace {
+
+std::atomic<bool> stop_requested{false};
+std::atomic<int> stop_signal_number{0};
+
+extern "C" void on_stop_signal(int signal) {
+  if (stop_requested.exchange(true)) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
+  }
+  stop_signal_number = signal;
+}
+
+}  // namespace
+
+const std::atomic<bool>& install_stop_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  return stop_requested;
+}
+
+int stop_signal() { return stop_signal_number.load(); }
+
+ProgressLine::ProgressLine(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
+ProgressLine::~ProgressLine() { clear(); }
+
+void ProgressLine::show(const std::string& text) {
+  if (!enabled_) return;
+  std::cerr << "\r\033[K" << text << std::flush;
+  shown_ = true;
+}
+
+void ProgressLine::clear() {
+  if (!shown_) return;
+  std::cerr << "\r\033[K" << std::flush;
+  shown_ = false;
+}
+
+std::string human_count(double value) {
+  char buffer[32];
+  if (value >= 1e9) std::snprintf(buffer, sizeof buffer, "%.2f G", value / 1e9);
+  else if (value >= 1e6) std::snprintf(buffer, sizeof buffer, "%.2f M", value / 1e6);
+  else if (value >= 1e3) std::snprintf(buffer, sizeof buffer, "%.1f k", value / 1e3);
+  else std::snprintf(buffer, sizeof buffer, "%.0f ", value);
+  return buffer;
+}
+
+std::string human_seconds(double seconds) {
+  std::ostringstream out;
+  if (seconds < 60) out << static_cast<int>(seconds + 0.5) << " s";
+  else if (seconds < 3600) out << static_cast<int>(seconds / 60) << " min " << static_cast<int>(seconds) % 60 << " s";
+  else out << static_cast<int>(seconds / 3600) << " h " << static_cast<int>(seconds / 60) % 60 << " min";
+  return out.str();
+}
+
+}  // namespace granmovie::tools
