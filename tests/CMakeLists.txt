@@ -1,3 +1,13 @@
+# Unit and validation tests (default: fast enough for every CI run), and long
+# validations under the label "long" (tools/test --long).
 granmovie_add_test(test_sim
-  SOURCES sim/test_collision.cpp sim/test_event_queue.cpp
+  SOURCES sim/test_collision.cpp sim/test_event_queue.cpp sim/test_thermostat.cpp sim/test_simulation.cpp
   LIBS granmovie::sim)
+granmovie_add_test(test_sim_validation
+  SOURCES sim/test_elastic.cpp sim/test_cooling.cpp
+  LIBS granmovie::sim LABELS validation)
+granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp LIBS granmovie::scene)
+granmovie_add_test(test_io SOURCES io/test_run_file.cpp LIBS granmovie::io granmovie::scene)
+
+add_test(NAME cli.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run PROPERTIES LABELS cli TIMEOUT 300)

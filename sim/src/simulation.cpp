@@ -662,6 +662,9 @@ struct Simulation::Impl {
     series_start -= dt;
     origin += dt;
     now = 0;
+    // Scheduled times anew from their absolute values, not shifted: events due
+    // at the same absolute time then stay exactly equal and keep their order.
+    for (std::size_t k = 0; k < static_cast<std::size_t>(Scheduled::Count); ++k) reschedule(static_cast<Scheduled>(k));
     events_since_reorigin = 0;
     ++stats.reorigins;
   }

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# granmovie run end to end: exit codes, messages, files (DESIGN.md section 3).
+# Usage: run_cli.sh BUILD_BIN_DIR SOURCE_DIR
+set -u
+bin="$1/granmovie"; src="$2"
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+scene="$src/assets/scenes/tests/small_mixture.toml"
+"$bin" run "$scene" -o "$work/a" --quiet || fail "run exited $?"
+[ -f "$work/a/run.h5" ] || fail "no run.h5"
+[ ! -e "$work/a/run.h5.partial" ] || fail "partial left behind"
+if /usr/bin/python3 -c 'import h5py' 2>/dev/null; then
+  /usr/bin/python3 "$src/tests/io/check_layout.py" "$work/a/run.h5" || fail "h5py layout check"
+else
+  echo "h5py missing: install python3-h5py (tools/test does)"; exit 1
+fi
+if command -v h5dump >/dev/null; then
+  h5dump -H "$work/a/run.h5" >/dev/null || fail "h5dump cannot read the file"
+fi
+
+# Bad input: exit 2 with file, line and key.
+printf '[box]\nwidth = 1\nheight = 1\nbreadth = 2\n' > "$work/bad.toml"
+msg=$("$bin" run "$work/bad.toml" -o "$work/b" 2>&1); code=$?
+[ $code -eq 2 ] || fail "bad scene exited $code"
+echo "$msg" | grep -q "bad.toml:4: box.breadth: unknown key" || fail "message: $msg"
+msg=$("$bin" run "$scene" -o "$work/c" --set collisions.restitution=3 2>&1); code=$?
+[ $code -eq 2 ] || fail "bad --set exited $code"
+echo "$msg" | grep -q "expected a number in \[0, 1\], got 3" || fail "message: $msg"
+msg=$("$bin" run "$work/none.toml" 2>&1); code=$?
+[ $code -eq 2 ] || fail "missing scene exited $code"
+echo "$msg" | grep -q "none.toml: cannot open the scene file" || fail "message: $msg"
+msg=$("$bin" run "$scene" --set species.small.count=100000 -o "$work/d" 2>&1); code=$?
+[ $code -eq 2 ] || fail "infeasible packing exited $code"
+echo "$msg" | grep -q "close-packing\|random insertion" || fail "message: $msg"
+
+# Interrupted: SIGINT stops the run, the file is readable but not complete.
+"$bin" run "$scene" -o "$work/e" --set run.duration=1000 --set frames.interval=0.1 --quiet &
+pid=$!
+sleep 1.5
+kill -INT $pid
+wait $pid; code=$?
+[ $code -eq 130 ] || fail "interrupted run exited $code"
+[ ! -e "$work/e/run.h5" ] || fail "an interrupted run left a complete-looking run.h5"
+[ -f "$work/e/run.h5.partial" ] || fail "no partial file"
+if command -v h5dump >/dev/null; then
+  h5dump -a complete "$work/e/run.h5.partial" | grep -q "(0): 0" || fail "partial file not marked incomplete"
+fi
+echo "run CLI ok"

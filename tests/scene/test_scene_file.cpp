@@ -1,0 +1,179 @@
+// Scene files: the paper's scenes load; every kind of bad input is rejected
+// with the file, the line, the key and what was expected.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "granmovie/scene/scene_file.hpp"
+
+using granmovie::scene::parse_scene;
+using granmovie::scene::SceneError;
+
+namespace {
+
+const std::string base = R"(title = "t"
+[box]
+width = 0.04
+height = 0.04
+[[species]]
+name = "small"
+radius = 2.5e-4
+count = 100
+[[species]]
+name = "large"
+radius = 5e-4
+count = 10
+[[reservoir]]
+z = 0.0075
+temperature = 2
+[run]
+duration = 1.0
+)";
+
+// The message of the SceneError thrown by parsing text (fails the test if none).
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    parse_scene(text, "scene.toml", overrides);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+}  // namespace
+
+TEST(SceneFile, BaseSceneLoadsWithDefaults) {
+  const auto s = parse_scene(base, "scene.toml");
+  EXPECT_EQ(s.species.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.species_mass(1), 8.0);  // m proportional to a^3
+  EXPECT_DOUBLE_EQ(s.restitution, 1.0);
+  EXPECT_DOUBLE_EQ(s.collision_band(0), 5e-4);  // default: the largest radius
+  EXPECT_EQ(s.reservoirs[0].sign, granmovie::sim::SignMode::Random);
+  EXPECT_FALSE(s.frame_interval);
+  EXPECT_FALSE(s.profiles);
+  EXPECT_EQ(s.species[1].color, (granmovie::Rgb{200, 200, 200}));
+}
+
+TEST(SceneFile, EveryShippedSceneLoads) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator("assets/scenes")) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(granmovie::scene::load_scene_file(entry.path())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 10);
+}
+
+TEST(SceneFile, UnknownKeyNamesFileLineAndKey) {
+  const auto m = error_of(base + "[collisions]\nrestitution = 0.9\nrestitucion = 0.9\n");
+  EXPECT_NE(m.find("scene.toml:20: collisions.restitucion: unknown key"), std::string::npos) << m;
+  EXPECT_NE(m.find("restitution"), std::string::npos) << m;  // lists the known keys
+}
+
+TEST(SceneFile, UnknownTable) {
+  const auto m = error_of(base + "[colisions]\nrestitution = 0.9\n");
+  EXPECT_NE(m.find("scene.toml:18: colisions: unknown key"), std::string::npos) << m;
+}
+
+TEST(SceneFile, WrongType) {
+  const auto m = error_of(base + "[collisions]\nrestitution = \"high\"\n");
+  EXPECT_NE(m.find("scene.toml:19: collisions.restitution: expected a number in [0, 1], got a string"), std::string::npos) << m;
+}
+
+TEST(SceneFile, ImpossibleValues) {
+  std::string s = base;
+  s.replace(s.find("radius = 2.5e-4"), 15, "radius = -1e-4");
+  auto m = error_of(s);
+  EXPECT_NE(m.find("scene.toml:7: species[0].radius: expected a positive number (m), got -0.0001"), std::string::npos) << m;
+  m = error_of(base + "[collisions]\nrestitution = 1.5\n");
+  EXPECT_NE(m.find("collisions.restitution: expected a number in [0, 1], got 1.5"), std::string::npos) << m;
+  m = error_of(base + "[profiles]\nbins = 0\ninterval = 0.01\n");
+  EXPECT_NE(m.find("scene.toml:19: profiles.bins: expected an integer in [1, 100000], got 0"), std::string::npos) << m;
+  m = error_of(base + "[frames]\ninterval = 5.0\n");
+  EXPECT_NE(m.find("frames.interval: expected a positive time no longer than run.duration (s), got 5"), std::string::npos) << m;
+}
+
+TEST(SceneFile, ReservoirOutsideTheBox) {
+  std::string s = base;
+  s.replace(s.find("z = 0.0075"), 10, "z = 0.05");
+  const auto m = error_of(s);
+  EXPECT_NE(m.find("scene.toml:14: reservoir[0].z: expected a height in [0, box.height) = [0, 0.04) m, got 0.05"),
+            std::string::npos) << m;
+}
+
+TEST(SceneFile, DisksLargerThanTheBox) {
+  std::string s = base;
+  s.replace(s.find("radius = 5e-4"), 13, "radius = 0.015");
+  s.replace(s.find("count = 10\n"), 11, "count = 1\n");
+  const auto m = error_of(s);
+  EXPECT_NE(m.find("scene.toml:3: box.width: expected at least 4 x the largest radius = 0.06 m"), std::string::npos) << m;
+}
+
+TEST(SceneFile, MissingRequiredKeysAndTables) {
+  std::string s = base;
+  s.replace(s.find("count = 100\n"), 12, "");
+  auto m = error_of(s);
+  EXPECT_NE(m.find("species[0].count: missing; expected a non-negative integer"), std::string::npos) << m;
+  s = base.substr(0, base.find("[run]"));
+  m = error_of(s);
+  EXPECT_NE(m.find("run: missing; expected a table [run]"), std::string::npos) << m;
+}
+
+TEST(SceneFile, BadColourAndSign) {
+  auto m = error_of(base + "[render]\nbackground = \"white\"\n");
+  EXPECT_NE(m.find("scene.toml:19: render.background: expected a colour \"#rrggbb\", got \"white\""), std::string::npos) << m;
+  std::string s = base;
+  s.insert(s.find("[run]"), "sign = \"up\"\n");
+  m = error_of(s);
+  EXPECT_NE(m.find("reservoir[0].sign: expected \"random\", \"keep\" or \"reverse\", got \"up\""), std::string::npos) << m;
+}
+
+TEST(SceneFile, TomlSyntaxErrorHasALine) {
+  const auto m = error_of(base + "[collisions\n");
+  EXPECT_EQ(m.rfind("scene.toml:18: ", 0), 0u) << m;
+}
+
+TEST(SceneFile, DuplicateNamesAndLines) {
+  std::string s = base;
+  s.replace(s.find("name = \"large\""), 14, "name = \"small\"");
+  EXPECT_NE(error_of(s).find("species[1].name: expected a unique, non-empty name"), std::string::npos);
+  const auto m = error_of(base + "[[reservoir]]\nz = 0.0075\n");
+  EXPECT_NE(m.find("reservoir[1].z: expected distinct heights"), std::string::npos) << m;
+}
+
+TEST(SceneFile, OverridesApplyAndAreValidated) {
+  auto s = parse_scene(base, "scene.toml",
+                       {"collisions.restitution=0.9", "species.large.count=20", "reservoir.0.temperature=9",
+                        "frames.interval=0.01", "output.movie=clip.mp4", "title=\"Override\""});
+  EXPECT_DOUBLE_EQ(s.restitution, 0.9);
+  EXPECT_EQ(s.species[1].count, 20);
+  EXPECT_DOUBLE_EQ(s.reservoirs[0].temperature, 9.0);
+  EXPECT_DOUBLE_EQ(*s.frame_interval, 0.01);
+  EXPECT_EQ(s.output.movie, "clip.mp4");
+  EXPECT_EQ(s.title, "Override");
+  // The stored text carries the overrides and parses back to the same scene.
+  const auto again = parse_scene(s.text, "stored");
+  EXPECT_DOUBLE_EQ(again.restitution, 0.9);
+  EXPECT_EQ(again.species[1].count, 20);
+
+  auto m = error_of(base, {"collisions.restitution=2"});
+  EXPECT_NE(m.find("--set collisions.restitution=2: collisions.restitution: expected a number in [0, 1], got 2"),
+            std::string::npos) << m;
+  m = error_of(base, {"species.huge.count=3"});
+  EXPECT_NE(m.find("--set species.huge.count=3: no species \"huge\""), std::string::npos) << m;
+  m = error_of(base, {"restitution"});
+  EXPECT_NE(m.find("--set restitution: expected table.key=value"), std::string::npos) << m;
+  m = error_of(base, {"collisions.restitucion=0.5"});
+  EXPECT_NE(m.find("collisions.restitucion: unknown key"), std::string::npos) << m;
+}
+
+TEST(SceneFile, MissingFile) {
+  try {
+    granmovie::scene::load_scene_file("no/such/scene.toml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_STREQ(e.what(), "no/such/scene.toml: cannot open the scene file");
+  }
+}
