@@ -21,12 +21,15 @@ void EventQueue::update(std::size_t slot, double time) {
   const auto s = static_cast<std::uint32_t>(slot);
   while (n > 1) {
     const std::size_t parent = n / 2;
-    const Node& a = nodes_[2 * parent];
-    const Node& b = nodes_[2 * parent + 1];
-    const Node& winner = earlier(b, a) ? b : a;
+    // The left child holds the lower slots, so it wins ties; the winner is
+    // picked by index arithmetic, not a branch (the comparison is random and
+    // a mispredicted branch per level would dominate the cost).
+    const std::size_t left = 2 * parent;
+    const std::size_t winner = left + static_cast<std::size_t>(nodes_[left + 1].time < nodes_[left].time);
+    const std::uint32_t previous = nodes_[parent].slot;
     // Early exit: the parent's winner was another slot and stays so.
-    if (nodes_[parent].slot != s && winner.slot == nodes_[parent].slot) return;
-    nodes_[parent] = winner;
+    if (previous != s && nodes_[winner].slot == previous) return;
+    nodes_[parent] = nodes_[winner];
     n = parent;
   }
 }

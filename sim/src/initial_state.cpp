@@ -108,11 +108,40 @@ std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& ma
   return v;
 }
 
+// Renumbers the particles along rows of cells, so that neighbours in space
+// are neighbours in memory (and in the event queue): the event loop then
+// misses the cache far less at large N.
+void sort_by_cell(const Scene& scene, InitialState& state) {
+  const double side = 2.0 * scene.largest_radius();
+  const auto nx = std::max<std::int64_t>(1, static_cast<std::int64_t>(scene.width / side));
+  const auto nz = std::max<std::int64_t>(1, static_cast<std::int64_t>(scene.height / side));
+  const std::size_t n = state.position.size();
+  std::vector<std::int64_t> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto cx = std::min(nx - 1, static_cast<std::int64_t>(state.position[i].x() / scene.width * static_cast<double>(nx)));
+    const auto cz = std::min(nz - 1, static_cast<std::int64_t>(state.position[i].y() / scene.height * static_cast<double>(nz)));
+    key[i] = cz * nx + cx;
+  }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  InitialState sorted;
+  sorted.position.reserve(n);
+  sorted.species.reserve(n);
+  for (std::size_t i : order) {
+    sorted.position.push_back(state.position[i]);
+    sorted.species.push_back(state.species[i]);
+  }
+  state.position = std::move(sorted.position);
+  state.species = std::move(sorted.species);
+}
+
 InitialState make_initial_state(const Scene& scene) {
   Rng rng(scene.seed);
   InitialState state;
   state.species = species_list(scene);
   state.position = random_positions(scene, state.species, rng);
+  sort_by_cell(scene, state);
   std::vector<double> mass(state.species.size());
   for (std::size_t i = 0; i < mass.size(); ++i) mass[i] = scene.species_mass(static_cast<std::size_t>(state.species[i]));
   state.velocity = maxwellian_velocities(mass, scene.initial_temperature, rng);

@@ -33,9 +33,6 @@ class EventQueue {
     double time;
     std::uint32_t slot;
   };
-  static bool earlier(const Node& a, const Node& b) {
-    return a.time < b.time || (a.time == b.time && a.slot < b.slot);
-  }
   std::size_t slots_;
   std::size_t leaves_;  // power of two >= slots_
   std::vector<Node> nodes_;  // 1-based heap layout; leaves at [leaves_, 2 leaves_)
