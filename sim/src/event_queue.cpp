@@ -1,41 +1,215 @@
 #include "granmovie/sim/event_queue.hpp"
 
+#include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace granmovie::sim {
 
-EventQueue::EventQueue(std::size_t slots) : slots_(slots), leaves_(1) {
-  if (slots >= std::numeric_limits<std::uint32_t>::max()) throw std::length_error("EventQueue: too many slots");
-  while (leaves_ < slots) leaves_ *= 2;
-  nodes_.assign(2 * leaves_, Node{std::numeric_limits<double>::infinity(), 0});
-  for (std::size_t i = 0; i < leaves_; ++i) nodes_[leaves_ + i].slot = static_cast<std::uint32_t>(i);
-  for (std::size_t n = leaves_ - 1; n >= 1; --n) nodes_[n] = nodes_[2 * n];
+namespace {
+constexpr double infinity = std::numeric_limits<double>::infinity();
+}
+
+EventQueue::EventQueue(std::size_t slots) {
+  if (slots == 0 || slots >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw std::length_error("EventQueue: slot count out of range");
+  time_.assign(slots, infinity);
+  where_.assign(slots, none);
+  next_.assign(slots, -1);
+  prev_.assign(slots, -1);
+  heap_position_.assign(slots, 0);
+  // About four buckets per slot: with a width of a few event intervals the
+  // year then spans several mean free times and the overflow stays small.
+  while (buckets_ < 4 * slots) buckets_ *= 2;
+  overflow_ = static_cast<std::int32_t>(buckets_);
+  head_.assign(buckets_ + 1, -1);
+}
+
+std::int64_t EventQueue::bucket_of(double t) const {
+  const double b = std::floor((t - base_) * inverse_width_);
+  // Far-future times saturate (they live in the overflow list anyway).
+  return b < 4e18 ? static_cast<std::int64_t>(b) : std::numeric_limits<std::int64_t>::max() / 2;
 }
 
 void EventQueue::update(std::size_t slot, double time) {
-  assert(slot < slots_);
-  std::size_t n = leaves_ + slot;
-  nodes_[n].time = time;
+  assert(slot < time_.size());
   const auto s = static_cast<std::uint32_t>(slot);
-  while (n > 1) {
-    const std::size_t parent = n / 2;
-    // The left child holds the lower slots, so it wins ties; the winner is
-    // picked by index arithmetic, not a branch (the comparison is random and
-    // a mispredicted branch per level would dominate the cost).
-    const std::size_t left = 2 * parent;
-    const std::size_t winner = left + static_cast<std::size_t>(nodes_[left + 1].time < nodes_[left].time);
-    const std::uint32_t previous = nodes_[parent].slot;
-    // Early exit: the parent's winner was another slot and stays so.
-    if (previous != s && nodes_[winner].slot == previous) return;
-    nodes_[parent] = nodes_[winner];
-    n = parent;
+  remove(s);
+  time_[slot] = time;
+  insert(s);
+}
+
+void EventQueue::insert(std::uint32_t slot) {
+  if (!(time_[slot] < infinity)) {
+    where_[slot] = none;
+    return;
+  }
+  const std::int64_t b = bucket_of(time_[slot]);
+  if (b <= current_) {
+    heap_push(slot);
+  } else if (b < current_ + static_cast<std::int64_t>(buckets_)) {
+    list_push(static_cast<std::int32_t>(b & static_cast<std::int64_t>(buckets_ - 1)), slot);
+    ++in_lists_;
+  } else {
+    list_push(overflow_, slot);
+    ++in_overflow_;
   }
 }
 
+void EventQueue::remove(std::uint32_t slot) {
+  const std::int32_t w = where_[slot];
+  if (w == none) return;
+  if (w == in_heap) {
+    heap_remove(slot);
+  } else {
+    list_remove(slot);
+    if (w == overflow_) --in_overflow_;
+    else --in_lists_;
+  }
+  where_[slot] = none;
+}
+
+void EventQueue::list_push(std::int32_t list, std::uint32_t slot) {
+  const std::int32_t first = head_[static_cast<std::size_t>(list)];
+  next_[slot] = first;
+  prev_[slot] = -1;
+  if (first >= 0) prev_[static_cast<std::size_t>(first)] = static_cast<std::int32_t>(slot);
+  head_[static_cast<std::size_t>(list)] = static_cast<std::int32_t>(slot);
+  where_[slot] = list;
+}
+
+void EventQueue::list_remove(std::uint32_t slot) {
+  const std::int32_t p = prev_[slot], n = next_[slot];
+  if (p >= 0) next_[static_cast<std::size_t>(p)] = n;
+  else head_[static_cast<std::size_t>(where_[slot])] = n;
+  if (n >= 0) prev_[static_cast<std::size_t>(n)] = p;
+}
+
+// Moves the calendar to the next bucket that holds anything, pouring its list
+// into the heap; once a year, brings overflow slots that are now within reach.
+void EventQueue::advance() {
+  if (in_lists_ == 0) {
+    if (in_overflow_ == 0) return;
+    // Nothing within the year: jump straight to the earliest overflow slot's year.
+    std::int64_t earliest = std::numeric_limits<std::int64_t>::max();
+    for (std::int32_t s = head_[static_cast<std::size_t>(overflow_)]; s >= 0; s = next_[static_cast<std::size_t>(s)])
+      earliest = std::min(earliest, bucket_of(time_[static_cast<std::size_t>(s)]));
+    current_ = earliest - 1;
+  }
+  ++current_;
+  if ((current_ & static_cast<std::int64_t>(buckets_ - 1)) == 0 || in_lists_ == 0) {
+    for (std::int32_t s = head_[static_cast<std::size_t>(overflow_)]; s >= 0;) {
+      const auto slot = static_cast<std::uint32_t>(s);
+      s = next_[slot];
+      if (bucket_of(time_[slot]) < current_ + static_cast<std::int64_t>(buckets_)) {
+        list_remove(slot);
+        --in_overflow_;
+        insert(slot);
+      }
+    }
+  }
+  const auto list = static_cast<std::size_t>(current_ & static_cast<std::int64_t>(buckets_ - 1));
+  for (std::int32_t s = head_[list]; s >= 0;) {
+    const auto slot = static_cast<std::uint32_t>(s);
+    s = next_[slot];
+    --in_lists_;
+    heap_push(slot);
+  }
+  head_[list] = -1;
+}
+
+std::size_t EventQueue::top() {
+  while (heap_.empty() && (in_lists_ > 0 || in_overflow_ > 0)) advance();
+  return heap_.empty() ? 0 : heap_.front();
+}
+
+double EventQueue::top_time() {
+  const std::size_t s = top();
+  return heap_.empty() ? infinity : time_[s];
+}
+
 void EventQueue::shift(double dt) {
-  for (auto& node : nodes_) node.time -= dt;
+  for (auto& t : time_) t -= dt;
+  rebuild();
+}
+
+void EventQueue::rebuild() {
+  // Width: a few mean intervals between pending events, estimated from the
+  // spread of the pending times (each slot's time is about one interval
+  // between its own events ahead; n slots share it).
+  double earliest = infinity, sum = 0;
+  std::size_t finite = 0;
+  for (double t : time_)
+    if (t < infinity) {
+      earliest = std::min(earliest, t);
+      sum += t;
+      ++finite;
+    }
+  if (finite > 1) {
+    const double mean_ahead = sum / static_cast<double>(finite) - earliest;
+    if (mean_ahead > 0) width_ = 2.0 * mean_ahead / static_cast<double>(finite);
+  }
+  inverse_width_ = 1.0 / width_;
+  base_ = finite > 0 ? earliest : 0;
+  current_ = 0;
+  std::fill(head_.begin(), head_.end(), -1);
+  heap_.clear();
+  in_lists_ = in_overflow_ = 0;
+  for (std::size_t s = 0; s < time_.size(); ++s) {
+    where_[s] = none;
+    insert(static_cast<std::uint32_t>(s));
+  }
+}
+
+// --- the heap of the current bucket ------------------------------------------------
+
+void EventQueue::heap_push(std::uint32_t slot) {
+  where_[slot] = in_heap;
+  heap_position_[slot] = static_cast<std::uint32_t>(heap_.size());
+  heap_.push_back(slot);
+  sift_up(heap_.size() - 1);
+}
+
+void EventQueue::heap_remove(std::uint32_t slot) {
+  const std::size_t at = heap_position_[slot];
+  const std::uint32_t last = heap_.back();
+  heap_.pop_back();
+  if (at == heap_.size()) return;
+  heap_[at] = last;
+  heap_position_[last] = static_cast<std::uint32_t>(at);
+  sift_up(at);
+  sift_down(heap_position_[last]);
+}
+
+void EventQueue::sift_up(std::size_t at) {
+  const std::uint32_t slot = heap_[at];
+  while (at > 0) {
+    const std::size_t parent = (at - 1) / 2;
+    if (!before(slot, heap_[parent])) break;
+    heap_[at] = heap_[parent];
+    heap_position_[heap_[at]] = static_cast<std::uint32_t>(at);
+    at = parent;
+  }
+  heap_[at] = slot;
+  heap_position_[slot] = static_cast<std::uint32_t>(at);
+}
+
+void EventQueue::sift_down(std::size_t at) {
+  const std::uint32_t slot = heap_[at];
+  const std::size_t n = heap_.size();
+  while (true) {
+    std::size_t child = 2 * at + 1;
+    if (child >= n) break;
+    if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
+    if (!before(heap_[child], slot)) break;
+    heap_[at] = heap_[child];
+    heap_position_[heap_[at]] = static_cast<std::uint32_t>(at);
+    at = child;
+  }
+  heap_[at] = slot;
+  heap_position_[slot] = static_cast<std::uint32_t>(at);
 }
 
 }  // namespace granmovie::sim

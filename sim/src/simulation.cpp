@@ -167,6 +167,7 @@ struct Simulation::Impl {
     for (std::size_t i = 0; i < n; ++i) predict(i);
     for (std::size_t k = 0; k < static_cast<std::size_t>(Scheduled::Count); ++k) reschedule(static_cast<Scheduled>(k));
     stop_at = scene.end_time();
+    queue.rebuild();  // fit the calendar to the first predictions
   }
 
   // --- setup -------------------------------------------------------------

@@ -3,11 +3,17 @@
 //
 // The simulation keeps exactly one pending event per particle (its earliest
 // collision or crossing) plus one per kind of scheduled event, so the queue is
-// a set of slots whose times change, not a heap of pushed events. It is a
-// tournament tree (complete binary tree over the slots; every inner node holds
-// the earlier of its two children): update is one walk from a leaf to the
-// root, O(log n) with an early exit when the winner does not change, and the
-// minimum is the root. No position map, no allocation after construction.
+// a set of slots whose times change, not a heap of pushed events.
+//
+// It is a calendar queue (Brown 1988; the layout of Smallenburg's EDMD): time
+// is cut into buckets of equal width; slots due in the current bucket sit in a
+// small binary heap, later ones in a doubly linked list per bucket (a circular
+// "year" of buckets), and the few beyond the year in an overflow list that is
+// looked at once a year. Update and pop cost O(1) on average instead of the
+// O(log N) of a heap or tournament tree, whose cache misses and unpredictable
+// branches dominated the event loop at large N. The bucket width adapts: every
+// rebuild() (at each clock re-origin) sets it to a few mean intervals between
+// events, read off the pending times.
 
 #include <cstdint>
 #include <vector>
@@ -18,24 +24,48 @@ class EventQueue {
  public:
   explicit EventQueue(std::size_t slots);
 
-  std::size_t slots() const { return slots_; }
+  std::size_t slots() const { return time_.size(); }
   // Sets the time of a slot (infinity = nothing pending).
   void update(std::size_t slot, double time);
-  double time(std::size_t slot) const { return nodes_[leaves_ + slot].time; }
-  // The slot with the earliest time (lowest index among equal times) and that time.
-  std::size_t top() const { return nodes_[1].slot; }
-  double top_time() const { return nodes_[1].time; }
-  // Subtracts dt from every time: the clock re-origin.
+  double time(std::size_t slot) const { return time_[slot]; }
+  // The slot with the earliest time (lowest index among equal times), and that
+  // time (infinity when nothing is pending). May advance the calendar.
+  std::size_t top();
+  double top_time();
+  // Subtracts dt from every time (the clock re-origin) and rebuilds.
   void shift(double dt);
+  // Re-buckets every slot with a bucket width fitted to the pending times.
+  void rebuild();
 
  private:
-  struct Node {
-    double time;
-    std::uint32_t slot;
-  };
-  std::size_t slots_;
-  std::size_t leaves_;  // power of two >= slots_
-  std::vector<Node> nodes_;  // 1-based heap layout; leaves at [leaves_, 2 leaves_)
+  static constexpr std::int32_t none = -1;     // infinite time: stored nowhere
+  static constexpr std::int32_t in_heap = -2;  // due in the current bucket
+  std::int64_t bucket_of(double t) const;
+  void insert(std::uint32_t slot);
+  void remove(std::uint32_t slot);
+  void list_push(std::int32_t list, std::uint32_t slot);
+  void list_remove(std::uint32_t slot);
+  void advance();
+  bool before(std::uint32_t a, std::uint32_t b) const {
+    return time_[a] < time_[b] || (time_[a] == time_[b] && a < b);
+  }
+  void heap_push(std::uint32_t slot);
+  void heap_remove(std::uint32_t slot);
+  void sift_up(std::size_t at);
+  void sift_down(std::size_t at);
+
+  std::vector<double> time_;
+  std::vector<std::int32_t> where_;  // none, in_heap, a bucket index, or overflow_
+  std::vector<std::int32_t> next_, prev_;
+  std::vector<std::uint32_t> heap_position_;
+  std::vector<std::int32_t> head_;   // per bucket, then the overflow list
+  std::vector<std::uint32_t> heap_;
+  std::size_t buckets_ = 1;          // a power of two
+  std::int32_t overflow_ = 1;        // index of the overflow list in head_
+  std::size_t in_lists_ = 0;         // slots in bucket lists (not overflow)
+  std::size_t in_overflow_ = 0;
+  double base_ = 0, width_ = 1, inverse_width_ = 1;
+  std::int64_t current_ = 0;         // absolute index of the current bucket
 };
 
 }  // namespace granmovie::sim
