@@ -15,11 +15,7 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 EventQueue::EventQueue(std::size_t slots) {
   if (slots == 0 || slots >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw std::length_error("EventQueue: slot count out of range");
-  time_.assign(slots, infinity);
-  where_.assign(slots, none);
-  next_.assign(slots, -1);
-  prev_.assign(slots, -1);
-  heap_position_.assign(slots, 0);
+  slot_.assign(slots, Slot{infinity, none, -1, -1, 0});
   // About four buckets per slot: with a width of a few event intervals the
   // year then spans several mean free times and the overflow stays small.
   while (buckets_ < 4 * slots) buckets_ *= 2;
@@ -34,19 +30,19 @@ std::int64_t EventQueue::bucket_of(double t) const {
 }
 
 void EventQueue::update(std::size_t slot, double time) {
-  assert(slot < time_.size());
+  assert(slot < slot_.size());
   const auto s = static_cast<std::uint32_t>(slot);
   remove(s);
-  time_[slot] = time;
+  slot_[slot].time = time;
   insert(s);
 }
 
 void EventQueue::insert(std::uint32_t slot) {
-  if (!(time_[slot] < infinity)) {
-    where_[slot] = none;
+  if (!(slot_[slot].time < infinity)) {
+    slot_[slot].where = none;
     return;
   }
-  const std::int64_t b = bucket_of(time_[slot]);
+  const std::int64_t b = bucket_of(slot_[slot].time);
   if (b <= current_) {
     heap_push(slot);
   } else if (b < current_ + static_cast<std::int64_t>(buckets_)) {
@@ -59,7 +55,7 @@ void EventQueue::insert(std::uint32_t slot) {
 }
 
 void EventQueue::remove(std::uint32_t slot) {
-  const std::int32_t w = where_[slot];
+  const std::int32_t w = slot_[slot].where;
   if (w == none) return;
   if (w == in_heap) {
     heap_remove(slot);
@@ -68,23 +64,23 @@ void EventQueue::remove(std::uint32_t slot) {
     if (w == overflow_) --in_overflow_;
     else --in_lists_;
   }
-  where_[slot] = none;
+  slot_[slot].where = none;
 }
 
 void EventQueue::list_push(std::int32_t list, std::uint32_t slot) {
   const std::int32_t first = head_[static_cast<std::size_t>(list)];
-  next_[slot] = first;
-  prev_[slot] = -1;
-  if (first >= 0) prev_[static_cast<std::size_t>(first)] = static_cast<std::int32_t>(slot);
+  slot_[slot].next = first;
+  slot_[slot].prev = -1;
+  if (first >= 0) slot_[static_cast<std::size_t>(first)].prev = static_cast<std::int32_t>(slot);
   head_[static_cast<std::size_t>(list)] = static_cast<std::int32_t>(slot);
-  where_[slot] = list;
+  slot_[slot].where = list;
 }
 
 void EventQueue::list_remove(std::uint32_t slot) {
-  const std::int32_t p = prev_[slot], n = next_[slot];
-  if (p >= 0) next_[static_cast<std::size_t>(p)] = n;
-  else head_[static_cast<std::size_t>(where_[slot])] = n;
-  if (n >= 0) prev_[static_cast<std::size_t>(n)] = p;
+  const std::int32_t p = slot_[slot].prev, n = slot_[slot].next;
+  if (p >= 0) slot_[static_cast<std::size_t>(p)].next = n;
+  else head_[static_cast<std::size_t>(slot_[slot].where)] = n;
+  if (n >= 0) slot_[static_cast<std::size_t>(n)].prev = p;
 }
 
 // Moves the calendar to the next bucket that holds anything, pouring its list
@@ -94,16 +90,16 @@ void EventQueue::advance() {
     if (in_overflow_ == 0) return;
     // Nothing within the year: jump straight to the earliest overflow slot's year.
     std::int64_t earliest = std::numeric_limits<std::int64_t>::max();
-    for (std::int32_t s = head_[static_cast<std::size_t>(overflow_)]; s >= 0; s = next_[static_cast<std::size_t>(s)])
-      earliest = std::min(earliest, bucket_of(time_[static_cast<std::size_t>(s)]));
+    for (std::int32_t s = head_[static_cast<std::size_t>(overflow_)]; s >= 0; s = slot_[static_cast<std::size_t>(s)].next)
+      earliest = std::min(earliest, bucket_of(slot_[static_cast<std::size_t>(s)].time));
     current_ = earliest - 1;
   }
   ++current_;
   if ((current_ & static_cast<std::int64_t>(buckets_ - 1)) == 0 || in_lists_ == 0) {
     for (std::int32_t s = head_[static_cast<std::size_t>(overflow_)]; s >= 0;) {
       const auto slot = static_cast<std::uint32_t>(s);
-      s = next_[slot];
-      if (bucket_of(time_[slot]) < current_ + static_cast<std::int64_t>(buckets_)) {
+      s = slot_[slot].next;
+      if (bucket_of(slot_[slot].time) < current_ + static_cast<std::int64_t>(buckets_)) {
         list_remove(slot);
         --in_overflow_;
         insert(slot);
@@ -113,7 +109,7 @@ void EventQueue::advance() {
   const auto list = static_cast<std::size_t>(current_ & static_cast<std::int64_t>(buckets_ - 1));
   for (std::int32_t s = head_[list]; s >= 0;) {
     const auto slot = static_cast<std::uint32_t>(s);
-    s = next_[slot];
+    s = slot_[slot].next;
     --in_lists_;
     heap_push(slot);
   }
@@ -127,11 +123,11 @@ std::size_t EventQueue::top() {
 
 double EventQueue::top_time() {
   const std::size_t s = top();
-  return heap_.empty() ? infinity : time_[s];
+  return heap_.empty() ? infinity : slot_[s].time;
 }
 
 void EventQueue::shift(double dt) {
-  for (auto& t : time_) t -= dt;
+  for (auto& s : slot_) s.time -= dt;
   rebuild();
 }
 
@@ -141,8 +137,8 @@ void EventQueue::rebuild() {
   // between its own events ahead; n slots share it).
   double earliest = infinity, sum = 0;
   std::size_t finite = 0;
-  for (double t : time_)
-    if (t < infinity) {
+  for (const auto& s : slot_)
+    if (const double t = s.time; t < infinity) {
       earliest = std::min(earliest, t);
       sum += t;
       ++finite;
@@ -157,8 +153,8 @@ void EventQueue::rebuild() {
   std::fill(head_.begin(), head_.end(), -1);
   heap_.clear();
   in_lists_ = in_overflow_ = 0;
-  for (std::size_t s = 0; s < time_.size(); ++s) {
-    where_[s] = none;
+  for (std::size_t s = 0; s < slot_.size(); ++s) {
+    slot_[s].where = none;
     insert(static_cast<std::uint32_t>(s));
   }
 }
@@ -166,21 +162,21 @@ void EventQueue::rebuild() {
 // --- the heap of the current bucket ------------------------------------------------
 
 void EventQueue::heap_push(std::uint32_t slot) {
-  where_[slot] = in_heap;
-  heap_position_[slot] = static_cast<std::uint32_t>(heap_.size());
+  slot_[slot].where = in_heap;
+  slot_[slot].heap_position = static_cast<std::uint32_t>(heap_.size());
   heap_.push_back(slot);
   sift_up(heap_.size() - 1);
 }
 
 void EventQueue::heap_remove(std::uint32_t slot) {
-  const std::size_t at = heap_position_[slot];
+  const std::size_t at = slot_[slot].heap_position;
   const std::uint32_t last = heap_.back();
   heap_.pop_back();
   if (at == heap_.size()) return;
   heap_[at] = last;
-  heap_position_[last] = static_cast<std::uint32_t>(at);
+  slot_[last].heap_position = static_cast<std::uint32_t>(at);
   sift_up(at);
-  sift_down(heap_position_[last]);
+  sift_down(slot_[last].heap_position);
 }
 
 void EventQueue::sift_up(std::size_t at) {
@@ -189,11 +185,11 @@ void EventQueue::sift_up(std::size_t at) {
     const std::size_t parent = (at - 1) / 2;
     if (!before(slot, heap_[parent])) break;
     heap_[at] = heap_[parent];
-    heap_position_[heap_[at]] = static_cast<std::uint32_t>(at);
+    slot_[heap_[at]].heap_position = static_cast<std::uint32_t>(at);
     at = parent;
   }
   heap_[at] = slot;
-  heap_position_[slot] = static_cast<std::uint32_t>(at);
+  slot_[slot].heap_position = static_cast<std::uint32_t>(at);
 }
 
 void EventQueue::sift_down(std::size_t at) {
@@ -205,11 +201,11 @@ void EventQueue::sift_down(std::size_t at) {
     if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
     if (!before(heap_[child], slot)) break;
     heap_[at] = heap_[child];
-    heap_position_[heap_[at]] = static_cast<std::uint32_t>(at);
+    slot_[heap_[at]].heap_position = static_cast<std::uint32_t>(at);
     at = child;
   }
   heap_[at] = slot;
-  heap_position_[slot] = static_cast<std::uint32_t>(at);
+  slot_[slot].heap_position = static_cast<std::uint32_t>(at);
 }
 
 }  // namespace granmovie::sim

@@ -108,8 +108,22 @@ std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& ma
   return v;
 }
 
-// Renumbers the particles along rows of cells, so that neighbours in space
-// are neighbours in memory (and in the event queue): the event loop then
+// Interleaves the bits of x and z (Z-order curve): cells close in 2D get close keys.
+std::uint64_t morton(std::uint32_t x, std::uint32_t z) {
+  auto spread = [](std::uint64_t v) {
+    v &= 0xffffffffULL;
+    v = (v | (v << 16)) & 0x0000ffff0000ffffULL;
+    v = (v | (v << 8)) & 0x00ff00ff00ff00ffULL;
+    v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0fULL;
+    v = (v | (v << 2)) & 0x3333333333333333ULL;
+    v = (v | (v << 1)) & 0x5555555555555555ULL;
+    return v;
+  };
+  return spread(x) | (spread(z) << 1);
+}
+
+// Renumbers the particles along a Z-order curve over the cells, so that
+// neighbours in space are mostly neighbours in memory: the event loop then
 // misses the cache far less at large N.
 void sort_by_cell(const Scene& scene, InitialState& state) {
   const double side = 2.0 * scene.largest_radius();
@@ -120,7 +134,7 @@ void sort_by_cell(const Scene& scene, InitialState& state) {
   for (std::size_t i = 0; i < n; ++i) {
     const auto cx = std::min(nx - 1, static_cast<std::int64_t>(state.position[i].x() / scene.width * static_cast<double>(nx)));
     const auto cz = std::min(nz - 1, static_cast<std::int64_t>(state.position[i].y() / scene.height * static_cast<double>(nz)));
-    key[i] = cz * nx + cx;
+    key[i] = static_cast<std::int64_t>(morton(static_cast<std::uint32_t>(cx), static_cast<std::uint32_t>(cz)));
   }
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});

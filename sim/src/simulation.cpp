@@ -26,12 +26,18 @@ enum class Crossing : std::uint8_t { None, XMinus, XPlus, ZMinus, ZPlus, LineDow
 // so that at equal times frames and samples come before the end.
 enum class Scheduled : std::uint8_t { Frame, Profile, Series, End, Count };
 
-// Hot state of one particle: all that a pair prediction reads, in one cache line.
-struct Kinematics {
-  Vector2d r;     // m, position at the particle's local time t
-  Vector2d v;     // m/s
-  double t;       // s, local clock (relative to the current origin)
-  double radius;  // m
+// Hot state of one particle, in one cache line: what a pair prediction reads
+// of a neighbour (the first 48 bytes) and what every event of the particle
+// itself touches. At large N each event starts with a cache miss on a random
+// particle; one line instead of several arrays makes that one miss.
+struct alignas(64) Kinematics {
+  Vector2d r;              // m, position at the particle's local time t
+  Vector2d v;              // m/s
+  double t;                // s, local clock (relative to the current origin)
+  double radius;           // m
+  std::int32_t cx, cz;     // its cell
+  std::int32_t slot;       // its place in the cell's member list
+  std::uint32_t counter;   // trajectory changes (collisions, reservoir kicks)
 };
 
 struct Prediction {
@@ -96,18 +102,17 @@ struct Simulation::Impl {
   std::vector<Kinematics> kin;
   std::vector<double> mass;
   std::vector<std::int32_t> species;
-  std::vector<std::uint32_t> counter;        // trajectory changes
   std::vector<double> last_collision;       // s, local clock (TC model)
   std::vector<Prediction> pred;
 
-  // Linked cells: cells no smaller than the largest contact distance, members
-  // in fixed-capacity arrays (capacity from a packing bound), so a scan reads
-  // one contiguous index list per cell.
+  // Linked cells: cells no smaller than the largest contact distance, each a
+  // fixed-size record [count, members...] (capacity from a packing bound), so
+  // a scan reads one contiguous record per cell.
   int nx = 1, nz = 1;
   double cell_w = 0, cell_h = 0;
   int capacity = 0;
-  std::vector<std::int32_t> members, member_count;
-  std::vector<std::int32_t> cell, slot;
+  std::size_t stride = 1;  // ints per cell record: count + capacity
+  std::vector<std::int32_t> cells;
   std::array<int, 3> off_x{}, off_z{};
   int n_off_x = 0, n_off_z = 0;
   bool partial_scans = false;
@@ -152,10 +157,9 @@ struct Simulation::Impl {
       const auto k = static_cast<std::size_t>(species[i]);
       if (k >= scene.species.size()) throw std::invalid_argument("Simulation: species index out of range");
       kin[i] = {Vector2d(wrap(position[i].x(), width), wrap(position[i].y(), height)), velocity[i], 0.0,
-                scene.species[k].radius};
+                scene.species[k].radius, 0, 0, 0, 0};
       mass[i] = scene.species_mass(k);
     }
-    counter.assign(n, 0);
     last_collision.assign(n, -never);
     pred.assign(n, Prediction{});
     setup_cells();
@@ -189,9 +193,8 @@ struct Simulation::Impl {
     const double a_min = scene.smallest_radius();
     const double bound = (cell_w + 2 * a_min) * (cell_h + 2 * a_min) / (std::numbers::pi * a_min * a_min);
     capacity = static_cast<int>(std::min(bound, static_cast<double>(n))) + 2;
-    const std::size_t cells = static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz);
-    members.assign(cells * static_cast<std::size_t>(capacity), -1);
-    member_count.assign(cells, 0);
+    stride = static_cast<std::size_t>(capacity) + 1;
+    cells.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz) * stride, 0);
     auto offsets = [](int count, std::array<int, 3>& off) {
       if (count >= 3) { off = {-1, 0, 1}; return 3; }
       if (count == 2) { off = {0, 1, 0}; return 2; }
@@ -201,12 +204,10 @@ struct Simulation::Impl {
     n_off_x = offsets(nx, off_x);
     n_off_z = offsets(nz, off_z);
     partial_scans = nx >= 3 && nz >= 3;
-    cell.assign(n, 0);
-    slot.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       const int cx = std::min(nx - 1, static_cast<int>(kin[i].r.x() / cell_w));
       const int cz = std::min(nz - 1, static_cast<int>(kin[i].r.y() / cell_h));
-      insert(i, cz * nx + cx);
+      insert(i, cx, cz);
     }
   }
 
@@ -257,22 +258,26 @@ struct Simulation::Impl {
 
   // --- cells ---------------------------------------------------------------
 
-  void insert(std::size_t i, int c) {
-    const auto cs = static_cast<std::size_t>(c);
-    const int k = member_count[cs]++;
+  std::int32_t* cell_record(int cx, int cz) {
+    return &cells[(static_cast<std::size_t>(cz) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(cx)) * stride];
+  }
+
+  void insert(std::size_t i, int cx, int cz) {
+    std::int32_t* record = cell_record(cx, cz);
+    const int k = record[0]++;
     if (k >= capacity) throw std::logic_error("Simulation: cell capacity exceeded (overlapping disks?)");
-    members[cs * static_cast<std::size_t>(capacity) + static_cast<std::size_t>(k)] = static_cast<std::int32_t>(i);
-    cell[i] = c;
-    slot[i] = k;
+    record[1 + k] = static_cast<std::int32_t>(i);
+    kin[i].cx = cx;
+    kin[i].cz = cz;
+    kin[i].slot = k;
   }
 
   void remove(std::size_t i) {
-    const auto cs = static_cast<std::size_t>(cell[i]);
-    const std::size_t base = cs * static_cast<std::size_t>(capacity);
-    const int last = --member_count[cs];
-    const std::int32_t moved = members[base + static_cast<std::size_t>(last)];
-    members[base + static_cast<std::size_t>(slot[i])] = moved;
-    slot[static_cast<std::size_t>(moved)] = slot[i];
+    std::int32_t* record = cell_record(kin[i].cx, kin[i].cz);
+    const int last = --record[0];
+    const std::int32_t moved = record[1 + last];
+    record[1 + kin[i].slot] = moved;
+    kin[static_cast<std::size_t>(moved)].slot = kin[i].slot;
   }
 
   // --- free flight -----------------------------------------------------------
@@ -298,10 +303,10 @@ struct Simulation::Impl {
   // Best contact of particle i (at now) with the members of cell c.
   void scan_cell(std::size_t i, int c, double& best, std::int32_t& partner) const {
     const Kinematics& a = kin[i];
-    const std::size_t base = static_cast<std::size_t>(c) * static_cast<std::size_t>(capacity);
-    const int count = member_count[static_cast<std::size_t>(c)];
-    for (int m = 0; m < count; ++m) {
-      const std::int32_t j = members[base + static_cast<std::size_t>(m)];
+    const std::int32_t* record = &cells[static_cast<std::size_t>(c) * stride];
+    const int count = record[0];
+    for (int m = 1; m <= count; ++m) {
+      const std::int32_t j = record[m];
       if (static_cast<std::size_t>(j) == i) continue;
       const Kinematics& b = kin[static_cast<std::size_t>(j)];
       const Vector2d dr = minimum_image(a.r - (b.r + b.v * (now - b.t)));
@@ -314,7 +319,7 @@ struct Simulation::Impl {
   }
 
   void scan_neighbourhood(std::size_t i, double& best, std::int32_t& partner) const {
-    const int cx = cell[i] % nx, cz = cell[i] / nx;
+    const int cx = kin[i].cx, cz = kin[i].cz;
     for (int a = 0; a < n_off_z; ++a) {
       int z = cz + off_z[static_cast<std::size_t>(a)];
       z = z < 0 ? z + nz : (z >= nz ? z - nz : z);
@@ -335,7 +340,7 @@ struct Simulation::Impl {
     }
     p.collision_time = now + dt;
     p.partner = partner;
-    p.partner_counter = counter[static_cast<std::size_t>(partner)];
+    p.partner_counter = kin[static_cast<std::size_t>(partner)].counter;
   }
 
   void predict_crossing(std::size_t i) {
@@ -343,7 +348,7 @@ struct Simulation::Impl {
     auto& p = pred[i];
     double best = never;
     Crossing what = Crossing::None;
-    const int cx = cell[i] % nx, cz = cell[i] / nx;
+    const int cx = k.cx, cz = k.cz;
     if (k.v.x() > 0) {
       const double edge = cx + 1 == nx ? width : (cx + 1) * cell_w;
       best = (edge - k.r.x()) / k.v.x();
@@ -450,8 +455,8 @@ struct Simulation::Impl {
     kin[j].v = vj;
     virial += sigma * outcome.impulse;
     last_collision[i] = last_collision[j] = now;
-    ++counter[i];
-    ++counter[j];
+    ++kin[i].counter;
+    ++kin[j].counter;
     ++stats.collisions;
     band_kick(i);
     band_kick(j);
@@ -461,7 +466,7 @@ struct Simulation::Impl {
 
   void resolve_cell_crossing(std::size_t i, Crossing what) {
     advance(i);
-    int cx = cell[i] % nx, cz = cell[i] / nx;
+    int cx = kin[i].cx, cz = kin[i].cz;
     remove(i);
     Kinematics& k = kin[i];
     switch (what) {
@@ -479,7 +484,7 @@ struct Simulation::Impl {
         break;
       default: assert(false);
     }
-    insert(i, cz * nx + cx);
+    insert(i, cx, cz);
     ++stats.cell_crossings;
     // The trajectory is unchanged, so the collision prediction stands (if its
     // partner has changed since, it will be found stale when it comes due);
@@ -525,7 +530,7 @@ struct Simulation::Impl {
     const bool passes = up ? v.y() > 0 : v.y() < 0;
     if (passes) band[i] = static_cast<std::int32_t>(band_beyond);
     change_velocity(i, v);
-    ++counter[i];
+    ++kin[i].counter;
     ++stats.reservoir_crossings;
     predict(i);
   }
@@ -691,7 +696,7 @@ struct Simulation::Impl {
       Prediction& p = pred[s];
       if (p.collision_time <= p.crossing_time) {
         const auto j = static_cast<std::size_t>(p.partner);
-        if (counter[j] != p.partner_counter) {
+        if (kin[j].counter != p.partner_counter) {
           ++stats.stale_events;
           advance(s);
           predict(s);

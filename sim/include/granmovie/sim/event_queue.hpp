@@ -24,10 +24,10 @@ class EventQueue {
  public:
   explicit EventQueue(std::size_t slots);
 
-  std::size_t slots() const { return time_.size(); }
+  std::size_t slots() const { return slot_.size(); }
   // Sets the time of a slot (infinity = nothing pending).
   void update(std::size_t slot, double time);
-  double time(std::size_t slot) const { return time_[slot]; }
+  double time(std::size_t slot) const { return slot_[slot].time; }
   // The slot with the earliest time (lowest index among equal times), and that
   // time (infinity when nothing is pending). May advance the calendar.
   std::size_t top();
@@ -47,17 +47,22 @@ class EventQueue {
   void list_remove(std::uint32_t slot);
   void advance();
   bool before(std::uint32_t a, std::uint32_t b) const {
-    return time_[a] < time_[b] || (time_[a] == time_[b] && a < b);
+    return slot_[a].time < slot_[b].time || (slot_[a].time == slot_[b].time && a < b);
   }
   void heap_push(std::uint32_t slot);
   void heap_remove(std::uint32_t slot);
   void sift_up(std::size_t at);
   void sift_down(std::size_t at);
 
-  std::vector<double> time_;
-  std::vector<std::int32_t> where_;  // none, in_heap, a bucket index, or overflow_
-  std::vector<std::int32_t> next_, prev_;
-  std::vector<std::uint32_t> heap_position_;
+  // Everything about one slot in one record: an update touches one cache line
+  // of its own (plus its list neighbours').
+  struct Slot {
+    double time;
+    std::int32_t where;  // none, in_heap, a bucket index, or overflow_
+    std::int32_t next, prev;
+    std::uint32_t heap_position;
+  };
+  std::vector<Slot> slot_;
   std::vector<std::int32_t> head_;   // per bucket, then the overflow list
   std::vector<std::uint32_t> heap_;
   std::size_t buckets_ = 1;          // a power of two

@@ -38,8 +38,8 @@ std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& ma
 // Species index per particle, in scene order (species 0 first).
 std::vector<std::int32_t> species_list(const Scene& scene);
 
-// Random positions and Maxwellian velocities; particles numbered along rows of
-// cells (for memory locality), so species are interleaved in the numbering.
+// Random positions and Maxwellian velocities; particles numbered along the
+// cells in Z-order (for memory locality), so species are interleaved in the numbering.
 InitialState make_initial_state(const Scene& scene);
 
 }  // namespace granmovie::sim
