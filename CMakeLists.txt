@@ -21,6 +21,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 include(cmake/granmovie_helpers.cmake)
 
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(tools)
 
 if(GRANMOVIE_BUILD_TESTS)

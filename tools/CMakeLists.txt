@@ -1,7 +1,12 @@
 add_executable(granmovie
   granmovie/main.cpp
   granmovie/run_command.cpp
+  granmovie/render_command.cpp
+  granmovie/compare_command.cpp
+  granmovie/figure_command.cpp
+  granmovie/figures.cpp
   granmovie/terminal.cpp)
-target_link_libraries(granmovie PRIVATE granmovie::sim granmovie::scene granmovie::io CLI11::CLI11 granmovie::warnings)
+target_link_libraries(granmovie PRIVATE granmovie::sim granmovie::scene granmovie::io granmovie::render CLI11::CLI11
+  granmovie::warnings)
 
 add_subdirectory(bench)

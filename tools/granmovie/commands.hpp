@@ -11,5 +11,12 @@ namespace granmovie::tools {
 using Command = std::function<int()>;
 
 Command add_run_command(CLI::App& app);
+Command add_render_command(CLI::App& app);
+Command add_compare_command(CLI::App& app);
+Command add_figure_command(CLI::App& app);
+
+// Default tolerances of `granmovie compare` (README, "Image regression tests").
+inline constexpr int default_compare_threshold = 32;
+inline constexpr long long default_compare_max_bad_pixels = 0;
 
 }  // namespace granmovie::tools

@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::map<std::string, granmovie::tools::Command> commands;
   commands["run"] = granmovie::tools::add_run_command(app);
+  commands["render"] = granmovie::tools::add_render_command(app);
+  commands["compare"] = granmovie::tools::add_compare_command(app);
+  commands["figure"] = granmovie::tools::add_figure_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 // granmovie run SCENE.toml [-o DIR] [--set table.key=value]... [--quiet]
 // Simulates a scene and writes DIR/<output.hdf5> (DESIGN.md section 3).
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "figures.hpp"
 #include "granmovie/io/run_writer.hpp"
 #include "granmovie/scene/scene_file.hpp"
 #include "granmovie/sim/initial_state.hpp"
@@ -75,10 +77,25 @@ int run(const RunOptions& options) {
   std::vector<std::int32_t> species = simulation->frame().species;
   io::RunWriter writer(dir / scene.output.hdf5, scene, species);
 
+  // Snapshots: the last frame, and the frames nearest to the requested times.
+  std::unique_ptr<render::Renderer> renderer;
+  const bool snapshots = scene.frame_interval && !scene.output.snapshot.empty();
+  if (snapshots) renderer = std::make_unique<render::Renderer>();
+  Frame last;
+  auto snapshot_of = [&](const Frame& f) {
+    for (std::size_t k = 0; k < scene.output.snapshot_times.size(); ++k)
+      if (std::abs(f.time - scene.output.snapshot_times[k]) <= 0.5 * *scene.frame_interval * (1 + 1e-9))
+        write_snapshot(*renderer, f, scene.render, dir / numbered(scene.output.snapshot, k));
+    last = f;
+  };
+
   const auto& stop = install_stop_handlers();
   ProgressLine line(!options.quiet);
   sim::RunCallbacks callbacks;
-  if (scene.frame_interval) callbacks.frame = [&](const Frame& f) { writer.write_frame(f); };
+  if (scene.frame_interval) callbacks.frame = [&](const Frame& f) {
+    writer.write_frame(f);
+    if (snapshots) snapshot_of(f);
+  };
   callbacks.progress = [&](const sim::Progress& p) { line.show(progress_text(p)); };
   callbacks.stop = &stop;
 
@@ -91,6 +108,7 @@ int run(const RunOptions& options) {
               << written.string() << " (attribute complete = 0)\n";
     return 128 + stop_signal();
   }
+  if (snapshots && last.size() > 0) write_snapshot(*renderer, last, scene.render, dir / scene.output.snapshot);
   if (!options.quiet) print_summary(*simulation, simulation->stats(), written);
   return 0;
 }

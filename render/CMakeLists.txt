@@ -1,0 +1,19 @@
+find_package(PkgConfig REQUIRED)
+# OSMesa alone (never also libGL: every GL call would become a no-op).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+
+# granmovie::render — Frame values to images, PNG files, comparisons, text.
+add_library(granmovie_render
+  src/osmesa_context.cpp
+  src/renderer.cpp
+  src/png_file.cpp
+  src/image_compare.cpp
+  src/text.cpp)
+target_include_directories(granmovie_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(granmovie_render
+  PUBLIC granmovie::frame
+  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype granmovie::warnings)
+target_compile_definitions(granmovie_render PRIVATE GL_GLEXT_PROTOTYPES GRANMOVIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_library(granmovie::render ALIAS granmovie_render)

@@ -1,0 +1,33 @@
+#pragma once
+// PNG files through libpng: RGB8 with tEXt metadata. Written to a temporary
+// name and renamed, so a failed write never leaves a complete-looking file.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "granmovie/render/image.hpp"
+
+namespace granmovie::render {
+
+struct PngError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct PngOptions {
+  // zlib level 1 with no row filters: about 4x faster than libpng's default
+  // (level 6, adaptive filters) and, for flat-coloured figures, no larger.
+  int compression = 1;
+  bool filters = false;
+  std::vector<std::pair<std::string, std::string>> text;  // tEXt chunks, e.g. {"Title", ...}
+};
+
+void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options = {});
+// Reads any 8-bit PNG (grey, RGB, with or without alpha) into RGBA8.
+Image read_png(const std::filesystem::path& path);
+// The tEXt chunks of a PNG file.
+std::vector<std::pair<std::string, std::string>> read_png_text(const std::filesystem::path& path);
+
+}  // namespace granmovie::render

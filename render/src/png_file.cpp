@@ -1,0 +1,146 @@
+#include "granmovie/render/png_file.hpp"
+
+#include <png.h>
+
+#include <csetjmp>
+#include <cstdio>
+#include <memory>
+#include <system_error>
+
+namespace granmovie::render {
+namespace {
+
+struct FileCloser {
+  void operator()(std::FILE* f) const {
+    if (f) std::fclose(f);
+  }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+// libpng reports errors through this callback; we turn them into exceptions
+// by longjmp back into the function that set the jump buffer.
+void on_error(png_structp png, png_const_charp message) {
+  auto* text = static_cast<std::string*>(png_get_error_ptr(png));
+  if (text) *text = message;
+  png_longjmp(png, 1);
+}
+void on_warning(png_structp, png_const_charp) {}
+
+}  // namespace
+
+void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options) {
+  const std::filesystem::path temporary = path.string() + ".partial";
+  File file(std::fopen(temporary.c_str(), "wb"));
+  if (!file) throw PngError(path.string() + ": cannot write: " + std::error_code(errno, std::generic_category()).message());
+  std::string message;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &message, on_error, on_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    throw PngError(path.string() + ": libpng: out of memory");
+  }
+  std::vector<std::uint8_t> row(static_cast<std::size_t>(image.width) * 3);
+  std::vector<png_text> texts;
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    file.reset();
+    std::filesystem::remove(temporary);
+    throw PngError(path.string() + ": libpng: " + message);
+  }
+  png_init_io(png, file.get());
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, options.compression);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, options.filters ? PNG_ALL_FILTERS : PNG_FILTER_NONE);
+  for (const auto& [key, value] : options.text) {
+    png_text t{};
+    t.compression = PNG_TEXT_COMPRESSION_NONE;
+    t.key = const_cast<char*>(key.c_str());
+    t.text = const_cast<char*>(value.c_str());
+    texts.push_back(t);
+  }
+  if (!texts.empty()) png_set_text(png, info, texts.data(), static_cast<int>(texts.size()));
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* src = image.pixel(0, y);
+    for (int x = 0; x < image.width; ++x) {
+      row[static_cast<std::size_t>(x) * 3] = src[x * 4];
+      row[static_cast<std::size_t>(x) * 3 + 1] = src[x * 4 + 1];
+      row[static_cast<std::size_t>(x) * 3 + 2] = src[x * 4 + 2];
+    }
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  const bool flushed = std::fflush(file.get()) == 0;
+  const bool closed = std::fclose(file.release()) == 0;
+  if (!flushed || !closed) {
+    std::filesystem::remove(temporary);
+    throw PngError(path.string() + ": write failed (disk full?)");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) throw PngError(path.string() + ": cannot rename the written file: " + error.message());
+}
+
+namespace {
+
+template <class Body>
+void with_reader(const std::filesystem::path& path, Body body) {
+  File file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw PngError(path.string() + ": cannot open: " + std::error_code(errno, std::generic_category()).message());
+  png_byte signature[8] = {};
+  if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8))
+    throw PngError(path.string() + ": not a PNG file");
+  std::string message;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, on_error, on_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    throw PngError(path.string() + ": libpng: out of memory");
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw PngError(path.string() + ": libpng: " + message);
+  }
+  png_init_io(png, file.get());
+  png_set_sig_bytes(png, 8);
+  png_read_info(png, info);
+  body(png, info);
+  png_destroy_read_struct(&png, &info, nullptr);
+}
+
+}  // namespace
+
+Image read_png(const std::filesystem::path& path) {
+  Image image;
+  with_reader(path, [&](png_structp png, png_infop info) {
+    const auto type = png_get_color_type(png, info);
+    if (png_get_bit_depth(png, info) == 16) png_set_strip_16(png);
+    if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+    if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+    if (png_get_bit_depth(png, info) < 8) png_set_expand(png);
+    if (!(type & PNG_COLOR_MASK_ALPHA)) png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+    png_read_update_info(png, info);
+    image.width = static_cast<int>(png_get_image_width(png, info));
+    image.height = static_cast<int>(png_get_image_height(png, info));
+    image.rgba.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4);
+    std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+    for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = image.pixel(0, y);
+    png_read_image(png, rows.data());
+  });
+  return image;
+}
+
+std::vector<std::pair<std::string, std::string>> read_png_text(const std::filesystem::path& path) {
+  std::vector<std::pair<std::string, std::string>> out;
+  with_reader(path, [&](png_structp png, png_infop info) {
+    png_textp texts = nullptr;
+    int count = 0;
+    png_get_text(png, info, &texts, &count);
+    for (int k = 0; k < count; ++k) out.emplace_back(texts[k].key, texts[k].text);
+  });
+  return out;
+}
+
+}  // namespace granmovie::render

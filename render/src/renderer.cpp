@@ -1,0 +1,224 @@
+#include "granmovie/render/renderer.hpp"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "osmesa_context.hpp"
+
+namespace granmovie::render {
+namespace {
+
+// One instance: a disk (kind 0: centre, radius in px) or an axis-aligned band
+// (kind 1: x0, y0, x1, y1 in px), with its colour. 24 bytes.
+struct Instance {
+  float a, b, c, d;
+  std::uint8_t rgba[4];
+  float kind;
+};
+
+const char* vertex_source = R"(#version 330 core
+layout(location = 0) in vec4 shape;
+layout(location = 1) in vec4 color;
+layout(location = 2) in float kind;
+uniform vec2 size;
+out vec4 v_shape;
+out vec4 v_color;
+flat out float v_kind;
+void main() {
+  vec2 corner = vec2(gl_VertexID & 1, gl_VertexID >> 1);
+  vec2 lo, hi;
+  if (kind < 0.5) {  // disk: centre (a, b), radius c; one pixel of margin for the edge
+    lo = shape.xy - vec2(shape.z + 1.0);
+    hi = shape.xy + vec2(shape.z + 1.0);
+  } else {           // band: [a, c] x [b, d]
+    lo = shape.xy - vec2(1.0);
+    hi = shape.zw + vec2(1.0);
+  }
+  vec2 p = mix(lo, hi, corner);
+  gl_Position = vec4(p / size * 2.0 - 1.0, 0.0, 1.0);
+  v_shape = shape;
+  v_color = color;
+  v_kind = kind;
+}
+)";
+
+const char* fragment_source = R"(#version 330 core
+in vec4 v_shape;
+in vec4 v_color;
+flat in float v_kind;
+out vec4 out_color;
+void main() {
+  vec2 p = gl_FragCoord.xy;  // pixel centre
+  float coverage;
+  if (v_kind < 0.5) {
+    coverage = clamp(v_shape.z - distance(p, v_shape.xy) + 0.5, 0.0, 1.0);
+  } else {
+    vec2 inside = min(p - v_shape.xy, v_shape.zw - p) + 0.5;
+    coverage = clamp(inside.x, 0.0, 1.0) * clamp(inside.y, 0.0, 1.0);
+  }
+  if (coverage <= 0.0) discard;
+  out_color = vec4(v_color.rgb, coverage);
+}
+)";
+
+GLuint compile(GLenum type, const char* source) {
+  const GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("renderer: shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  detail::OsmesaContext context;
+  GLuint program = 0, vao = 0, vbo = 0;
+  GLint size_uniform = -1;
+  std::vector<Instance> instances;
+
+  Impl() {
+    context.bind(16, 16);
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source);
+    program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) throw std::runtime_error("renderer: shader program does not link");
+    size_uniform = glGetUniformLocation(program, "size");
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    const auto stride = static_cast<GLsizei>(sizeof(Instance));
+    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, a)));
+    glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<void*>(offsetof(Instance, rgba)));
+    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, kind)));
+    for (GLuint k = 0; k < 3; ++k) {
+      glEnableVertexAttribArray(k);
+      glVertexAttribDivisor(k, 1);
+    }
+  }
+
+  ~Impl() {
+    glDeleteBuffers(1, &vbo);
+    glDeleteVertexArrays(1, &vao);
+    glDeleteProgram(program);
+  }
+
+  static Instance band(double x0, double y0, double x1, double y1, Rgb c) {
+    return {static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(x1), static_cast<float>(y1),
+            {c.r, c.g, c.b, 255}, 1.0f};
+  }
+
+  void build(const Frame& frame, const RenderStyle& style) {
+    instances.clear();
+    instances.reserve(frame.size() + frame.size() / 8 + 16);
+    const double w = style.width, h = style.height;
+    const double sx = w / frame.box[0], sy = h / frame.box[1];
+    // One radius scale for both axes (the geometric mean): disks stay round
+    // when the image aspect matches the box, as it should.
+    const double sr = std::sqrt(sx * sy);
+    for (std::size_t i = 0; i < frame.size(); ++i) {
+      const double x = frame.position[i][0] * sx, y = frame.position[i][1] * sy;
+      const double r = frame.radius(i) * sr;
+      const Rgb c = frame.species_color[static_cast<std::size_t>(frame.species[i])];
+      const double reach = r + 1.0;  // the anti-aliased edge reaches one pixel further
+      // Periodic copies on every side the disk (or its edge) touches.
+      const int x_shifts[2] = {0, x - reach < 0 ? 1 : (x + reach > w ? -1 : 0)};
+      const int y_shifts[2] = {0, y - reach < 0 ? 1 : (y + reach > h ? -1 : 0)};
+      for (int a = 0; a < (x_shifts[1] ? 2 : 1); ++a)
+        for (int b = 0; b < (y_shifts[1] ? 2 : 1); ++b)
+          instances.push_back({static_cast<float>(x + x_shifts[a] * w), static_cast<float>(y + y_shifts[b] * h),
+                               static_cast<float>(r), 0.0f, {c.r, c.g, c.b, 255}, 0.0f});
+    }
+    if (style.reservoir_width > 0) {
+      const double half = 0.5 * style.reservoir_width;
+      for (double z : frame.reservoir_z) {
+        const double y = z * sy;
+        for (double shift : {0.0, h, -h})
+          if (y + shift + half + 1 > 0 && y + shift - half - 1 < h)
+            instances.push_back(band(-1, y + shift - half, w + 1, y + shift + half, style.reservoir_color));
+      }
+    }
+    if (style.outline && style.outline_width > 0) {
+      const double t = style.outline_width;
+      const Rgb c = *style.outline;
+      instances.push_back(band(0, 0, w, t, c));
+      instances.push_back(band(0, h - t, w, h, c));
+      instances.push_back(band(0, 0, t, h, c));
+      instances.push_back(band(w - t, 0, w, h, c));
+    }
+  }
+
+  Image render(const Frame& frame, const RenderStyle& style) {
+    if (style.width < 1 || style.height < 1) throw std::invalid_argument("renderer: image size must be positive");
+    if (!(frame.box[0] > 0 && frame.box[1] > 0)) throw std::invalid_argument("renderer: frame has no box");
+    build(frame, style);
+    context.bind(style.width, style.height);
+    glViewport(0, 0, style.width, style.height);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    const Rgb bg = style.background;
+    glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glUseProgram(program);
+    glUniform2f(size_uniform, static_cast<float>(style.width), static_cast<float>(style.height));
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)), instances.data(),
+                 GL_STREAM_DRAW);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances.size()));
+    glFinish();
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+      throw std::runtime_error("renderer: OpenGL error " + std::to_string(error));
+    // The buffer's rows run from the bottom; images run from the top.
+    Image image;
+    image.width = style.width;
+    image.height = style.height;
+    image.rgba.resize(static_cast<std::size_t>(style.width) * static_cast<std::size_t>(style.height) * 4);
+    const std::size_t row = static_cast<std::size_t>(style.width) * 4;
+    for (int y = 0; y < style.height; ++y)
+      std::memcpy(&image.rgba[static_cast<std::size_t>(y) * row],
+                  context.pixels() + static_cast<std::size_t>(style.height - 1 - y) * row, row);
+    for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+    return image;
+  }
+};
+
+Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
+Renderer::~Renderer() = default;
+Image Renderer::render(const Frame& frame, const RenderStyle& style) { return impl_->render(frame, style); }
+
+void blit(Image& dst, const Image& src, int x, int y) {
+  for (int row = 0; row < src.height; ++row) {
+    const int ty = y + row;
+    if (ty < 0 || ty >= dst.height) continue;
+    for (int col = 0; col < src.width; ++col) {
+      const int tx = x + col;
+      if (tx < 0 || tx >= dst.width) continue;
+      std::memcpy(dst.pixel(tx, ty), src.pixel(col, row), 4);
+    }
+  }
+}
+
+}  // namespace granmovie::render

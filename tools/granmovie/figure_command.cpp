@@ -1,0 +1,67 @@
+// granmovie figure RUN.h5... -o FIGURE.png [--labels L...] [--columns C] [--size PX]
+// The last frame of each run, side by side in a grid, each labelled (Figure 1).
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "figures.hpp"
+#include "granmovie/io/run_reader.hpp"
+
+namespace granmovie::tools {
+namespace {
+
+struct FigureOptions {
+  std::vector<std::string> runs, labels;
+  std::string output;
+  int columns = 2;
+  int size = 512;
+};
+
+std::string default_label(const sim::Scene& scene) {
+  std::ostringstream out;
+  out << "r = " << scene.restitution;
+  return out.str();
+}
+
+int figure(const FigureOptions& o) {
+  if (!o.labels.empty() && o.labels.size() != o.runs.size()) {
+    std::cerr << "granmovie figure: " << o.labels.size() << " labels for " << o.runs.size() << " runs\n";
+    return 2;
+  }
+  render::Renderer renderer;
+  std::vector<render::Image> panels;
+  std::vector<std::string> labels;
+  for (std::size_t k = 0; k < o.runs.size(); ++k) {
+    io::RunReader run(o.runs[k]);
+    if (run.frame_times().empty()) {
+      std::cerr << "granmovie figure: " << o.runs[k] << ": the run has no frames\n";
+      return 2;
+    }
+    auto style = style_of(run.scene().render);
+    style.height = static_cast<int>(std::lround(o.size * run.scene().height / run.scene().width));
+    style.width = o.size;
+    panels.push_back(renderer.render(run.frame(run.frame_times().size() - 1), style));
+    labels.push_back(o.labels.empty() ? default_label(run.scene()) : o.labels[k]);
+  }
+  Frame meta;
+  meta.title = "granmovie figure";
+  render::write_png(o.output, labelled_grid(panels, labels, o.columns), png_options(meta));
+  return 0;
+}
+
+}  // namespace
+
+Command add_figure_command(CLI::App& app) {
+  auto o = std::make_shared<FigureOptions>();
+  CLI::App* cmd = app.add_subcommand("figure", "Compose the last frames of runs into a labelled grid (Figure 1)");
+  cmd->add_option("runs", o->runs, "Run files (HDF5)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "Output PNG")->required();
+  cmd->add_option("--labels", o->labels, "One label per run (default: r = restitution)");
+  cmd->add_option("--columns", o->columns, "Panels per row")->check(CLI::Range(1, 16));
+  cmd->add_option("--size", o->size, "Panel width (px)")->check(CLI::Range(16, 8192));
+  return [o] { return figure(*o); };
+}
+
+}  // namespace granmovie::tools
