@@ -1,5 +1,7 @@
 #pragma once
-// RAII over an OSMesa context rendering into a buffer it owns.
+// RAII over an OSMesa context. Its own buffer only makes the context current:
+// the renderer draws into a framebuffer object of its own, because OSMesa's
+// window buffer stopped taking draws after a change of size.
 
 #include <GL/osmesa.h>
 
@@ -17,7 +19,6 @@ class OsmesaContext {
 
   // Makes the context current on a width x height RGBA buffer (reallocated when the size changes).
   void bind(int width, int height);
-  const std::uint8_t* pixels() const { return buffer_.data(); }  // rows from the bottom
 
  private:
   OSMesaContext context_ = nullptr;

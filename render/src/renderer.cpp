@@ -87,11 +87,14 @@ GLuint compile(GLenum type, const char* source) {
 struct Renderer::Impl {
   detail::OsmesaContext context;
   GLuint program = 0, vao = 0, vbo = 0;
+  GLuint framebuffer = 0, colorbuffer = 0;  // our own target: OSMesa's window buffer misbehaves on resize
+  int target_width = 0, target_height = 0;
   GLint size_uniform = -1;
   std::vector<Instance> instances;
+  std::vector<std::uint8_t> pixels;
 
   Impl() {
-    context.bind(16, 16);
+    context.bind(1, 1);  // only to make the context current; drawing goes to our framebuffer
     const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source);
     const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source);
     program = glCreateProgram();
@@ -116,9 +119,25 @@ struct Renderer::Impl {
       glEnableVertexAttribArray(k);
       glVertexAttribDivisor(k, 1);
     }
+    glGenFramebuffers(1, &framebuffer);
+    glGenRenderbuffers(1, &colorbuffer);
+  }
+
+  void bind_target(int w, int h) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    if (w == target_width && h == target_height) return;
+    glBindRenderbuffer(GL_RENDERBUFFER, colorbuffer);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colorbuffer);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("renderer: cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
+    target_width = w;
+    target_height = h;
   }
 
   ~Impl() {
+    glDeleteFramebuffers(1, &framebuffer);
+    glDeleteRenderbuffers(1, &colorbuffer);
     glDeleteBuffers(1, &vbo);
     glDeleteVertexArrays(1, &vao);
     glDeleteProgram(program);
@@ -173,7 +192,7 @@ struct Renderer::Impl {
     if (style.width < 1 || style.height < 1) throw std::invalid_argument("renderer: image size must be positive");
     if (!(frame.box[0] > 0 && frame.box[1] > 0)) throw std::invalid_argument("renderer: frame has no box");
     build(frame, style);
-    context.bind(style.width, style.height);
+    bind_target(style.width, style.height);
     glViewport(0, 0, style.width, style.height);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
@@ -188,18 +207,20 @@ struct Renderer::Impl {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)), instances.data(),
                  GL_STREAM_DRAW);
     glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances.size()));
-    glFinish();
+    // GL's rows run from the bottom; images run from the top.
+    const std::size_t row = static_cast<std::size_t>(style.width) * 4;
+    pixels.resize(row * static_cast<std::size_t>(style.height));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, style.width, style.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
     if (const GLenum error = glGetError(); error != GL_NO_ERROR)
       throw std::runtime_error("renderer: OpenGL error " + std::to_string(error));
-    // The buffer's rows run from the bottom; images run from the top.
     Image image;
     image.width = style.width;
     image.height = style.height;
-    image.rgba.resize(static_cast<std::size_t>(style.width) * static_cast<std::size_t>(style.height) * 4);
-    const std::size_t row = static_cast<std::size_t>(style.width) * 4;
+    image.rgba.resize(pixels.size());
     for (int y = 0; y < style.height; ++y)
       std::memcpy(&image.rgba[static_cast<std::size_t>(y) * row],
-                  context.pixels() + static_cast<std::size_t>(style.height - 1 - y) * row, row);
+                  pixels.data() + static_cast<std::size_t>(style.height - 1 - y) * row, row);
     for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
     return image;
   }
