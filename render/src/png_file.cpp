@@ -51,6 +51,7 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, options.compression);
+  if (options.run_length) png_set_compression_strategy(png, 3 /* Z_RLE */);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, options.filters ? PNG_ALL_FILTERS : PNG_FILTER_NONE);
   for (const auto& [key, value] : options.text) {
     png_text t{};

@@ -91,7 +91,6 @@ struct Renderer::Impl {
   int target_width = 0, target_height = 0;
   GLint size_uniform = -1;
   std::vector<Instance> instances;
-  std::vector<std::uint8_t> pixels;
 
   Impl() {
     context.bind(1, 1);  // only to make the context current; drawing goes to our framebuffer
@@ -153,11 +152,14 @@ struct Renderer::Impl {
     instances.reserve(frame.size() + frame.size() / 8 + 16);
     const double w = style.width, h = style.height;
     const double sx = w / frame.box[0], sy = h / frame.box[1];
+    // Shapes are placed with y counted from the image's top (y = h - z * sy):
+    // GL's row 0 is then the image's top row and glReadPixels fills the
+    // image in order, with no flip.
     // One radius scale for both axes (the geometric mean): disks stay round
     // when the image aspect matches the box, as it should.
     const double sr = std::sqrt(sx * sy);
     for (std::size_t i = 0; i < frame.size(); ++i) {
-      const double x = frame.position[i][0] * sx, y = frame.position[i][1] * sy;
+      const double x = frame.position[i][0] * sx, y = h - frame.position[i][1] * sy;
       const double r = frame.radius(i) * sr;
       const Rgb c = frame.species_color[static_cast<std::size_t>(frame.species[i])];
       const double reach = r + 1.0;  // the anti-aliased edge reaches one pixel further
@@ -172,7 +174,7 @@ struct Renderer::Impl {
     if (style.reservoir_width > 0) {
       const double half = 0.5 * style.reservoir_width;
       for (double z : frame.reservoir_z) {
-        const double y = z * sy;
+        const double y = h - z * sy;
         for (double shift : {0.0, h, -h})
           if (y + shift + half + 1 > 0 && y + shift - half - 1 < h)
             instances.push_back(band(-1, y + shift - half, w + 1, y + shift + half, style.reservoir_color));
@@ -196,7 +198,8 @@ struct Renderer::Impl {
     glViewport(0, 0, style.width, style.height);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Colour "over" the background; alpha stays 1 (src_a + dst_a (1 - src_a)).
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     const Rgb bg = style.background;
     glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -207,21 +210,14 @@ struct Renderer::Impl {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)), instances.data(),
                  GL_STREAM_DRAW);
     glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances.size()));
-    // GL's rows run from the bottom; images run from the top.
-    const std::size_t row = static_cast<std::size_t>(style.width) * 4;
-    pixels.resize(row * static_cast<std::size_t>(style.height));
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, style.width, style.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-    if (const GLenum error = glGetError(); error != GL_NO_ERROR)
-      throw std::runtime_error("renderer: OpenGL error " + std::to_string(error));
     Image image;
     image.width = style.width;
     image.height = style.height;
-    image.rgba.resize(pixels.size());
-    for (int y = 0; y < style.height; ++y)
-      std::memcpy(&image.rgba[static_cast<std::size_t>(y) * row],
-                  pixels.data() + static_cast<std::size_t>(style.height - 1 - y) * row, row);
-    for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+    image.rgba.resize(static_cast<std::size_t>(style.width) * static_cast<std::size_t>(style.height) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, style.width, style.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+      throw std::runtime_error("renderer: OpenGL error " + std::to_string(error));
     return image;
   }
 };

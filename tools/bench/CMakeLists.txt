@@ -1,3 +1,5 @@
 # Benchmarks print numbers; they are never tests.
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE granmovie::sim granmovie::scene granmovie::warnings)
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE granmovie::render granmovie::sim granmovie::warnings)

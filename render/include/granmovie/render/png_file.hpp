@@ -21,6 +21,9 @@ struct PngOptions {
   // (level 6, adaptive filters) and, for flat-coloured figures, no larger.
   int compression = 1;
   bool filters = false;
+  // zlib's run-length strategy: on figures of flat colours it is faster still
+  // than level 1 and the files are about as small (tools/bench/bench_render).
+  bool run_length = true;
   std::vector<std::pair<std::string, std::string>> text;  // tEXt chunks, e.g. {"Title", ...}
 };
 

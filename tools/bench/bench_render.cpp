@@ -1,0 +1,81 @@
+// Renderer speed: ms per frame at 1024^2 for 1,296, 10^5 and 10^6 disks, render
+// only and render + PNG (our default: zlib level 1, run-length strategy, no
+// filters; and libpng's default: level 6 with adaptive filters). Prints a table; asserts nothing.
+//
+//   build/bin/bench_render [--repeat K]
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <numbers>
+
+#include "granmovie/render/png_file.hpp"
+#include "granmovie/render/renderer.hpp"
+#include "granmovie/sim/initial_state.hpp"
+
+using namespace granmovie;
+
+namespace {
+
+// Disks at area fraction 0.2 in a unit box: radius shrinks with N.
+Frame random_frame(std::int64_t n) {
+  sim::Scene scene;
+  scene.width = scene.height = 1.0;
+  const double a = std::sqrt(0.2 / (static_cast<double>(n) * std::numbers::pi));
+  scene.species.push_back({"small", a, n - n / 10, {}, {0, 0, 0}});
+  scene.species.push_back({"large", 2 * a, n / 10, {}, {200, 200, 200}});
+  // Keep the paper's area fraction with 10 % large disks.
+  const double scale = std::sqrt(0.2 / scene.area_fraction());
+  for (auto& s : scene.species) s.radius *= scale;
+  sim::Rng rng(1);
+  const auto species = sim::species_list(scene);
+  const auto r = sim::random_positions(scene, species, rng);
+  Frame f;
+  f.box = {1.0, 1.0};
+  f.species = species;
+  for (const auto& p : r) f.position.push_back({p.x(), p.y()});
+  for (const auto& s : scene.species) {
+    f.species_radius.push_back(s.radius);
+    f.species_color.push_back(s.color);
+  }
+  f.reservoir_z = {0.1875, 0.6875};
+  return f;
+}
+
+template <class F>
+double milliseconds(int repeat, F f) {
+  f();  // warm-up
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < repeat; ++k) f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / repeat;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeat = 10;
+  if (argc == 3 && !std::strcmp(argv[1], "--repeat")) repeat = std::atoi(argv[2]);
+  render::Renderer renderer;
+  render::RenderStyle style;  // 1024 x 1024
+  const auto path = std::filesystem::temp_directory_path() / "granmovie_bench.png";
+  std::printf("| disks | render (ms) | render + PNG default (ms) | PNG bytes | render + PNG level 6 (ms) | PNG bytes |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|\n");
+  for (std::int64_t n : {1296LL, 100000LL, 1000000LL}) {
+    const Frame frame = random_frame(n);
+    const double render_ms = milliseconds(repeat, [&] { renderer.render(frame, style); });
+    render::PngOptions fast, slow;
+    slow.compression = 6;
+    slow.filters = true;
+    slow.run_length = false;
+    const double fast_ms = milliseconds(repeat, [&] { render::write_png(path, renderer.render(frame, style), fast); });
+    const auto fast_bytes = std::filesystem::file_size(path);
+    const double slow_ms = milliseconds(repeat, [&] { render::write_png(path, renderer.render(frame, style), slow); });
+    const auto slow_bytes = std::filesystem::file_size(path);
+    std::printf("| %lld | %.1f | %.1f | %ju | %.1f | %ju |\n", static_cast<long long>(n), render_ms, fast_ms,
+                static_cast<std::uintmax_t>(fast_bytes), slow_ms, static_cast<std::uintmax_t>(slow_bytes));
+    std::fflush(stdout);
+  }
+  std::filesystem::remove(path);
+}
