@@ -3,6 +3,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 
 # granmovie::render — Frame values to images, PNG files, comparisons, text.
 add_library(granmovie_render
@@ -10,10 +11,11 @@ add_library(granmovie_render
   src/renderer.cpp
   src/png_file.cpp
   src/image_compare.cpp
-  src/text.cpp)
+  src/text.cpp
+  src/movie_encoder.cpp)
 target_include_directories(granmovie_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granmovie_render
   PUBLIC granmovie::frame
-  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype granmovie::warnings)
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG Freetype::Freetype granmovie::warnings)
 target_compile_definitions(granmovie_render PRIVATE GL_GLEXT_PROTOTYPES GRANMOVIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_library(granmovie::render ALIAS granmovie_render)

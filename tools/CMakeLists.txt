@@ -4,6 +4,7 @@ add_executable(granmovie
   granmovie/render_command.cpp
   granmovie/compare_command.cpp
   granmovie/figure_command.cpp
+  granmovie/movie_command.cpp
   granmovie/figures.cpp
   granmovie/terminal.cpp)
 target_link_libraries(granmovie PRIVATE granmovie::sim granmovie::scene granmovie::io granmovie::render CLI11::CLI11

@@ -54,6 +54,47 @@ render::Image labelled_grid(const std::vector<render::Image>& panels, const std:
   return out;
 }
 
+render::MovieOptions movie_options(const sim::OutputSpec& output) {
+  render::MovieOptions o;
+  o.fps = output.fps;
+  o.crf = output.crf;
+  o.preset = output.preset;
+  return o;
+}
+
+MovieSink::MovieSink(const std::filesystem::path& path, const sim::Scene& scene, const render::MovieOptions& options,
+                     render::Renderer& renderer)
+    : renderer_(renderer),
+      style_(style_of(scene.render)),
+      overlay_(scene.output.overlay),
+      font_(overlay_ == "none" ? nullptr
+                               : std::make_unique<render::Font>(render::default_font_path(),
+                                                                std::max(12, scene.render.height / 32))),
+      encoder_(path, scene.render.width, scene.render.height, options) {}
+
+void MovieSink::add(const Frame& frame) {
+  render::Image image = renderer_.render(frame, style_);
+  if (font_) {
+    std::string text;
+    if (overlay_ == "time" || overlay_ == "both") {
+      char buffer[64];
+      std::snprintf(buffer, sizeof buffer, "t = %.3f s", frame.time);
+      text = buffer;
+    }
+    if ((overlay_ == "title" || overlay_ == "both") && !frame.title.empty())
+      text = text.empty() ? frame.title : frame.title + "   " + text;
+    const int margin = font_->line_height() / 3;
+    // A white plate under the text keeps it readable over disks.
+    const int w = font_->text_width(text) + 2 * margin, h = font_->line_height() + margin;
+    render::Image plate(std::min(w, image.width), std::min(h, image.height), Rgb{255, 255, 255});
+    render::blit(image, plate, 0, 0);
+    font_->draw(image, margin, margin / 2, text, Rgb{0, 0, 0});
+  }
+  encoder_.add(image);
+}
+
+std::filesystem::path MovieSink::finish() { return encoder_.finish(); }
+
 std::filesystem::path numbered(const std::string& pattern, std::size_t k) {
   if (const auto at = pattern.find('%'); at != std::string::npos) {
     // Only one %d or %0Nd is allowed: the pattern is never used as a format string.

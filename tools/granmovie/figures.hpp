@@ -3,11 +3,14 @@
 // and the labelled grid of Figure 1.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "granmovie/frame.hpp"
 #include "granmovie/render/image.hpp"
+#include "granmovie/render/movie_encoder.hpp"
+#include "granmovie/render/text.hpp"
 #include "granmovie/render/png_file.hpp"
 #include "granmovie/render/renderer.hpp"
 #include "granmovie/sim/scene.hpp"
@@ -22,6 +25,26 @@ void write_snapshot(render::Renderer& renderer, const Frame& frame, const sim::R
 // Panels in a grid (columns given), each with its label set above it.
 render::Image labelled_grid(const std::vector<render::Image>& panels, const std::vector<std::string>& labels,
                             int columns);
+// Frames rendered, overlaid with the simulated time and/or title, and encoded.
+class MovieSink {
+ public:
+  MovieSink(const std::filesystem::path& path, const sim::Scene& scene, const render::MovieOptions& options,
+            render::Renderer& renderer);
+  void add(const Frame& frame);
+  std::filesystem::path finish();
+  long long frames() const { return encoder_.frames(); }
+
+ private:
+  render::Renderer& renderer_;
+  render::RenderStyle style_;
+  std::string overlay_;
+  std::unique_ptr<render::Font> font_;
+  render::MovieEncoder encoder_;
+};
+
+// Movie options from a scene's [output] table.
+render::MovieOptions movie_options(const sim::OutputSpec& output);
+
 // "snap_%04d.png" with k -> "snap_0007.png"; a name without '%' gets "_k" before the extension.
 std::filesystem::path numbered(const std::string& pattern, std::size_t k);
 

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   commands["render"] = granmovie::tools::add_render_command(app);
   commands["compare"] = granmovie::tools::add_compare_command(app);
   commands["figure"] = granmovie::tools::add_figure_command(app);
+  commands["movie"] = granmovie::tools::add_movie_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -89,12 +89,20 @@ int run(const RunOptions& options) {
     last = f;
   };
 
+  // The movie, encoded while the simulation runs: no intermediate files.
+  std::unique_ptr<MovieSink> movie;
+  if (scene.frame_interval && !scene.output.movie.empty()) {
+    if (!renderer) renderer = std::make_unique<render::Renderer>();
+    movie = std::make_unique<MovieSink>(dir / scene.output.movie, scene, movie_options(scene.output), *renderer);
+  }
+
   const auto& stop = install_stop_handlers();
   ProgressLine line(!options.quiet);
   sim::RunCallbacks callbacks;
   if (scene.frame_interval) callbacks.frame = [&](const Frame& f) {
     writer.write_frame(f);
     if (snapshots) snapshot_of(f);
+    if (movie) movie->add(f);
   };
   callbacks.progress = [&](const sim::Progress& p) { line.show(progress_text(p)); };
   callbacks.stop = &stop;
@@ -103,13 +111,21 @@ int run(const RunOptions& options) {
   line.clear();
   const bool complete = status == sim::RunStatus::Completed;
   const auto written = writer.finish(simulation->profiles(), simulation->series(), simulation->stats(), complete);
+  std::filesystem::path movie_file;
+  if (movie) movie_file = movie->finish();  // a stopped run's movie plays up to its last frame
   if (!complete) {
     std::cerr << "granmovie run: stopped at t = " << simulation->time() << " s; the partial run is in "
-              << written.string() << " (attribute complete = 0)\n";
+              << written.string() << " (attribute complete = 0)";
+    if (movie) std::cerr << "; " << movie_file.string() << " holds the " << movie->frames() << " frames made";
+    std::cerr << '\n';
     return 128 + stop_signal();
   }
+
   if (snapshots && last.size() > 0) write_snapshot(*renderer, last, scene.render, dir / scene.output.snapshot);
-  if (!options.quiet) print_summary(*simulation, simulation->stats(), written);
+  if (!options.quiet) {
+    print_summary(*simulation, simulation->stats(), written);
+    if (movie) std::cout << "  wrote " << movie_file.string() << " (" << movie->frames() << " frames)\n";
+  }
   return 0;
 }
 

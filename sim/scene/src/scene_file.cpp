@@ -1,7 +1,9 @@
 #include "granmovie/scene/scene_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <optional>
@@ -311,7 +313,30 @@ void read_output(TableReader& top, Scene& scene, const std::string& source) {
   }
   out.movie = r.string("movie", "a file name").value_or("");
   out.fps = r.number_or("fps", out.fps, "a frame rate in (0, 240]", [](double v) { return v > 0 && v <= 240; });
-  r.finish({"hdf5", "snapshot", "snapshot_times", "movie", "fps"});
+  out.crf = static_cast<int>(r.integer("crf", "an integer in [0, 51]", [](std::int64_t v) { return v >= 0 && v <= 51; }).value_or(out.crf));
+  const std::vector<std::string> presets{"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                         "medium", "slow", "slower", "veryslow", "placebo"};
+  if (auto preset = r.string("preset", "a libx264 preset")) {
+    if (std::find(presets.begin(), presets.end(), *preset) == presets.end())
+      r.fail_at(r.node("preset"), "preset", "expected a libx264 preset (ultrafast ... placebo), got \"" + *preset + "\"");
+    out.preset = *preset;
+  }
+  if (auto overlay = r.string("overlay", "\"none\", \"time\", \"title\" or \"both\"")) {
+    if (*overlay != "none" && *overlay != "time" && *overlay != "title" && *overlay != "both")
+      r.fail_at(r.node("overlay"), "overlay", "expected \"none\", \"time\", \"title\" or \"both\", got \"" + *overlay + "\"");
+    out.overlay = *overlay;
+  }
+  for (const auto& [key, name] : {std::pair{"movie", out.movie}, std::pair{"snapshot", out.snapshot}}) {
+    if (name.find('/') != std::string::npos || name == "." || name == "..")
+      r.fail_at(r.node(key), key, std::string("expected a plain file name (written in the output folder), got \"") + name + "\"");
+  }
+  if (!out.movie.empty()) {
+    std::string ext = std::filesystem::path(out.movie).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext != ".mp4" && ext != ".mkv" && ext != ".mov" && ext != ".gif")
+      r.fail_at(r.node("movie"), "movie", "expected a name ending in .mp4, .mkv, .mov or .gif, got \"" + out.movie + "\"");
+  }
+  r.finish({"hdf5", "snapshot", "snapshot_times", "movie", "fps", "crf", "preset", "overlay"});
 }
 
 // Disks must fit: with the minimum-image convention a pair interacts through

@@ -55,8 +55,11 @@ struct OutputSpec {
   std::string hdf5 = "run.h5";
   std::string snapshot;             // empty = none; the last frame
   std::vector<double> snapshot_times;  // s; extra snapshots at these times (if frames exist)
-  std::string movie;                // empty = none
+  std::string movie;                // empty = none; .mp4/.mkv/.mov (H.264) or .gif
   double fps = 30;
+  int crf = 23;                     // H.264 quality: 0 lossless .. 51
+  std::string preset = "veryfast";  // libx264 preset
+  std::string overlay = "time";     // on movie frames: "none", "time", "title" or "both"
 };
 
 struct Scene {

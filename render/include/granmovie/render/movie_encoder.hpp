@@ -1,0 +1,55 @@
+#pragma once
+// MovieEncoder: images to a movie file with FFmpeg's libraries.
+//
+// The container follows the file name: ".mp4" (and ".mkv", ".mov") hold H.264
+// from libx264 in yuv420p; ".gif" an animated GIF (256-colour 3-3-2 palette,
+// for slides and web pages). yuv420p needs even sizes: an odd width or height
+// is padded by one column or row repeating the edge, and the padding is
+// reported by padded(). The file is written as "<stem>.partial<ext>" and
+// renamed by finish(), so a failed encode never leaves a complete-looking
+// movie. No libav type appears here.
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "granmovie/render/image.hpp"
+
+namespace granmovie::render {
+
+struct MovieError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct MovieOptions {
+  double fps = 30;
+  int crf = 23;                    // H.264 constant rate factor, 0 (lossless) .. 51
+  std::string preset = "veryfast"; // libx264 preset
+};
+
+// The libx264 presets, fastest first.
+const std::vector<std::string>& movie_presets();
+// Throws MovieError naming the problem (fps, crf, preset, container).
+void check_movie_options(const std::filesystem::path& path, const MovieOptions& options);
+
+class MovieEncoder {
+ public:
+  MovieEncoder(const std::filesystem::path& path, int width, int height, const MovieOptions& options = {});
+  ~MovieEncoder();  // finishes the file if finish() was not called (errors swallowed)
+  MovieEncoder(const MovieEncoder&) = delete;
+  MovieEncoder& operator=(const MovieEncoder&) = delete;
+
+  void add(const Image& image);  // same size as given at construction
+  // Drains the encoder, writes the trailer, renames to the final name.
+  std::filesystem::path finish();
+  long long frames() const;
+  bool padded() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace granmovie::render

@@ -1,0 +1,217 @@
+#include "granmovie/render/movie_encoder.hpp"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace granmovie::render {
+namespace {
+
+std::string av_error(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof text);
+  return text;
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+bool is_gif(const std::filesystem::path& path) { return lower_extension(path) == ".gif"; }
+
+}  // namespace
+
+const std::vector<std::string>& movie_presets() {
+  static const std::vector<std::string> presets{"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                                "medium",    "slow",      "slower",   "veryslow", "placebo"};
+  return presets;
+}
+
+void check_movie_options(const std::filesystem::path& path, const MovieOptions& o) {
+  const std::string ext = lower_extension(path);
+  if (ext != ".mp4" && ext != ".mkv" && ext != ".mov" && ext != ".gif")
+    throw MovieError(path.string() + ": unknown movie container \"" + ext + "\" (expected .mp4, .mkv, .mov or .gif)");
+  if (!(o.fps > 0 && o.fps <= 240)) throw MovieError("fps must be in (0, 240], got " + std::to_string(o.fps));
+  if (o.crf < 0 || o.crf > 51) throw MovieError("crf must be in [0, 51], got " + std::to_string(o.crf));
+  const auto& p = movie_presets();
+  if (std::find(p.begin(), p.end(), o.preset) == p.end()) {
+    std::string list;
+    for (const auto& name : p) list += (list.empty() ? "" : ", ") + name;
+    throw MovieError("unknown preset \"" + o.preset + "\" (expected one of " + list + ")");
+  }
+}
+
+struct MovieEncoder::Impl {
+  std::filesystem::path final_path, partial_path;
+  int width = 0, height = 0;          // of the images
+  int coded_width = 0, coded_height = 0;
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* scaler = nullptr;
+  std::vector<std::uint8_t> padded_rgba;
+  long long count = 0;
+  bool header_written = false, finished = false;
+
+  [[noreturn]] void fail(const std::string& what, int code) const {
+    throw MovieError(final_path.string() + ": " + what + ": " + av_error(code));
+  }
+
+  ~Impl() {
+    sws_freeContext(scaler);
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&codec);
+    if (format) {
+      if (format->pb) avio_closep(&format->pb);
+      avformat_free_context(format);
+    }
+  }
+
+  // Sends one frame (or nullptr to drain) and writes every packet that comes out.
+  void send(AVFrame* f) {
+    int code = avcodec_send_frame(codec, f);
+    if (code < 0) fail("encoding a frame", code);
+    while (true) {
+      code = avcodec_receive_packet(codec, packet);
+      if (code == AVERROR(EAGAIN) || code == AVERROR_EOF) return;
+      if (code < 0) fail("encoding a frame", code);
+      av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      code = av_interleaved_write_frame(format, packet);  // takes the packet's reference
+      if (code < 0) fail("writing the movie (disk full?)", code);
+    }
+  }
+};
+
+MovieEncoder::MovieEncoder(const std::filesystem::path& path, int width, int height, const MovieOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  check_movie_options(path, options);
+  auto& s = *impl_;
+  s.final_path = path;
+  s.partial_path = path.parent_path() / (path.stem().string() + ".partial" + path.extension().string());
+  s.width = width;
+  s.height = height;
+  const bool gif = is_gif(path);
+  // yuv420p subsamples chroma 2x2: pad odd sizes by one edge row or column.
+  s.coded_width = gif ? width : width + (width & 1);
+  s.coded_height = gif ? height : height + (height & 1);
+  av_log_set_level(AV_LOG_ERROR);
+
+  int code = avformat_alloc_output_context2(&s.format, nullptr, gif ? "gif" : nullptr, s.partial_path.c_str());
+  if (code < 0 || !s.format) s.fail("choosing the container", code);
+  const AVCodec* encoder = gif ? avcodec_find_encoder(AV_CODEC_ID_GIF) : avcodec_find_encoder_by_name("libx264");
+  if (!encoder)
+    throw MovieError(path.string() + ": this FFmpeg has no " + (gif ? "GIF" : "libx264") + " encoder");
+  s.stream = avformat_new_stream(s.format, nullptr);
+  s.codec = avcodec_alloc_context3(encoder);
+  s.frame = av_frame_alloc();
+  s.packet = av_packet_alloc();
+  if (!s.stream || !s.codec || !s.frame || !s.packet) throw MovieError(path.string() + ": out of memory");
+  const AVRational rate = av_d2q(options.fps, 100000);
+  s.codec->width = s.coded_width;
+  s.codec->height = s.coded_height;
+  s.codec->time_base = av_inv_q(rate);
+  s.codec->framerate = rate;
+  s.codec->pix_fmt = gif ? AV_PIX_FMT_RGB8 : AV_PIX_FMT_YUV420P;
+  if (s.format->oformat->flags & AVFMT_GLOBALHEADER) s.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  AVDictionary* settings = nullptr;
+  if (!gif) {
+    av_dict_set(&settings, "preset", options.preset.c_str(), 0);
+    av_dict_set(&settings, "crf", std::to_string(options.crf).c_str(), 0);
+  }
+  code = avcodec_open2(s.codec, encoder, &settings);
+  av_dict_free(&settings);
+  if (code < 0) s.fail("opening the encoder", code);
+  code = avcodec_parameters_from_context(s.stream->codecpar, s.codec);
+  if (code < 0) s.fail("setting the stream parameters", code);
+  s.stream->time_base = s.codec->time_base;
+  s.stream->avg_frame_rate = rate;
+
+  s.frame->format = s.codec->pix_fmt;
+  s.frame->width = s.coded_width;
+  s.frame->height = s.coded_height;
+  code = av_frame_get_buffer(s.frame, 0);
+  if (code < 0) s.fail("allocating a frame", code);
+  s.scaler = sws_getContext(s.coded_width, s.coded_height, AV_PIX_FMT_RGBA, s.coded_width, s.coded_height,
+                            s.codec->pix_fmt, SWS_POINT, nullptr, nullptr, nullptr);
+  if (!s.scaler) throw MovieError(path.string() + ": cannot set up the colour conversion");
+
+  code = avio_open(&s.format->pb, s.partial_path.c_str(), AVIO_FLAG_WRITE);
+  if (code < 0) s.fail("cannot create " + s.partial_path.string(), code);
+  code = avformat_write_header(s.format, nullptr);
+  if (code < 0) s.fail("writing the header", code);
+  s.header_written = true;
+}
+
+MovieEncoder::~MovieEncoder() {
+  if (impl_ && impl_->header_written && !impl_->finished) {
+    try {
+      finish();
+    } catch (...) {
+      // A destructor never throws; the file keeps its ".partial" name.
+    }
+  }
+}
+
+void MovieEncoder::add(const Image& image) {
+  auto& s = *impl_;
+  if (image.width != s.width || image.height != s.height)
+    throw MovieError(s.final_path.string() + ": frame of " + std::to_string(image.width) + "x" +
+                     std::to_string(image.height) + " in a movie of " + std::to_string(s.width) + "x" +
+                     std::to_string(s.height));
+  const std::uint8_t* source = image.rgba.data();
+  int stride = image.width * 4;
+  if (s.coded_width != s.width || s.coded_height != s.height) {
+    // Pad by repeating the last column and row.
+    stride = s.coded_width * 4;
+    s.padded_rgba.resize(static_cast<std::size_t>(stride) * static_cast<std::size_t>(s.coded_height));
+    for (int y = 0; y < s.coded_height; ++y) {
+      const int sy = std::min(y, s.height - 1);
+      std::uint8_t* row = &s.padded_rgba[static_cast<std::size_t>(y) * static_cast<std::size_t>(stride)];
+      std::memcpy(row, image.pixel(0, sy), static_cast<std::size_t>(s.width) * 4);
+      if (s.coded_width > s.width) std::memcpy(row + s.width * 4, image.pixel(s.width - 1, sy), 4);
+    }
+    source = s.padded_rgba.data();
+  }
+  int code = av_frame_make_writable(s.frame);
+  if (code < 0) s.fail("preparing a frame", code);
+  const std::uint8_t* planes[1] = {source};
+  const int strides[1] = {stride};
+  sws_scale(s.scaler, planes, strides, 0, s.coded_height, s.frame->data, s.frame->linesize);
+  s.frame->pts = s.count++;
+  s.send(s.frame);
+}
+
+std::filesystem::path MovieEncoder::finish() {
+  auto& s = *impl_;
+  if (s.finished) return s.final_path;
+  s.finished = true;
+  s.send(nullptr);
+  int code = av_write_trailer(s.format);
+  if (code < 0) s.fail("writing the trailer", code);
+  code = avio_closep(&s.format->pb);
+  if (code < 0) s.fail("closing the file (disk full?)", code);
+  std::error_code error;
+  std::filesystem::rename(s.partial_path, s.final_path, error);
+  if (error) throw MovieError(s.final_path.string() + ": cannot rename the written file: " + error.message());
+  return s.final_path;
+}
+
+long long MovieEncoder::frames() const { return impl_->count; }
+bool MovieEncoder::padded() const {
+  return impl_->coded_width != impl_->width || impl_->coded_height != impl_->height;
+}
+
+}  // namespace granmovie::render

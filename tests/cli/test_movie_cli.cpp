@@ -1,0 +1,106 @@
+// granmovie run and granmovie movie write what the scene asks for: read back
+// with libavformat, compared with the PNG of the same frame, interrupted runs
+// still playable, bad options refused with exit 2.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../render/movie_probe.hpp"
+#include "granmovie/render/png_file.hpp"
+
+using namespace granmovie;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string bin = GRANMOVIE_BIN;
+const std::string scene = "assets/scenes/tests/small_mixture.toml";
+
+fs::path fresh(const std::string& name) {
+  const auto dir = fs::temp_directory_path() / ("granmovie_movie_cli_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs a shell command; returns its exit code and fills `output` with stderr+stdout.
+int shell(const std::string& command, std::string* output = nullptr) {
+  const auto log = fs::temp_directory_path() / "granmovie_movie_cli.log";
+  const int status = std::system((command + " > " + log.string() + " 2>&1").c_str());
+  if (output) {
+    std::ifstream in(log);
+    std::ostringstream text;
+    text << in.rdbuf();
+    *output = text.str();
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST(MovieCli, RunWritesTheMovieTheSceneAsksFor) {
+  const auto dir = fresh("run");
+  // 0.2 s at frames every 0.02 s from the warm-up on: 11 frames at 10 fps.
+  ASSERT_EQ(shell(bin + " run " + scene + " -o " + dir.string() +
+                  " --quiet --set output.movie=clip.mp4 --set output.fps=10 --set output.overlay=none"),
+            0);
+  const auto facts = test::probe_movie((dir / "clip.mp4").string());
+  EXPECT_EQ(facts.codec, "h264");
+  EXPECT_EQ(facts.pixel_format, "yuv420p");
+  EXPECT_EQ(facts.width, 1024);
+  EXPECT_EQ(facts.height, 1024);
+  ASSERT_EQ(facts.frames.size(), 11u);
+  EXPECT_NEAR(facts.duration, 1.1, 1e-6);
+  // Frame 7 of the movie against the PNG of stored frame 7.
+  ASSERT_EQ(shell(bin + " render " + (dir / "run.h5").string() + " --frame 7 -o " + (dir / "f7.png").string()), 0);
+  const double psnr = test::psnr(render::read_png(dir / "f7.png"), facts.frames[7]);
+  RecordProperty("psnr_db", std::to_string(psnr));
+  EXPECT_GE(psnr, 35.0);
+}
+
+TEST(MovieCli, MovieFromAStoredRun) {
+  const auto dir = fresh("stored");
+  ASSERT_EQ(shell(bin + " run " + scene + " -o " + dir.string() + " --quiet"), 0);
+  ASSERT_EQ(shell(bin + " movie " + (dir / "run.h5").string() + " -o " + (dir / "m.mp4").string() +
+                  " --fps 5 --crf 30 --preset ultrafast --set render.width=301 --set render.height=301"),
+            0);
+  const auto facts = test::probe_movie((dir / "m.mp4").string(), false);
+  EXPECT_EQ(facts.width, 302);  // padded to even
+  EXPECT_EQ(facts.frames.size(), 11u);
+  EXPECT_NEAR(facts.duration, 11 / 5.0, 1e-6);
+  ASSERT_EQ(shell(bin + " movie " + (dir / "run.h5").string() + " -o " + (dir / "m.gif").string()), 0);
+  EXPECT_EQ(test::probe_movie((dir / "m.gif").string(), false).codec, "gif");
+}
+
+TEST(MovieCli, InterruptedRunLeavesAPlayableMovie) {
+  const auto dir = fresh("interrupted");
+  const std::string run = bin + " run " + scene + " -o " + dir.string() +
+                          " --quiet --set run.duration=1000 --set frames.interval=0.01 --set output.movie=clip.mp4";
+  std::string out;
+  const int code = shell("( " + run + " & pid=$!; sleep 2; kill -INT $pid; wait $pid )", &out);
+  EXPECT_EQ(code, 130) << out;
+  EXPECT_FALSE(fs::exists(dir / "run.h5"));
+  EXPECT_TRUE(fs::exists(dir / "run.h5.partial"));
+  const auto facts = test::probe_movie((dir / "clip.mp4").string(), false);
+  EXPECT_GT(facts.frames.size(), 3u) << out;
+  EXPECT_NE(out.find("holds the " + std::to_string(facts.frames.size()) + " frames made"), std::string::npos) << out;
+}
+
+TEST(MovieCli, BadOptionsExitTwoWithAMessage) {
+  const auto dir = fresh("bad");
+  ASSERT_EQ(shell(bin + " run " + scene + " -o " + dir.string() + " --quiet"), 0);
+  const std::string movie = bin + " movie " + (dir / "run.h5").string();
+  std::string out;
+  EXPECT_EQ(shell(movie + " -o " + (dir / "a.mp4").string() + " --fps -3", &out), 2);
+  EXPECT_NE(out.find("fps must be in (0, 240], got -3"), std::string::npos) << out;
+  EXPECT_EQ(shell(movie + " -o " + (dir / "a.mp4").string() + " --preset warp", &out), 2);
+  EXPECT_NE(out.find("unknown preset \"warp\""), std::string::npos) << out;
+  EXPECT_EQ(shell(movie + " -o /no/such/folder/a.mp4", &out), 2);
+  EXPECT_NE(out.find("cannot create"), std::string::npos) << out;
+  EXPECT_EQ(shell(bin + " run " + scene + " -o " + dir.string() + " --set output.preset=warp", &out), 2);
+  EXPECT_NE(out.find("output.preset: expected a libx264 preset"), std::string::npos) << out;
+}

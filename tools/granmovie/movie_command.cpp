@@ -1,0 +1,76 @@
+// granmovie movie RUN.h5 -o OUT.mp4 [--fps F] [--crf C] [--preset P] [--overlay O] [--set render.key=value]...
+// Re-renders the stored frames of a run into a movie.
+
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "figures.hpp"
+#include "granmovie/io/run_reader.hpp"
+#include "terminal.hpp"
+
+namespace granmovie::tools {
+namespace {
+
+struct MovieOptions {
+  std::string run, output;
+  std::optional<double> fps;
+  std::optional<int> crf;
+  std::optional<std::string> preset, overlay;
+  std::vector<std::string> overrides;
+};
+
+int make_movie(const MovieOptions& o) {
+  std::vector<std::string> overrides = o.overrides;
+  if (o.overlay) overrides.push_back("output.overlay=\"" + *o.overlay + "\"");
+  io::RunReader run(o.run, overrides);
+  const auto& times = run.frame_times();
+  if (times.empty()) {
+    std::cerr << "granmovie movie: " << o.run << ": the run has no frames (its scene has no [frames] table)\n";
+    return 2;
+  }
+  auto options = movie_options(run.scene().output);
+  if (o.fps) options.fps = *o.fps;
+  if (o.crf) options.crf = *o.crf;
+  if (o.preset) options.preset = *o.preset;
+  try {
+    render::check_movie_options(o.output, options);
+  } catch (const render::MovieError& e) {
+    std::cerr << "granmovie movie: " << e.what() << '\n';
+    return 2;
+  }
+  render::Renderer renderer;
+  MovieSink movie(o.output, run.scene(), options, renderer);
+  const auto& stop = install_stop_handlers();
+  ProgressLine line(true);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    if (stop) break;
+    movie.add(run.frame(k));
+    if (k % 16 == 0) line.show("frame " + std::to_string(k + 1) + " / " + std::to_string(times.size()));
+  }
+  line.clear();
+  const auto written = movie.finish();
+  if (stop) {
+    std::cerr << "granmovie movie: stopped after " << movie.frames() << " frames; " << written.string()
+              << " plays up to there\n";
+    return 128 + stop_signal();
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command add_movie_command(CLI::App& app) {
+  auto o = std::make_shared<MovieOptions>();
+  CLI::App* cmd = app.add_subcommand("movie", "Render the stored frames of a run into a movie (MP4 or GIF)");
+  cmd->add_option("run", o->run, "Run file (HDF5)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "Movie file: .mp4, .mkv, .mov (H.264) or .gif")->required();
+  cmd->add_option("--fps", o->fps, "Frames per second (default: the scene's output.fps)");
+  cmd->add_option("--crf", o->crf, "H.264 quality, 0 (lossless) to 51 (default 23)");
+  cmd->add_option("--preset", o->preset, "libx264 preset, ultrafast ... placebo (default veryfast)");
+  cmd->add_option("--overlay", o->overlay, "Text on the frames: none, time, title, both (default time)");
+  cmd->add_option("--set", o->overrides, "Override render.key=value (size, colours)");
+  return [o] { return make_movie(*o); };
+}
+
+}  // namespace granmovie::tools
