@@ -12,7 +12,8 @@ add_library(granmovie_render
   src/png_file.cpp
   src/image_compare.cpp
   src/text.cpp
-  src/movie_encoder.cpp)
+  src/movie_encoder.cpp
+  src/movie_reader.cpp)
 target_include_directories(granmovie_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granmovie_render
   PUBLIC granmovie::frame

@@ -12,12 +12,11 @@ granmovie_add_test(test_io SOURCES io/test_run_file.cpp LIBS granmovie::io granm
 add_test(NAME cli.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run PROPERTIES LABELS cli TIMEOUT 300)
 
-pkg_check_modules(LIBAV_TEST REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 granmovie_add_test(test_render
   SOURCES render/test_renderer.cpp render/test_compare.cpp render/test_movie.cpp
-  LIBS granmovie::render granmovie::sim granmovie::scene granmovie::io PkgConfig::LIBAV_TEST)
+  LIBS granmovie::render granmovie::sim granmovie::scene granmovie::io)
 add_test(NAME cli.render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.render PROPERTIES LABELS cli TIMEOUT 300)
-granmovie_add_test(test_movie_cli SOURCES cli/test_movie_cli.cpp LIBS granmovie::render PkgConfig::LIBAV_TEST LABELS cli)
+granmovie_add_test(test_movie_cli SOURCES cli/test_movie_cli.cpp LIBS granmovie::render LABELS cli)
 target_compile_definitions(test_movie_cli PRIVATE GRANMOVIE_BIN="$<TARGET_FILE:granmovie>")
 add_dependencies(test_movie_cli granmovie)

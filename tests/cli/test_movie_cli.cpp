@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "../render/movie_probe.hpp"
+#include "granmovie/render/movie_reader.hpp"
 #include "granmovie/render/png_file.hpp"
 
 using namespace granmovie;
@@ -48,7 +48,7 @@ TEST(MovieCli, RunWritesTheMovieTheSceneAsksFor) {
   ASSERT_EQ(shell(bin + " run " + scene + " -o " + dir.string() +
                   " --quiet --set output.movie=clip.mp4 --set output.fps=10 --set output.overlay=none"),
             0);
-  const auto facts = test::probe_movie((dir / "clip.mp4").string());
+  const auto facts = render::read_movie((dir / "clip.mp4").string());
   EXPECT_EQ(facts.codec, "h264");
   EXPECT_EQ(facts.pixel_format, "yuv420p");
   EXPECT_EQ(facts.width, 1024);
@@ -57,7 +57,7 @@ TEST(MovieCli, RunWritesTheMovieTheSceneAsksFor) {
   EXPECT_NEAR(facts.duration, 1.1, 1e-6);
   // Frame 7 of the movie against the PNG of stored frame 7.
   ASSERT_EQ(shell(bin + " render " + (dir / "run.h5").string() + " --frame 7 -o " + (dir / "f7.png").string()), 0);
-  const double psnr = test::psnr(render::read_png(dir / "f7.png"), facts.frames[7]);
+  const double psnr = render::psnr(render::read_png(dir / "f7.png"), facts.frames[7]);
   RecordProperty("psnr_db", std::to_string(psnr));
   EXPECT_GE(psnr, 35.0);
 }
@@ -68,12 +68,12 @@ TEST(MovieCli, MovieFromAStoredRun) {
   ASSERT_EQ(shell(bin + " movie " + (dir / "run.h5").string() + " -o " + (dir / "m.mp4").string() +
                   " --fps 5 --crf 30 --preset ultrafast --set render.width=301 --set render.height=301"),
             0);
-  const auto facts = test::probe_movie((dir / "m.mp4").string(), false);
+  const auto facts = render::read_movie((dir / "m.mp4").string(), false);
   EXPECT_EQ(facts.width, 302);  // padded to even
-  EXPECT_EQ(facts.frames.size(), 11u);
+  EXPECT_EQ(facts.frame_count, 11);
   EXPECT_NEAR(facts.duration, 11 / 5.0, 1e-6);
   ASSERT_EQ(shell(bin + " movie " + (dir / "run.h5").string() + " -o " + (dir / "m.gif").string()), 0);
-  EXPECT_EQ(test::probe_movie((dir / "m.gif").string(), false).codec, "gif");
+  EXPECT_EQ(render::read_movie((dir / "m.gif").string(), false).codec, "gif");
 }
 
 TEST(MovieCli, InterruptedRunLeavesAPlayableMovie) {
@@ -85,9 +85,9 @@ TEST(MovieCli, InterruptedRunLeavesAPlayableMovie) {
   EXPECT_EQ(code, 130) << out;
   EXPECT_FALSE(fs::exists(dir / "run.h5"));
   EXPECT_TRUE(fs::exists(dir / "run.h5.partial"));
-  const auto facts = test::probe_movie((dir / "clip.mp4").string(), false);
-  EXPECT_GT(facts.frames.size(), 3u) << out;
-  EXPECT_NE(out.find("holds the " + std::to_string(facts.frames.size()) + " frames made"), std::string::npos) << out;
+  const auto facts = render::read_movie((dir / "clip.mp4").string(), false);
+  EXPECT_GT(facts.frame_count, 3) << out;
+  EXPECT_NE(out.find("holds the " + std::to_string(facts.frame_count) + " frames made"), std::string::npos) << out;
 }
 
 TEST(MovieCli, BadOptionsExitTwoWithAMessage) {

@@ -8,7 +8,7 @@
 #include "frames.hpp"
 #include "granmovie/render/movie_encoder.hpp"
 #include "granmovie/render/renderer.hpp"
-#include "movie_probe.hpp"
+#include "granmovie/render/movie_reader.hpp"
 
 using namespace granmovie;
 namespace fs = std::filesystem;
@@ -46,7 +46,7 @@ TEST(Movie, Mp4StreamIsWhatWasAskedFor) {
   for (const auto& img : images) movie.add(img);
   EXPECT_EQ(movie.finish(), path);
   EXPECT_FALSE(fs::exists(path.parent_path() / "clip.partial.mp4"));
-  const auto facts = test::probe_movie(path);
+  const auto facts = render::read_movie(path);
   EXPECT_EQ(facts.codec, "h264");
   EXPECT_EQ(facts.pixel_format, "yuv420p");
   EXPECT_EQ(facts.width, 320);
@@ -56,7 +56,7 @@ TEST(Movie, Mp4StreamIsWhatWasAskedFor) {
   EXPECT_NEAR(facts.duration, 3.0, 1e-6);
   // Content: decoded frame k against the image that went in.
   double worst = 99;
-  for (int k : {0, 10, 44}) worst = std::min(worst, test::psnr(images[static_cast<std::size_t>(k)], facts.frames[static_cast<std::size_t>(k)]));
+  for (int k : {0, 10, 44}) worst = std::min(worst, render::psnr(images[static_cast<std::size_t>(k)], facts.frames[static_cast<std::size_t>(k)]));
   RecordProperty("psnr_db_at_crf23", std::to_string(worst));
   EXPECT_GE(worst, 35.0);
 }
@@ -68,7 +68,7 @@ TEST(Movie, OddSizesArePaddedToEven) {
   for (const auto& img : images) movie.add(img);
   EXPECT_TRUE(movie.padded());
   movie.finish();
-  const auto facts = test::probe_movie(path);
+  const auto facts = render::read_movie(path);
   EXPECT_EQ(facts.width, 202);
   EXPECT_EQ(facts.height, 102);
   EXPECT_EQ(facts.frames.size(), 3u);
@@ -80,7 +80,7 @@ TEST(Movie, AnimatedGif) {
   render::MovieEncoder movie(path, 120, 60, {.fps = 10, .crf = 23, .preset = "veryfast"});
   for (const auto& img : images) movie.add(img);
   movie.finish();
-  const auto facts = test::probe_movie(path);
+  const auto facts = render::read_movie(path);
   EXPECT_EQ(facts.codec, "gif");
   EXPECT_EQ(facts.width, 120);
   EXPECT_EQ(facts.frames.size(), 5u);
@@ -93,7 +93,7 @@ TEST(Movie, UnfinishedEncoderStillLeavesAPlayableFile) {
     render::MovieEncoder movie(path, 160, 80);
     for (const auto& img : clip(7, 160, 80)) movie.add(img);
   }
-  EXPECT_EQ(test::probe_movie(path, false).frames.size(), 7u);
+  EXPECT_EQ(render::read_movie(path, false).frame_count, 7);
 }
 
 TEST(Movie, BadOptionsAreClearErrors) {
