@@ -6,8 +6,9 @@ add_executable(granmovie
   granmovie/figure_command.cpp
   granmovie/movie_command.cpp
   granmovie/figures.cpp
+  granmovie/frame_pipeline.cpp
   granmovie/terminal.cpp)
-target_link_libraries(granmovie PRIVATE granmovie::sim granmovie::scene granmovie::io granmovie::render CLI11::CLI11
+target_link_libraries(granmovie PRIVATE granmovie::sim granmovie::scene granmovie::io granmovie::render CLI11::CLI11 Threads::Threads
   granmovie::warnings)
 
 add_subdirectory(bench)

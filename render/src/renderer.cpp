@@ -194,6 +194,7 @@ struct Renderer::Impl {
     if (style.width < 1 || style.height < 1) throw std::invalid_argument("renderer: image size must be positive");
     if (!(frame.box[0] > 0 && frame.box[1] > 0)) throw std::invalid_argument("renderer: frame has no box");
     build(frame, style);
+    context.bind(1, 1);  // another renderer on this thread may have made its own context current
     bind_target(style.width, style.height);
     glViewport(0, 0, style.width, style.height);
     glDisable(GL_DEPTH_TEST);

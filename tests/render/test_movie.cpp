@@ -42,7 +42,7 @@ std::vector<render::Image> clip(int count, int width, int height) {
 TEST(Movie, Mp4StreamIsWhatWasAskedFor) {
   const auto path = temp("clip.mp4");
   const auto images = clip(45, 320, 160);
-  render::MovieEncoder movie(path, 320, 160, {.fps = 15, .crf = 23, .preset = "veryfast"});
+  render::MovieEncoder movie(path, 320, 160, {.fps = 15, .crf = 18, .preset = "ultrafast"});  // the defaults
   for (const auto& img : images) movie.add(img);
   EXPECT_EQ(movie.finish(), path);
   EXPECT_FALSE(fs::exists(path.parent_path() / "clip.partial.mp4"));
@@ -57,7 +57,7 @@ TEST(Movie, Mp4StreamIsWhatWasAskedFor) {
   // Content: decoded frame k against the image that went in.
   double worst = 99;
   for (int k : {0, 10, 44}) worst = std::min(worst, render::psnr(images[static_cast<std::size_t>(k)], facts.frames[static_cast<std::size_t>(k)]));
-  RecordProperty("psnr_db_at_crf23", std::to_string(worst));
+  RecordProperty("psnr_db_default", std::to_string(worst));
   EXPECT_GE(worst, 35.0);
 }
 

@@ -62,18 +62,16 @@ render::MovieOptions movie_options(const sim::OutputSpec& output) {
   return o;
 }
 
-MovieSink::MovieSink(const std::filesystem::path& path, const sim::Scene& scene, const render::MovieOptions& options,
-                     render::Renderer& renderer)
-    : renderer_(renderer),
-      style_(style_of(scene.render)),
+MovieSink::MovieSink(const std::filesystem::path& path, const sim::Scene& scene, const render::MovieOptions& options)
+    : style_(style_of(scene.render)),
       overlay_(scene.output.overlay),
       font_(overlay_ == "none" ? nullptr
                                : std::make_unique<render::Font>(render::default_font_path(),
                                                                 std::max(12, scene.render.height / 32))),
       encoder_(path, scene.render.width, scene.render.height, options) {}
 
-void MovieSink::add(const Frame& frame) {
-  render::Image image = renderer_.render(frame, style_);
+void MovieSink::add(render::Renderer& renderer, const Frame& frame) {
+  render::Image image = renderer.render(frame, style_);
   if (font_) {
     std::string text;
     if (overlay_ == "time" || overlay_ == "both") {

@@ -28,14 +28,13 @@ render::Image labelled_grid(const std::vector<render::Image>& panels, const std:
 // Frames rendered, overlaid with the simulated time and/or title, and encoded.
 class MovieSink {
  public:
-  MovieSink(const std::filesystem::path& path, const sim::Scene& scene, const render::MovieOptions& options,
-            render::Renderer& renderer);
-  void add(const Frame& frame);
+  // Opens the movie file at once (so a bad path fails before the run starts).
+  MovieSink(const std::filesystem::path& path, const sim::Scene& scene, const render::MovieOptions& options);
+  void add(render::Renderer& renderer, const Frame& frame);
   std::filesystem::path finish();
   long long frames() const { return encoder_.frames(); }
 
  private:
-  render::Renderer& renderer_;
   render::RenderStyle style_;
   std::string overlay_;
   std::unique_ptr<render::Font> font_;

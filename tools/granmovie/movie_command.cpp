@@ -40,12 +40,12 @@ int make_movie(const MovieOptions& o) {
     return 2;
   }
   render::Renderer renderer;
-  MovieSink movie(o.output, run.scene(), options, renderer);
+  MovieSink movie(o.output, run.scene(), options);
   const auto& stop = install_stop_handlers();
   ProgressLine line(true);
   for (std::size_t k = 0; k < times.size(); ++k) {
     if (stop) break;
-    movie.add(run.frame(k));
+    movie.add(renderer, run.frame(k));
     if (k % 16 == 0) line.show("frame " + std::to_string(k + 1) + " / " + std::to_string(times.size()));
   }
   line.clear();
@@ -66,8 +66,8 @@ Command add_movie_command(CLI::App& app) {
   cmd->add_option("run", o->run, "Run file (HDF5)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "Movie file: .mp4, .mkv, .mov (H.264) or .gif")->required();
   cmd->add_option("--fps", o->fps, "Frames per second (default: the scene's output.fps)");
-  cmd->add_option("--crf", o->crf, "H.264 quality, 0 (lossless) to 51 (default 23)");
-  cmd->add_option("--preset", o->preset, "libx264 preset, ultrafast ... placebo (default veryfast)");
+  cmd->add_option("--crf", o->crf, "H.264 quality, 0 (lossless) to 51 (default 18)");
+  cmd->add_option("--preset", o->preset, "libx264 preset, ultrafast ... placebo (default ultrafast)");
   cmd->add_option("--overlay", o->overlay, "Text on the frames: none, time, title, both (default time)");
   cmd->add_option("--set", o->overrides, "Override render.key=value (size, colours)");
   return [o] { return make_movie(*o); };

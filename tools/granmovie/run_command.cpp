@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "figures.hpp"
+#include "frame_pipeline.hpp"
 #include "granmovie/io/run_writer.hpp"
 #include "granmovie/scene/scene_file.hpp"
 #include "granmovie/sim/initial_state.hpp"
@@ -77,32 +78,34 @@ int run(const RunOptions& options) {
   std::vector<std::int32_t> species = simulation->frame().species;
   io::RunWriter writer(dir / scene.output.hdf5, scene, species);
 
-  // Snapshots: the last frame, and the frames nearest to the requested times.
-  std::unique_ptr<render::Renderer> renderer;
+  // Pictures: snapshots (the last frame, and the frames nearest to the
+  // requested times) and the movie, drawn on a second thread while the
+  // simulation goes on. The movie file is opened now, so a bad path fails early.
   const bool snapshots = scene.frame_interval && !scene.output.snapshot.empty();
-  if (snapshots) renderer = std::make_unique<render::Renderer>();
-  Frame last;
-  auto snapshot_of = [&](const Frame& f) {
-    for (std::size_t k = 0; k < scene.output.snapshot_times.size(); ++k)
-      if (std::abs(f.time - scene.output.snapshot_times[k]) <= 0.5 * *scene.frame_interval * (1 + 1e-9))
-        write_snapshot(*renderer, f, scene.render, dir / numbered(scene.output.snapshot, k));
-    last = f;
-  };
-
-  // The movie, encoded while the simulation runs: no intermediate files.
   std::unique_ptr<MovieSink> movie;
-  if (scene.frame_interval && !scene.output.movie.empty()) {
+  if (scene.frame_interval && !scene.output.movie.empty())
+    movie = std::make_unique<MovieSink>(dir / scene.output.movie, scene, movie_options(scene.output));
+  std::unique_ptr<render::Renderer> renderer;  // made on the worker thread, which owns its GL context
+  Frame last;
+  auto draw = [&](const Frame& f) {
     if (!renderer) renderer = std::make_unique<render::Renderer>();
-    movie = std::make_unique<MovieSink>(dir / scene.output.movie, scene, movie_options(scene.output), *renderer);
-  }
+    if (snapshots) {
+      for (std::size_t k = 0; k < scene.output.snapshot_times.size(); ++k)
+        if (std::abs(f.time - scene.output.snapshot_times[k]) <= 0.5 * *scene.frame_interval * (1 + 1e-9))
+          write_snapshot(*renderer, f, scene.render, dir / numbered(scene.output.snapshot, k));
+      last = f;
+    }
+    if (movie) movie->add(*renderer, f);
+  };
+  std::unique_ptr<FramePipeline> pictures;
+  if (snapshots || movie) pictures = std::make_unique<FramePipeline>(draw);
 
   const auto& stop = install_stop_handlers();
   ProgressLine line(!options.quiet);
   sim::RunCallbacks callbacks;
   if (scene.frame_interval) callbacks.frame = [&](const Frame& f) {
     writer.write_frame(f);
-    if (snapshots) snapshot_of(f);
-    if (movie) movie->add(f);
+    if (pictures) pictures->push(f);
   };
   callbacks.progress = [&](const sim::Progress& p) { line.show(progress_text(p)); };
   callbacks.stop = &stop;
@@ -111,6 +114,7 @@ int run(const RunOptions& options) {
   line.clear();
   const bool complete = status == sim::RunStatus::Completed;
   const auto written = writer.finish(simulation->profiles(), simulation->series(), simulation->stats(), complete);
+  if (pictures) pictures->finish();
   std::filesystem::path movie_file;
   if (movie) movie_file = movie->finish();  // a stopped run's movie plays up to its last frame
   if (!complete) {
@@ -121,7 +125,7 @@ int run(const RunOptions& options) {
     return 128 + stop_signal();
   }
 
-  if (snapshots && last.size() > 0) write_snapshot(*renderer, last, scene.render, dir / scene.output.snapshot);
+  if (snapshots && last.size() > 0) write_snapshot(*renderer, last, scene.render, dir / scene.output.snapshot);  // workers are done
   if (!options.quiet) {
     print_summary(*simulation, simulation->stats(), written);
     if (movie) std::cout << "  wrote " << movie_file.string() << " (" << movie->frames() << " frames)\n";

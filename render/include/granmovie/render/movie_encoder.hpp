@@ -23,10 +23,13 @@ struct MovieError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Defaults: ultrafast at CRF 18 encodes about 190 frames/s of 1024^2 paper
+// frames at 37 dB PSNR; slower presets make smaller files at lower speed
+// (tools/bench/bench_movie, README "Movies").
 struct MovieOptions {
   double fps = 30;
-  int crf = 23;                    // H.264 constant rate factor, 0 (lossless) .. 51
-  std::string preset = "veryfast"; // libx264 preset
+  int crf = 18;                     // H.264 constant rate factor, 0 (lossless) .. 51
+  std::string preset = "ultrafast"; // libx264 preset
 };
 
 // The libx264 presets, fastest first.

@@ -27,6 +27,8 @@ struct RenderStyle {
   double outline_width = 1.0;        // px
 };
 
+// One renderer per thread: it makes its OSMesa context current on the
+// calling thread at every render.
 class Renderer {
  public:
   Renderer();  // throws std::runtime_error if no OSMesa context can be made

@@ -57,8 +57,8 @@ struct OutputSpec {
   std::vector<double> snapshot_times;  // s; extra snapshots at these times (if frames exist)
   std::string movie;                // empty = none; .mp4/.mkv/.mov (H.264) or .gif
   double fps = 30;
-  int crf = 23;                     // H.264 quality: 0 lossless .. 51
-  std::string preset = "veryfast";  // libx264 preset
+  int crf = 18;                      // H.264 quality: 0 lossless .. 51
+  std::string preset = "ultrafast";  // libx264 preset
   std::string overlay = "time";     // on movie frames: "none", "time", "title" or "both"
 };
 
