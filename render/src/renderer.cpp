@@ -31,7 +31,16 @@ uniform vec2 size;
 out vec4 v_shape;
 out vec4 v_color;
 flat out float v_kind;
+uniform int points;
 void main() {
+  v_shape = shape;
+  v_color = color;
+  v_kind = kind;
+  if (points == 1) {  // a disk as one point sprite covering its square
+    gl_Position = vec4(shape.xy / size * 2.0 - 1.0, 0.0, 1.0);
+    gl_PointSize = 2.0 * (shape.z + 1.0);
+    return;
+  }
   vec2 corner = vec2(gl_VertexID & 1, gl_VertexID >> 1);
   vec2 lo, hi;
   if (kind < 0.5) {  // disk: centre (a, b), radius c; one pixel of margin for the edge
@@ -43,9 +52,6 @@ void main() {
   }
   vec2 p = mix(lo, hi, corner);
   gl_Position = vec4(p / size * 2.0 - 1.0, 0.0, 1.0);
-  v_shape = shape;
-  v_color = color;
-  v_kind = kind;
 }
 )";
 
@@ -89,8 +95,10 @@ struct Renderer::Impl {
   GLuint program = 0, vao = 0, vbo = 0;
   GLuint framebuffer = 0, colorbuffer = 0;  // our own target: OSMesa's window buffer misbehaves on resize
   int target_width = 0, target_height = 0;
-  GLint size_uniform = -1;
-  std::vector<Instance> instances;
+  GLint size_uniform = -1, points_uniform = -1;
+  float max_point_size = 0;
+  std::size_t point_count = 0;  // instances [0, point_count) are drawn as points
+  std::vector<Instance> instances, large;
 
   Impl() {
     context.bind(1, 1);  // only to make the context current; drawing goes to our framebuffer
@@ -106,6 +114,10 @@ struct Renderer::Impl {
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) throw std::runtime_error("renderer: shader program does not link");
     size_uniform = glGetUniformLocation(program, "size");
+    points_uniform = glGetUniformLocation(program, "points");
+    GLfloat range[2] = {0, 0};
+    glGetFloatv(GL_POINT_SIZE_RANGE, range);
+    max_point_size = range[1];
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
     glBindVertexArray(vao);
@@ -166,11 +178,23 @@ struct Renderer::Impl {
       // Periodic copies on every side the disk (or its edge) touches.
       const int x_shifts[2] = {0, x - reach < 0 ? 1 : (x + reach > w ? -1 : 0)};
       const int y_shifts[2] = {0, y - reach < 0 ? 1 : (y + reach > h ? -1 : 0)};
+      const bool sprite = 2.0 * reach <= max_point_size;
       for (int a = 0; a < (x_shifts[1] ? 2 : 1); ++a)
-        for (int b = 0; b < (y_shifts[1] ? 2 : 1); ++b)
-          instances.push_back({static_cast<float>(x + x_shifts[a] * w), static_cast<float>(y + y_shifts[b] * h),
-                               static_cast<float>(r), 0.0f, {c.r, c.g, c.b, 255}, 0.0f});
+        for (int b = 0; b < (y_shifts[1] ? 2 : 1); ++b) {
+          const double cx = x + x_shifts[a] * w, cy = y + y_shifts[b] * h;
+          // GL drops a point whose centre lies outside the image: such copies are quads.
+          const bool inside = cx >= 0 && cx < w && cy >= 0 && cy < h;
+          (sprite && inside ? instances : large)
+              .push_back({static_cast<float>(cx), static_cast<float>(cy), static_cast<float>(r), 0.0f,
+                          {c.r, c.g, c.b, 255}, 0.0f});
+        }
     }
+    // Disks that fit a point sprite are drawn as points (one vertex each, the
+    // cheapest primitive for llvmpipe at large N); larger ones, and the bands,
+    // as instanced quads after them.
+    point_count = instances.size();
+    instances.insert(instances.end(), large.begin(), large.end());
+    large.clear();
     if (style.reservoir_width > 0) {
       const double half = 0.5 * style.reservoir_width;
       for (double z : frame.reservoir_z) {
@@ -210,7 +234,20 @@ struct Renderer::Impl {
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)), instances.data(),
                  GL_STREAM_DRAW);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances.size()));
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    if (point_count > 0) {
+      glUniform1i(points_uniform, 1);
+      glVertexAttribDivisor(0, 0);
+      glVertexAttribDivisor(1, 0);
+      glVertexAttribDivisor(2, 0);
+      glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(point_count));
+    }
+    if (instances.size() > point_count) {
+      glUniform1i(points_uniform, 0);
+      for (GLuint k = 0; k < 3; ++k) glVertexAttribDivisor(k, 1);
+      glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances.size() - point_count),
+                                        static_cast<GLuint>(point_count));
+    }
     Image image;
     image.width = style.width;
     image.height = style.height;

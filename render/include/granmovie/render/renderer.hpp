@@ -7,8 +7,11 @@
 // lie within a * scale of its centre, with an anti-aliased edge one pixel wide
 // (coverage = clamp(a*scale - d + 1/2, 0, 1) at distance d). Disks that cross
 // an edge are drawn on every side they touch, corners included. Reservoir
-// lines span the full width at their heights. Each disk is one instanced quad
-// whose fragment shader computes the coverage.
+// lines span the full width at their heights. A disk is one point sprite (or,
+// when larger than the largest point or centred outside the image, one
+// instanced quad) whose fragment shader computes the coverage from the pixel
+// centre: sprites and quads give identical pixels, sprites cost a third less
+// at 10^6 disks (tools/bench/bench_render).
 
 #include <memory>
 #include <optional>
