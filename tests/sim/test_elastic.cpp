@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "granmovie/sim/initial_state.hpp"
 #include "granmovie/sim/simulation.hpp"
@@ -35,7 +36,9 @@ TEST(Elastic, EnergyConservedNoOverlapsMaxwellKurtosisOverAMillionCollisions) {
     kurtosis_per_frame.push_back(v4 / (v2 * v2));
   }
   const double drift = std::abs(simulation.kinetic_energy() - e0) / e0;
-  RecordProperty("energy_drift", std::to_string(drift));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", drift);
+  RecordProperty("energy_drift", text);
   EXPECT_LT(drift, 1e-10);
   EXPECT_LT((simulation.momentum() - p0).norm(), 1e-10);
   EXPECT_GE(simulation.min_contact_ratio(), 1.0 - 1e-9);

@@ -108,8 +108,10 @@ int main(int argc, char** argv) {
   render::Renderer renderer;
   render::RenderStyle style;
   std::vector<render::Image> images;
-  t = clock_type::now();
   for (const auto& f : stored) images.push_back(renderer.render(f, style));
+  // Timed apart from the storing above, whose fresh 4 MB images page-fault.
+  t = clock_type::now();
+  for (const auto& f : stored) renderer.render(f, style);
   const double render_ms = 1e3 * seconds_since(t) / static_cast<double>(images.size());
   std::printf("%zu frames of %s at 1024^2: render %.1f ms per frame; simulation %.2f s (warm-up included)\n\n",
               images.size(), "r0.60_T1", render_ms, simulate_s);

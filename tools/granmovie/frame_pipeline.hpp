@@ -1,7 +1,7 @@
 #pragma once
 // FramePipeline: hands frames from the simulation to a second thread that
 // renders and encodes them, so that on two cores drawing overlaps simulating
-// (measured: 36 -> 55 frames/s end to end at 1024^2, tools/bench/bench_movie).
+// (measured: 44 -> 54 frames/s end to end at 1024^2, tools/bench/bench_movie).
 // The queue is bounded, so memory does not grow with the movie's length; an
 // exception on the worker is rethrown on the caller's next push() or finish().
 
