@@ -20,3 +20,16 @@ set_tests_properties(cli.render PROPERTIES LABELS cli TIMEOUT 300)
 granmovie_add_test(test_movie_cli SOURCES cli/test_movie_cli.cpp LIBS granmovie::render LABELS cli)
 target_compile_definitions(test_movie_cli PRIVATE GRANMOVIE_BIN="$<TARGET_FILE:granmovie>")
 add_dependencies(test_movie_cli granmovie)
+
+# The paper's claims on shortened fixed-seed runs (draft quality, about 20 s on
+# 2 cores), and the full paper-quality reproduction (label "long").
+add_test(NAME paper.claims_draft
+  COMMAND ${CMAKE_COMMAND} -E env GRANMOVIE_BIN=$<TARGET_FILE:granmovie>
+          ${PROJECT_SOURCE_DIR}/tools/reproduce-paper --quality draft -o ${PROJECT_BINARY_DIR}/paper-draft
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(paper.claims_draft PROPERTIES LABELS "paper" TIMEOUT 600 RUN_SERIAL TRUE)
+add_test(NAME paper.reproduce_full
+  COMMAND ${CMAKE_COMMAND} -E env GRANMOVIE_BIN=$<TARGET_FILE:granmovie>
+          ${PROJECT_SOURCE_DIR}/tools/reproduce-paper --quality paper -o ${PROJECT_BINARY_DIR}/paper
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(paper.reproduce_full PROPERTIES LABELS "paper;long" TIMEOUT 1800 RUN_SERIAL TRUE)

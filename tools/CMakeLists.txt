@@ -5,10 +5,12 @@ add_executable(granmovie
   granmovie/compare_command.cpp
   granmovie/figure_command.cpp
   granmovie/movie_command.cpp
+  granmovie/profiles_command.cpp
   granmovie/figures.cpp
   granmovie/frame_pipeline.cpp
   granmovie/terminal.cpp)
 target_link_libraries(granmovie PRIVATE granmovie::sim granmovie::scene granmovie::io granmovie::render CLI11::CLI11 Threads::Threads
   granmovie::warnings)
+target_compile_definitions(granmovie PRIVATE GRANMOVIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(bench)

@@ -15,6 +15,7 @@ Command add_render_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_figure_command(CLI::App& app);
 Command add_movie_command(CLI::App& app);
+Command add_profiles_command(CLI::App& app);
 
 // Default tolerances of `granmovie compare` (README, "Image regression tests").
 inline constexpr int default_compare_threshold = 32;

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   commands["compare"] = granmovie::tools::add_compare_command(app);
   commands["figure"] = granmovie::tools::add_figure_command(app);
   commands["movie"] = granmovie::tools::add_movie_command(app);
+  commands["profiles"] = granmovie::tools::add_profiles_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,126 @@
+// granmovie profiles RUN.h5... [-o PLOT.png] [--csv OUT.csv] [--labels L...] [--title T]
+// The density and temperature profiles of runs: a table (CSV, written here)
+// and a plot like the paper's Figs. 2 and 3 (drawn by matplotlib through
+// tools/paper/plot_profiles.py, run with Debian's /usr/bin/python3).
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "granmovie/io/run_reader.hpp"
+
+namespace granmovie::tools {
+namespace {
+
+struct ProfilesOptions {
+  std::vector<std::string> runs, labels;
+  std::string plot, csv, title;
+};
+
+int write_csv(const ProfilesOptions& o) {
+  std::ofstream out(o.csv);
+  if (!out) {
+    std::cerr << "granmovie profiles: cannot write " << o.csv << '\n';
+    return 2;
+  }
+  out << "run,species,z_m,Z,density,density_error,temperature,temperature_error\n";
+  for (const auto& path : o.runs) {
+    io::RunReader run(path);
+    const auto p = run.profiles();
+    if (p.bins == 0) {
+      std::cerr << "granmovie profiles: " << path << ": the run has no profiles (its scene has no [profiles] table)\n";
+      return 2;
+    }
+    const double unit = run.scene().largest_radius();  // Z = z / a_L, the paper's axis
+    for (int k = 0; k < p.species; ++k)
+      for (int b = 0; b < p.bins; ++b) {
+        const auto at = static_cast<std::size_t>(k * p.bins + b);
+        char line[512];
+        std::snprintf(line, sizeof line, "%s,%s,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g\n", path.c_str(),
+                      run.scene().species[static_cast<std::size_t>(k)].name.c_str(), p.z[static_cast<std::size_t>(b)],
+                      p.z[static_cast<std::size_t>(b)] / unit, p.density[at], p.density_error[at], p.temperature[at],
+                      p.temperature_error[at]);
+        out << line;
+      }
+  }
+  out.close();
+  if (!out) {
+    std::cerr << "granmovie profiles: writing " << o.csv << " failed (disk full?)\n";
+    return 2;
+  }
+  return 0;
+}
+
+// Runs the plotting script without a shell (no quoting of user paths).
+int plot(const ProfilesOptions& o) {
+  const std::filesystem::path script = std::filesystem::path(GRANMOVIE_SOURCE_DIR) / "tools/paper/plot_profiles.py";
+  std::vector<std::string> args{"/usr/bin/python3", script.string(), o.plot};
+  args.insert(args.end(), o.runs.begin(), o.runs.end());
+  if (!o.labels.empty()) {
+    args.push_back("--labels");
+    args.insert(args.end(), o.labels.begin(), o.labels.end());
+  }
+  if (!o.title.empty()) args.insert(args.end(), {"--title", o.title});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    std::perror("granmovie profiles: fork");
+    return 2;
+  }
+  if (pid == 0) {
+    execv(argv[0], argv.data());
+    std::perror("granmovie profiles: cannot run /usr/bin/python3 (tools/install-deps installs it)");
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::cerr << "granmovie profiles: plotting failed (python3-matplotlib and python3-h5py are needed)\n";
+    return 2;
+  }
+  return 0;
+}
+
+int profiles(const ProfilesOptions& o) {
+  if (o.plot.empty() && o.csv.empty()) {
+    std::cerr << "granmovie profiles: nothing to do: give -o PLOT.png and/or --csv OUT.csv\n";
+    return 2;
+  }
+  if (!o.labels.empty() && o.labels.size() != o.runs.size()) {
+    std::cerr << "granmovie profiles: " << o.labels.size() << " labels for " << o.runs.size() << " runs\n";
+    return 2;
+  }
+  for (const auto& path : o.runs) {
+    io::RunReader run(path);  // a clear error for a bad file, before python sees it
+    if (run.profiles().bins == 0) {
+      std::cerr << "granmovie profiles: " << path << ": the run has no profiles (its scene has no [profiles] table)\n";
+      return 2;
+    }
+  }
+  if (!o.csv.empty())
+    if (const int code = write_csv(o)) return code;
+  return o.plot.empty() ? 0 : plot(o);
+}
+
+}  // namespace
+
+Command add_profiles_command(CLI::App& app) {
+  auto o = std::make_shared<ProfilesOptions>();
+  CLI::App* cmd = app.add_subcommand("profiles", "Plot (and tabulate) density and temperature profiles of runs");
+  cmd->add_option("runs", o->runs, "Run files (HDF5)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->plot, "Plot (PNG, PDF or SVG, by matplotlib)");
+  cmd->add_option("--csv", o->csv, "Table of the profiles");
+  cmd->add_option("--labels", o->labels, "One legend label per run (default: r or T2/T1)");
+  cmd->add_option("--title", o->title, "Figure title");
+  return [o] { return profiles(*o); };
+}
+
+}  // namespace granmovie::tools
