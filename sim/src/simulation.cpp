@@ -738,6 +738,7 @@ struct Simulation::Impl {
     out.samples = profile.samples;
     out.blocks = profile.blocks;
     for (int b = 0; b < B; ++b) out.z.push_back((b + 0.5) * height / B);
+    out.density_blocks.assign(static_cast<std::size_t>(profile.blocks) * S * B, std::numeric_limits<double>::quiet_NaN());
     for (int k = 0; k < S; ++k) {
       const double nk = static_cast<double>(scene.species[static_cast<std::size_t>(k)].count);
       for (int b = 0; b < B; ++b) {
@@ -749,6 +750,7 @@ struct Simulation::Impl {
           if (m == 0) continue;
           const std::size_t at = profile.index(blk, k, b);
           density.push_back(profile.count[at] / (static_cast<double>(m) * nk) * B);
+          out.density_blocks[at] = density.back();
           if (profile.count[at] > 0) temperature.push_back(profile.energy[at] / profile.count[at]);
           count += profile.count[at];
           energy_sum += profile.energy[at];

@@ -25,6 +25,7 @@ with h5py.File(path, "r") as f:
     for name in ("density", "temperature", "density_error", "temperature_error"):
         assert f["profiles/" + name].shape == (s, b), name
     assert np.allclose(f["profiles/density"][:].mean(axis=1), 1.0)
+    assert f["profiles/density_blocks"].shape == (f["profiles"].attrs["blocks"], s, b)
     m = f["series/time"].shape[0]
     assert f["series/temperature"].shape == (m, s)
     assert f["series/collisions"].dtype == np.int64

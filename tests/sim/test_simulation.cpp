@@ -67,6 +67,23 @@ TEST(Simulation, FramesAtExactTimesAndProfilesNormalised) {
     EXPECT_NEAR(mean / p.bins, 1.0, 1e-12);  // <n_k>/N_k * B averages to 1 over the bins
   }
   EXPECT_EQ(simulation.stats().profile_samples, 51);
+  // The stored blocks are the pieces the profile and its error are made of:
+  // 51 samples in 5 blocks (10 or 11 each), so the unweighted block mean is
+  // within 1/51 of the pooled mean, and the error is the blocks' standard error.
+  ASSERT_EQ(p.density_blocks.size(), static_cast<std::size_t>(5 * 2 * p.bins));
+  for (int k = 0; k < 2; ++k)
+    for (int b = 0; b < p.bins; ++b) {
+      double sum = 0, square = 0;
+      for (int blk = 0; blk < 5; ++blk) {
+        const double v = p.density_blocks[static_cast<std::size_t>((blk * 2 + k) * p.bins + b)];
+        sum += v;
+        square += v * v;
+      }
+      const double mean = sum / 5, var = (square / 5 - mean * mean) * 5 / 4;
+      const std::size_t at = static_cast<std::size_t>(k * p.bins + b);
+      EXPECT_NEAR(mean, p.density[at], 0.03 * p.density[at] + 1e-12);
+      EXPECT_NEAR(std::sqrt(std::max(var, 0.0) / 5), p.density_error[at], 1e-9 + 1e-6 * p.density_error[at]);
+    }
 }
 
 TEST(Simulation, NothingModelledThatTheSceneDoesNotAskFor) {

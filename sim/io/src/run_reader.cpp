@@ -102,6 +102,8 @@ sim::Profiles RunReader::profiles() const {
     p.density_error = read_dataset<double>(s.file, "profiles/density_error", s.context);
     p.temperature = read_dataset<double>(s.file, "profiles/temperature", s.context);
     p.temperature_error = read_dataset<double>(s.file, "profiles/temperature_error", s.context);
+    if (exists(s.file, "profiles/density_blocks"))  // absent from files written before it was added
+      p.density_blocks = read_dataset<double>(s.file, "profiles/density_blocks", s.context);
     Handle g = group_handle(H5Gopen2(s.file, "profiles", H5P_DEFAULT), s.context, "profiles");
     p.samples = read_integer_attribute(g, "samples", s.context);
     p.blocks = static_cast<int>(read_integer_attribute(g, "blocks", s.context));
