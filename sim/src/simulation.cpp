@@ -48,6 +48,16 @@ struct Prediction {
   Crossing crossing = Crossing::None;
 };
 
+// The last collision of a particle: with whom, and both counters right after
+// it. While neither counter has moved, the pair is separating or (at r = 0)
+// sliding apart in exact arithmetic; a "collide now" from rounding between
+// them is an artefact, and acting on it would repeat forever, since a collision
+// cannot change velocities by less than their rounding.
+struct LastContact {
+  std::int32_t partner = -1;
+  std::uint32_t own_counter = 0, partner_counter = 0;
+};
+
 struct Line {
   double z;           // m
   int reservoir;      // index into the scene's reservoirs; -1 for a passive band line
@@ -104,6 +114,7 @@ struct Simulation::Impl {
   std::vector<std::int32_t> species;
   std::vector<double> last_collision;       // s, local clock (TC model)
   std::vector<Prediction> pred;
+  std::vector<LastContact> last_contact;
 
   // Linked cells: cells no smaller than the largest contact distance, each a
   // fixed-size record [count, members...] (capacity from a packing bound), so
@@ -128,6 +139,9 @@ struct Simulation::Impl {
   std::int64_t events_since_reorigin = 0;
   std::int64_t reorigin_every = 0;
   RunStats stats;
+  std::int64_t collisions_at_origin = 0;  // stats.collisions at the last re-origin
+  double first_free_time = 0;             // s, per particle, over the first window with collisions
+  CollapseReport collapse;
 
   // Scheduled events: the k-th event of a kind is at warmup + k * interval.
   std::array<std::int64_t, static_cast<std::size_t>(Scheduled::Count)> scheduled_index{};
@@ -162,6 +176,7 @@ struct Simulation::Impl {
     }
     last_collision.assign(n, -never);
     pred.assign(n, Prediction{});
+    last_contact.assign(n, LastContact{});
     setup_cells();
     setup_lines();
     setup_observables();
@@ -311,11 +326,18 @@ struct Simulation::Impl {
       const Kinematics& b = kin[static_cast<std::size_t>(j)];
       const Vector2d dr = minimum_image(a.r - (b.r + b.v * (now - b.t)));
       const double t = contact_time(dr, a.v - b.v, a.radius + b.radius);
+      if (t == 0.0 && is_last_contact(i, j)) continue;  // rounding right after their own collision
       if (t < best) {
         best = t;
         partner = j;
       }
     }
+  }
+
+  bool is_last_contact(std::size_t i, std::int32_t j) const {
+    const LastContact& c = last_contact[i];
+    return c.partner == j && c.own_counter == kin[i].counter &&
+           c.partner_counter == kin[static_cast<std::size_t>(j)].counter;
   }
 
   void scan_neighbourhood(std::size_t i, double& best, std::int32_t& partner) const {
@@ -457,6 +479,8 @@ struct Simulation::Impl {
     last_collision[i] = last_collision[j] = now;
     ++kin[i].counter;
     ++kin[j].counter;
+    last_contact[i] = {static_cast<std::int32_t>(j), kin[i].counter, kin[j].counter};
+    last_contact[j] = {static_cast<std::int32_t>(i), kin[j].counter, kin[i].counter};
     ++stats.collisions;
     band_kick(i);
     band_kick(j);
@@ -655,7 +679,24 @@ struct Simulation::Impl {
     return false;
   }
 
+  // Inelastic collapse over the window since the last re-origin (see
+  // CollapseReport). A mean free path a million times below the smallest
+  // radius is four orders of magnitude beyond any dense but healthy gas.
+  bool collapsing() {
+    const std::int64_t c = stats.collisions - collisions_at_origin;
+    if (c == 0) return false;
+    double path = 0;
+    for (std::size_t i = 0; i < n; ++i) path += kin[i].v.norm();
+    path *= now;
+    const double free_path = path / (2.0 * static_cast<double>(c)) / scene.smallest_radius();
+    if (first_free_time == 0) first_free_time = static_cast<double>(n) * now / (2.0 * static_cast<double>(c));
+    if (free_path >= 1e-6) return false;
+    collapse = {origin + now, c, now, free_path, first_free_time};
+    return true;
+  }
+
   void reorigin() {
+    collisions_at_origin = stats.collisions;
     const double dt = now;
     for (std::size_t i = 0; i < n; ++i) {
       kin[i].t -= dt;
@@ -708,7 +749,13 @@ struct Simulation::Impl {
       } else {
         resolve_cell_crossing(s, p.crossing);
       }
-      if (++events_since_reorigin >= reorigin_every) reorigin();
+      if (++events_since_reorigin >= reorigin_every) {
+        if (collapsing()) {
+          status = RunStatus::Collapsed;
+          break;
+        }
+        reorigin();
+      }
       if ((stats.events & 4095) == 0) {
         if (callbacks.stop && callbacks.stop->load(std::memory_order_relaxed)) {
           status = RunStatus::Stopped;
@@ -786,6 +833,7 @@ RunStatus Simulation::run_until(double time, const RunCallbacks& callbacks) { re
 std::size_t Simulation::size() const { return impl_->n; }
 double Simulation::time() const { return impl_->origin + impl_->now; }
 const RunStats& Simulation::stats() const { return impl_->stats; }
+const CollapseReport& Simulation::collapse() const { return impl_->collapse; }
 Frame Simulation::frame() const { return impl_->make_frame(); }
 double Simulation::kinetic_energy() const { return impl_->total_energy(); }
 std::vector<double> Simulation::species_temperature() const { return impl_->species_temperature(); }

@@ -2,6 +2,7 @@
 // degenerate placements, the stable overlap rule.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "granmovie/sim/initial_state.hpp"
@@ -68,20 +69,23 @@ TEST(Simulation, FramesAtExactTimesAndProfilesNormalised) {
   }
   EXPECT_EQ(simulation.stats().profile_samples, 51);
   // The stored blocks are the pieces the profile and its error are made of:
-  // 51 samples in 5 blocks (10 or 11 each), so the unweighted block mean is
-  // within 1/51 of the pooled mean, and the error is the blocks' standard error.
+  // 51 samples in 5 blocks of 10 or 11, so the pooled mean is the blocks' mean
+  // weighted by w_b in {10/51, 11/51}: it differs from the plain mean by
+  // sum (w_b - 1/5)(d_b - mean), at most (0.8/51) sum |d_b - mean|. The error
+  // is the blocks' standard error.
   ASSERT_EQ(p.density_blocks.size(), static_cast<std::size_t>(5 * 2 * p.bins));
   for (int k = 0; k < 2; ++k)
     for (int b = 0; b < p.bins; ++b) {
-      double sum = 0, square = 0;
-      for (int blk = 0; blk < 5; ++blk) {
-        const double v = p.density_blocks[static_cast<std::size_t>((blk * 2 + k) * p.bins + b)];
-        sum += v;
-        square += v * v;
+      std::array<double, 5> d{};
+      for (int blk = 0; blk < 5; ++blk) d[static_cast<std::size_t>(blk)] = p.density_blocks[static_cast<std::size_t>((blk * 2 + k) * p.bins + b)];
+      double mean = 0, var = 0, spread = 0;
+      for (double v : d) mean += v / 5;
+      for (double v : d) {
+        var += (v - mean) * (v - mean) / 4;
+        spread += std::abs(v - mean);
       }
-      const double mean = sum / 5, var = (square / 5 - mean * mean) * 5 / 4;
       const std::size_t at = static_cast<std::size_t>(k * p.bins + b);
-      EXPECT_NEAR(mean, p.density[at], 0.03 * p.density[at] + 1e-12);
+      EXPECT_NEAR(mean, p.density[at], 0.8 / 51 * spread + 1e-12);
       EXPECT_NEAR(std::sqrt(std::max(var, 0.0) / 5), p.density_error[at], 1e-9 + 1e-6 * p.density_error[at]);
     }
 }

@@ -117,6 +117,18 @@ int run(const RunOptions& options) {
   if (pictures) pictures->finish();
   std::filesystem::path movie_file;
   if (movie) movie_file = movie->finish();  // a stopped run's movie plays up to its last frame
+  if (status == sim::RunStatus::Collapsed) {
+    const auto& c = simulation->collapse();
+    std::cerr << "granmovie run: " << options.scene << ": inelastic collapse at t = " << c.time << " s: "
+              << c.collisions << " collisions "
+              << (c.window > 0 ? "in " + std::to_string(c.window) + " s of simulated time" : std::string("with the clock stalled"))
+              << " (mean free path " << c.free_path << " of the smallest radius): collisions per unit time diverge and the run "
+              << "cannot go on. Use the TC model: set [collisions] tc, the time after a collision during which "
+              << "a disk's next collisions are elastic, e.g. tc = " << 0.02 * c.initial_free_time
+              << " (2 % of the mean free time of the first window, " << c.initial_free_time
+              << " s). The partial run is in " << written.string() << " (attribute complete = 0)\n";
+    return 3;
+  }
   if (!complete) {
     std::cerr << "granmovie run: stopped at t = " << simulation->time() << " s; the partial run is in "
               << written.string() << " (attribute complete = 0)";

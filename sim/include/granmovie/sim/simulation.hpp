@@ -9,7 +9,7 @@
 //
 // Design, after Lubachevsky and after Smallenburg's EDMD:
 //  - one pending event per particle: the earliest of its best collision and its
-//    next crossing, kept in a tournament-tree EventQueue with one slot per
+//    next crossing, kept in a calendar EventQueue with one slot per
 //    particle and one per scheduled kind;
 //  - local clocks: a particle is advanced only when an event touches it;
 //  - stale predictions are found by counters: a particle's counter grows
@@ -52,7 +52,22 @@ struct RunCallbacks {
   const std::atomic<bool>* stop = nullptr;        // set to stop the run early
 };
 
-enum class RunStatus { Completed, Stopped };
+// Collapsed: inelastic collapse (see CollapseReport); the run stops there.
+enum class RunStatus { Completed, Stopped, Collapsed };
+
+// Inelastic collapse: a group of disks colliding ever more often, so that
+// collisions per unit simulated time diverge and the clock stalls. Detected
+// once per re-origin window (8N + 4096 events) from the mean free path over
+// the window, sum_i |v_i| dt / (2 collisions): a gas, however dense, keeps it
+// at a fair fraction of the gaps between disks (about 0.03 diameters at area
+// fraction 0.8); a collapse drives it to zero geometrically.
+struct CollapseReport {
+  double time = 0;                // s, when it was detected
+  std::int64_t collisions = 0;    // in the window
+  double window = 0;              // s, simulated time the window spanned
+  double free_path = 0;           // over the window, in units of the smallest radius
+  double initial_free_time = 0;   // s, mean free time in the first window (a scale for tc)
+};
 
 class Simulation {
  public:
@@ -73,6 +88,8 @@ class Simulation {
   std::size_t size() const;
   double time() const;  // s, simulated
   const RunStats& stats() const;
+  // Filled when run() returned Collapsed.
+  const CollapseReport& collapse() const;
   // All particles at the current time (positions wrapped into the box).
   Frame frame() const;
   double kinetic_energy() const;                    // sum m v^2 / 2, mass-unit (m/s)^2
