@@ -4,7 +4,7 @@ granmovie_add_test(test_sim
   SOURCES sim/test_collision.cpp sim/test_event_queue.cpp sim/test_thermostat.cpp sim/test_simulation.cpp
   LIBS granmovie::sim)
 granmovie_add_test(test_sim_validation
-  SOURCES sim/test_elastic.cpp sim/test_cooling.cpp
+  SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp
   LIBS granmovie::sim LABELS validation)
 granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp LIBS granmovie::scene)
 granmovie_add_test(test_io SOURCES io/test_run_file.cpp LIBS granmovie::io granmovie::scene)

@@ -83,6 +83,79 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
   return position;
 }
 
+std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std::vector<std::int32_t>& species,
+                                                  Rng& rng) {
+  const double nu = scene.area_fraction();
+  if (nu > max_area_fraction) {
+    std::ostringstream msg;
+    msg << "area fraction " << nu << " is above " << max_area_fraction
+        << ": disordered disks jam near 0.84 (random close packing), so no random start is possible";
+    throw InfeasibleError(msg.str());
+  }
+  // Random insertion at a feasible size first.
+  Scene shrunk = scene;
+  const double shrink = std::sqrt(std::min(1.0, 0.45 / nu));
+  for (auto& sp : shrunk.species) sp.radius *= shrink;
+  std::vector<Eigen::Vector2d> r = random_positions(shrunk, species, rng);
+
+  const std::size_t n = r.size();
+  const double inflate = 1.0 + 1e-6;
+  std::vector<double> a(n);
+  for (std::size_t i = 0; i < n; ++i) a[i] = scene.species[static_cast<std::size_t>(species[i])].radius * inflate;
+  const double side = 2.0 * scene.largest_radius() * inflate;
+  const int nx = std::max(1, static_cast<int>(scene.width / side));
+  const int nz = std::max(1, static_cast<int>(scene.height / side));
+  // Distinct neighbour offsets (fewer than 3 cells in a direction: fewer offsets).
+  auto offsets = [](int count) { return count >= 3 ? std::vector<int>{-1, 0, 1} : count == 2 ? std::vector<int>{0, 1} : std::vector<int>{0}; };
+  const std::vector<int> off_x = offsets(nx), off_z = offsets(nz);
+  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz));
+  std::vector<Eigen::Vector2d> push(n);
+  auto wrap = [](double x, double l) { x -= l * std::floor(x / l); return x < l ? x : 0.0; };
+
+  const int max_sweeps = 200000;
+  for (int sweep = 0; sweep < max_sweeps; ++sweep) {
+    for (auto& c : grid) c.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const int cx = std::min(nx - 1, static_cast<int>(r[i].x() / scene.width * nx));
+      const int cz = std::min(nz - 1, static_cast<int>(r[i].y() / scene.height * nz));
+      grid[static_cast<std::size_t>(cz) * nx + cx].push_back(static_cast<std::uint32_t>(i));
+    }
+    std::fill(push.begin(), push.end(), Eigen::Vector2d::Zero());
+    bool overlap = false;
+    for (int cz = 0; cz < nz; ++cz)
+      for (int cx = 0; cx < nx; ++cx)
+        for (std::uint32_t i : grid[static_cast<std::size_t>(cz) * nx + cx])
+          for (int dz : off_z)
+            for (int dx : off_x) {
+              const int x = (cx + dx + nx) % nx, z = (cz + dz + nz) % nz;
+              for (std::uint32_t j : grid[static_cast<std::size_t>(z) * nx + x]) {
+                if (j <= i) continue;  // each pair once
+                Eigen::Vector2d d = r[i] - r[j];
+                d.x() -= scene.width * std::nearbyint(d.x() / scene.width);
+                d.y() -= scene.height * std::nearbyint(d.y() / scene.height);
+                const double sigma = a[i] + a[j], dist = d.norm();
+                if (dist >= sigma) continue;
+                overlap = true;
+                const Eigen::Vector2d normal = dist > 0 ? Eigen::Vector2d(d / dist) : Eigen::Vector2d(1, 0);
+                // Half the overlap per sweep, shared inversely to the disks' areas,
+                // aiming a little beyond contact so that a pair clears in a few sweeps
+                // rather than approaching contact geometrically.
+                const double ai2 = a[i] * a[i], aj2 = a[j] * a[j];
+                const double step = 0.5 * (sigma * (1 + 1e-4) - dist) / (ai2 + aj2);
+                push[i] += normal * (step * aj2);
+                push[j] -= normal * (step * ai2);
+              }
+            }
+    if (!overlap) return r;
+    for (std::size_t i = 0; i < n; ++i)
+      r[i] = Eigen::Vector2d(wrap(r[i].x() + push[i].x(), scene.width), wrap(r[i].y() + push[i].y(), scene.height));
+  }
+  std::ostringstream msg;
+  msg << "compression to area fraction " << nu << " did not converge in " << max_sweeps
+      << " sweeps (the disks jam); lower the area fraction";
+  throw InfeasibleError(msg.str());
+}
+
 std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& mass, double temperature, Rng& rng) {
   const std::size_t n = mass.size();
   std::vector<Eigen::Vector2d> v(n);
@@ -154,7 +227,8 @@ InitialState make_initial_state(const Scene& scene) {
   Rng rng(scene.seed);
   InitialState state;
   state.species = species_list(scene);
-  state.position = random_positions(scene, state.species, rng);
+  state.position = scene.area_fraction() > max_random_area_fraction ? compressed_positions(scene, state.species, rng)
+                                                                    : random_positions(scene, state.species, rng);
   sort_by_cell(scene, state);
   std::vector<double> mass(state.species.size());
   for (std::size_t i = 0; i < mass.size(); ++i) mass[i] = scene.species_mass(static_cast<std::size_t>(state.species[i]));

@@ -140,7 +140,7 @@ struct Simulation::Impl {
   std::int64_t reorigin_every = 0;
   RunStats stats;
   std::int64_t collisions_at_origin = 0;  // stats.collisions at the last re-origin
-  double first_free_time = 0;             // s, per particle, over the first window with collisions
+  double initial_free_time = 0;           // s, Enskog's, at the start (for collapse reports)
   CollapseReport collapse;
 
   // Scheduled events: the k-th event of a kind is at warmup + k * interval.
@@ -183,6 +183,7 @@ struct Simulation::Impl {
     // Re-origin after a few events per particle: times then stay within some
     // mean free times of zero, and the O(N) shift costs nothing on average.
     reorigin_every = 8 * static_cast<std::int64_t>(n) + 4096;
+    initial_free_time = enskog_free_time();
     for (std::size_t i = 0; i < n; ++i) predict(i);
     for (std::size_t k = 0; k < static_cast<std::size_t>(Scheduled::Count); ++k) reschedule(static_cast<Scheduled>(k));
     stop_at = scene.end_time();
@@ -421,12 +422,16 @@ struct Simulation::Impl {
 
   // --- resolutions -------------------------------------------------------------
 
+  // Every change of a velocity is a trajectory change: the counter moves, so
+  // predictions made with the old velocity, and the particle's last contact,
+  // are no longer trusted.
   void change_velocity(std::size_t i, const Vector2d& v) {
     if (track_energy) {
       integrate_energy();
       energy += 0.5 * mass[i] * (v.squaredNorm() - kin[i].v.squaredNorm());
     }
     kin[i].v = v;
+    ++kin[i].counter;
   }
 
   void integrate_energy() {
@@ -554,7 +559,6 @@ struct Simulation::Impl {
     const bool passes = up ? v.y() > 0 : v.y() < 0;
     if (passes) band[i] = static_cast<std::int32_t>(band_beyond);
     change_velocity(i, v);
-    ++kin[i].counter;
     ++stats.reservoir_crossings;
     predict(i);
   }
@@ -689,10 +693,25 @@ struct Simulation::Impl {
     for (std::size_t i = 0; i < n; ++i) path += kin[i].v.norm();
     path *= now;
     const double free_path = path / (2.0 * static_cast<double>(c)) / scene.smallest_radius();
-    if (first_free_time == 0) first_free_time = static_cast<double>(n) * now / (2.0 * static_cast<double>(c));
     if (free_path >= 1e-6) return false;
-    collapse = {origin + now, c, now, free_path, first_free_time};
+    collapse = {origin + now, c, now, free_path, initial_free_time};
     return true;
+  }
+
+  // Enskog's mean free time 1 / (2 n sigma <|v_rel|> g) for the state at hand,
+  // with the mean contact distance, <|v_rel|> = sqrt(pi T <1/m>) and
+  // Henderson's contact value g at the total area fraction.
+  double enskog_free_time() const {
+    double sigma = 0, inverse_mass = 0, kinetic = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      sigma += 2 * kin[i].radius;
+      inverse_mass += 1 / mass[i];
+      kinetic += 0.5 * mass[i] * kin[i].v.squaredNorm();
+    }
+    const double count = static_cast<double>(n), nu = scene.area_fraction();
+    const double g = (1 - 7 * nu / 16) / ((1 - nu) * (1 - nu));
+    const double speed = std::sqrt(std::numbers::pi * (kinetic / count) * (inverse_mass / count));
+    return 1 / (2 * (count / (width * height)) * (sigma / count) * speed * g);
   }
 
   void reorigin() {

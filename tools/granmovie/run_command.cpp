@@ -125,7 +125,7 @@ int run(const RunOptions& options) {
               << " (mean free path " << c.free_path << " of the smallest radius): collisions per unit time diverge and the run "
               << "cannot go on. Use the TC model: set [collisions] tc, the time after a collision during which "
               << "a disk's next collisions are elastic, e.g. tc = " << 0.02 * c.initial_free_time
-              << " (2 % of the mean free time of the first window, " << c.initial_free_time
+              << " (2 % of the initial mean free time by Enskog, " << c.initial_free_time
               << " s). The partial run is in " << written.string() << " (attribute complete = 0)\n";
     return 3;
   }

@@ -31,6 +31,19 @@ inline constexpr double max_random_area_fraction = 0.5;
 std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vector<std::int32_t>& species,
                                               Rng& rng);
 
+// Dense starts, above max_random_area_fraction and up to max_area_fraction:
+// random insertion of the disks shrunk to area fraction 0.45, then all grown
+// to full size at once and their overlaps relaxed — every overlapping pair
+// pushed apart along its normal, in Jacobi sweeps (gradient descent on a
+// harmonic overlap energy), the lighter disk moving more. Below jamming
+// (random close packing, about 0.84 in 2D) the energy has zero-overlap
+// minima and the sweeps reach one; disks are inflated by 1e-6 while relaxing (and pushed 1e-4 beyond contact),
+// so that the final gaps are clear of rounding. Fails with InfeasibleError
+// when it does not converge.
+inline constexpr double max_area_fraction = 0.84;
+std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std::vector<std::int32_t>& species,
+                                                  Rng& rng);
+
 // Gaussian components of variance T/m, total momentum removed, then scaled so
 // that the kinetic energy is exactly N T (T = m <v^2> / 2 per particle in 2D).
 std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& mass, double temperature, Rng& rng);
@@ -38,7 +51,8 @@ std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& ma
 // Species index per particle, in scene order (species 0 first).
 std::vector<std::int32_t> species_list(const Scene& scene);
 
-// Random positions and Maxwellian velocities; particles numbered along the
+// Random positions (random insertion, or compression for dense starts) and
+// Maxwellian velocities; particles numbered along the
 // cells in Z-order (for memory locality), so species are interleaved in the numbering.
 InitialState make_initial_state(const Scene& scene);
 

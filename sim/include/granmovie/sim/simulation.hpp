@@ -66,7 +66,7 @@ struct CollapseReport {
   std::int64_t collisions = 0;    // in the window
   double window = 0;              // s, simulated time the window spanned
   double free_path = 0;           // over the window, in units of the smallest radius
-  double initial_free_time = 0;   // s, mean free time in the first window (a scale for tc)
+  double initial_free_time = 0;   // s, Enskog's mean free time of the initial state (a scale for tc)
 };
 
 class Simulation {
