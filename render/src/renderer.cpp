@@ -59,12 +59,14 @@ const char* fragment_source = R"(#version 330 core
 in vec4 v_shape;
 in vec4 v_color;
 flat in float v_kind;
+uniform int antialias;
 out vec4 out_color;
 void main() {
   vec2 p = gl_FragCoord.xy;  // pixel centre
   float coverage;
   if (v_kind < 0.5) {
-    coverage = clamp(v_shape.z - distance(p, v_shape.xy) + 0.5, 0.0, 1.0);
+    float inside = v_shape.z - distance(p, v_shape.xy);
+    coverage = antialias == 1 ? clamp(inside + 0.5, 0.0, 1.0) : (inside >= 0.0 ? 1.0 : 0.0);
   } else {
     vec2 inside = min(p - v_shape.xy, v_shape.zw - p) + 0.5;
     coverage = clamp(inside.x, 0.0, 1.0) * clamp(inside.y, 0.0, 1.0);
@@ -95,7 +97,7 @@ struct Renderer::Impl {
   GLuint program = 0, vao = 0, vbo = 0;
   GLuint framebuffer = 0, colorbuffer = 0;  // our own target: OSMesa's window buffer misbehaves on resize
   int target_width = 0, target_height = 0;
-  GLint size_uniform = -1, points_uniform = -1;
+  GLint size_uniform = -1, points_uniform = -1, antialias_uniform = -1;
   float max_point_size = 0;
   std::size_t point_count = 0;  // instances [0, point_count) are drawn as points
   std::vector<Instance> instances, large;
@@ -115,6 +117,7 @@ struct Renderer::Impl {
     if (!ok) throw std::runtime_error("renderer: shader program does not link");
     size_uniform = glGetUniformLocation(program, "size");
     points_uniform = glGetUniformLocation(program, "points");
+    antialias_uniform = glGetUniformLocation(program, "antialias");
     GLfloat range[2] = {0, 0};
     glGetFloatv(GL_POINT_SIZE_RANGE, range);
     max_point_size = range[1];
@@ -230,6 +233,7 @@ struct Renderer::Impl {
     glClear(GL_COLOR_BUFFER_BIT);
     glUseProgram(program);
     glUniform2f(size_uniform, static_cast<float>(style.width), static_cast<float>(style.height));
+    glUniform1i(antialias_uniform, style.antialias ? 1 : 0);
     glBindVertexArray(vao);
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)), instances.data(),

@@ -34,6 +34,28 @@ msg=$("$bin" run "$scene" --set species.small.count=100000 -o "$work/d" 2>&1); c
 [ $code -eq 2 ] || fail "infeasible packing exited $code"
 echo "$msg" | grep -q "close-packing\|random insertion" || fail "message: $msg"
 
+# Inelastic collapse: r = 0.3 without TC stops at once with exit 3, a message
+# naming the TC model, and a partial file; with TC the run completes.
+msg=$("$bin" run "$scene" -o "$work/f" --set collisions.restitution=0.3 --set run.duration=5 --quiet 2>&1); code=$?
+[ $code -eq 3 ] || fail "collapsing run exited $code"
+echo "$msg" | grep -q "inelastic collapse at t = .*set \[collisions\] tc" || fail "message: $msg"
+[ -f "$work/f/run.h5.partial" ] && [ ! -e "$work/f/run.h5" ] || fail "a collapsed run must leave only a partial file"
+"$bin" run "$scene" -o "$work/g" --set collisions.restitution=0.3 --set collisions.tc=1e-5 --set run.duration=1 --quiet \
+  || fail "the same run with TC exited $?"
+
+# Quality presets: draft records 1/16 of the duration; --set wins over the preset.
+"$bin" run "$scene" -o "$work/h" --quality draft --quiet || fail "draft run exited $?"
+"$bin" run "$scene" -o "$work/i" --quality draft --set run.duration=0.3 --quiet || fail "draft run with --set exited $?"
+duration() {  # [run] duration of the scene stored in a run file
+  /usr/bin/python3 -c "import h5py, sys, tomllib; print(tomllib.loads(h5py.File(sys.argv[1]).attrs['scene'])['run']['duration'])" "$1"
+}
+base=$(/usr/bin/python3 -c "import sys, tomllib; print(tomllib.load(open(sys.argv[1], 'rb'))['run']['duration'])" "$scene")
+/usr/bin/python3 -c "import sys; sys.exit(abs(float(sys.argv[1]) - float(sys.argv[2]) / 16) > 1e-12)" "$(duration "$work/h/run.h5")" "$base" \
+  || fail "draft duration $(duration "$work/h/run.h5") is not $base / 16"
+[ "$(duration "$work/i/run.h5")" = "0.3" ] || fail "--set did not win over the preset"
+msg=$("$bin" run "$scene" -o "$work/j" --quality best 2>&1); code=$?
+[ $code -eq 2 ] || fail "bad --quality exited $code"
+
 # Interrupted: SIGINT stops the run, the file is readable but not complete.
 "$bin" run "$scene" -o "$work/e" --set run.duration=1000 --set frames.interval=0.1 --quiet &
 pid=$!

@@ -19,6 +19,7 @@ render::RenderStyle style_of(const sim::RenderSpec& spec) {
   s.reservoir_width = spec.reservoir_width;
   s.outline = spec.outline;
   s.outline_width = spec.outline_width;
+  s.antialias = spec.antialias;
   return s;
 }
 

@@ -1,6 +1,8 @@
 // granmovie run SCENE.toml [-o DIR] [--set table.key=value]... [--quiet]
 // Simulates a scene and writes DIR/<output.hdf5> (DESIGN.md section 3).
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,8 +26,41 @@ struct RunOptions {
   std::string scene;
   std::string out_dir = ".";
   std::vector<std::string> overrides;
+  std::string quality = "paper";
   bool quiet = false;
 };
+
+// Quality presets: points on the cost-against-error curves of the trade-off
+// report (tools/bench/tradeoffs, README). "paper" is the scene as written (the
+// paper scenes' durations hold errors of rho_L near 3 % of its peak); the
+// others shorten the recording, errors growing as 1/sqrt(duration):
+//   standard  duration / 4                                  (errors x 2)
+//   draft     duration / 16, warm-up / 2, frame interval x 2 (errors x 4)
+// Keys given with --set win over the preset.
+std::vector<std::string> quality_overrides(const sim::Scene& scene, const std::string& quality,
+                                           const std::vector<std::string>& user) {
+  auto given = [&](const std::string& key) {
+    return std::any_of(user.begin(), user.end(), [&](const std::string& o) { return o.rfind(key + "=", 0) == 0; });
+  };
+  std::vector<std::string> out;
+  auto set = [&](const std::string& key, double value) {
+    if (given(key)) return;
+    char digits[32];
+    const auto end = std::to_chars(digits, digits + sizeof digits, value).ptr;  // shortest exact form
+    out.push_back(key + "=" + std::string(digits, end));
+  };
+  // (The scene was loaded with the user's --set: a given duration is final.)
+  const double duration = given("run.duration") ? scene.duration : scene.duration / (quality == "draft" ? 16 : 4);
+  set("run.duration", duration);
+  // Sampling intervals may not exceed the duration.
+  double frames = scene.frame_interval.value_or(0) * (quality == "draft" ? 2 : 1);
+  if (scene.frame_interval && (quality == "draft" || frames > duration)) set("frames.interval", std::min(frames, duration));
+  if (scene.profiles && scene.profiles->interval > duration) set("profiles.interval", duration);
+  if (scene.series_interval && *scene.series_interval > duration) set("series.interval", duration);
+  if (quality == "draft") set("run.warmup", scene.warmup / 2);
+  out.insert(out.end(), user.begin(), user.end());
+  return out;
+}
 
 std::string progress_text(const sim::Progress& p) {
   const double rate = p.stats.wall_seconds > 0 ? static_cast<double>(p.stats.collisions) / p.stats.wall_seconds : 0;
@@ -56,6 +91,8 @@ int run(const RunOptions& options) {
   sim::Scene scene;
   try {
     scene = scene::load_scene_file(options.scene, options.overrides);
+    if (options.quality != "paper")
+      scene = scene::load_scene_file(options.scene, quality_overrides(scene, options.quality, options.overrides));
   } catch (const scene::SceneError& e) {
     std::cerr << "granmovie run: " << e.what() << '\n';
     return 2;
@@ -153,6 +190,10 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("scene", options->scene, "Scene file (TOML)")->required();
   cmd->add_option("-o,--output", options->out_dir, "Output folder (created if missing)");
   cmd->add_option("--set", options->overrides, "Override a scene key: table.key=value (repeatable)");
+  cmd->add_option("--quality", options->quality,
+                  "paper: the scene as written; standard: duration / 4; draft: duration / 16, warm-up / 2, "
+                  "frame interval x 2")
+      ->check(CLI::IsMember({"draft", "standard", "paper"}));
   cmd->add_flag("-q,--quiet", options->quiet, "No progress and no summary");
   return [options] { return run(*options); };
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The paper's claims, turned into measured statements with PASS/FAIL.
 
-    claims.py RUNS_DIR OUT.md [--quality draft|paper]
+    claims.py RUNS_DIR OUT.md [--quality draft|standard|paper]
 
 RUNS_DIR holds one folder per run of the paper, named like the scenes in
 assets/scenes/paper/ (r1.00_T1, r0.99_T9, ...), each with its run.h5.
@@ -175,7 +175,7 @@ def linearity(run):
 def main():
     args = sys.argv[1:]
     quality = "paper"
-    if len(args) == 4 and args[2] == "--quality" and args[3] in ("draft", "paper"):
+    if len(args) == 4 and args[2] == "--quality" and args[3] in ("draft", "standard", "paper"):
         quality = args[3]
         args = args[:2]
     if len(args) != 2:
@@ -204,7 +204,7 @@ def main():
         rows.append(("Statistics: the error of ρ_L is below 3 % of its peak in every run, "
                      "and the blocks outlast the correlation time", text, "PASS" if met else "NOT MET"))
     else:
-        rows.append(("Statistics (draft quality: not held to the 3 % of the paper quality)", text, "—"))
+        rows.append((f"Statistics ({quality} quality: not held to the 3 % of the paper quality)", text, "—"))
 
     # The slow mode behind unconverged errors at T2/T1 = 1: the two gaps are
     # equivalent, and large disks move between them over many seconds.

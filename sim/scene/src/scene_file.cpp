@@ -115,6 +115,14 @@ class TableReader {
     return s->get();
   }
 
+  std::optional<bool> boolean(std::string_view name) {
+    const toml::node* n = node(name);
+    if (!n) return std::nullopt;
+    auto b = n->as_boolean();
+    if (!b) fail_at(n, name, "expected true or false, got " + type_name(*n));
+    return b->get();
+  }
+
   std::optional<Rgb> color(std::string_view name) {
     const toml::node* n = node(name);
     if (!n) return std::nullopt;
@@ -293,7 +301,9 @@ void read_render(TableReader& top, Scene& scene, const std::string& source) {
   render.reservoir_width = r.number_or("reservoir_width", render.reservoir_width, "a non-negative width (px)", non_negative);
   render.outline = r.color("outline");
   render.outline_width = r.number_or("outline_width", render.outline_width, "a non-negative width (px)", non_negative);
-  r.finish({"width", "height", "background", "reservoir_color", "reservoir_width", "outline", "outline_width"});
+  render.antialias = r.boolean("antialias").value_or(render.antialias);
+  r.finish({"width", "height", "background", "reservoir_color", "reservoir_width", "outline", "outline_width",
+            "antialias"});
 }
 
 void read_output(TableReader& top, Scene& scene, const std::string& source) {

@@ -28,6 +28,7 @@ struct RenderStyle {
   double reservoir_width = 1.5;      // px; 0 = no lines
   std::optional<Rgb> outline;        // box outline, none by default
   double outline_width = 1.0;        // px
+  bool antialias = true;             // false: a pixel is covered or not (disks only)
 };
 
 // One renderer per thread: it makes its OSMesa context current on the

@@ -49,6 +49,7 @@ struct RenderSpec {
   double reservoir_width = 1.5;     // px
   std::optional<Rgb> outline;       // box outline colour; none = no outline
   double outline_width = 1.0;       // px
+  bool antialias = true;            // false: hard disk edges (for the trade-off report)
 };
 
 struct OutputSpec {
