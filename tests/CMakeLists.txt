@@ -34,3 +34,17 @@ add_test(NAME paper.reproduce_full
           ${PROJECT_SOURCE_DIR}/tools/reproduce-paper --quality paper -o ${PROJECT_BINARY_DIR}/paper
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper.reproduce_full PROPERTIES LABELS "paper;long" TIMEOUT 1800 RUN_SERIAL TRUE)
+
+# The trade-off report (tools/bench/tradeoffs): shortened runs in the default
+# suite (about 70 s: the script and every run it makes still work; its numbers
+# are not measurements), the measured report under "long".
+add_test(NAME bench.tradeoffs_quick
+  COMMAND ${CMAKE_COMMAND} -E env GRANMOVIE_BIN_DIR=$<TARGET_FILE_DIR:granmovie>
+          ${PROJECT_SOURCE_DIR}/tools/bench/tradeoffs --quick -o ${PROJECT_BINARY_DIR}/tradeoffs-quick
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench.tradeoffs_quick PROPERTIES LABELS "bench" TIMEOUT 600 RUN_SERIAL TRUE)
+add_test(NAME bench.tradeoffs
+  COMMAND ${CMAKE_COMMAND} -E env GRANMOVIE_BIN_DIR=$<TARGET_FILE_DIR:granmovie>
+          ${PROJECT_SOURCE_DIR}/tools/bench/tradeoffs -o ${PROJECT_BINARY_DIR}/tradeoffs
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench.tradeoffs PROPERTIES LABELS "bench;long" TIMEOUT 3600 RUN_SERIAL TRUE)
