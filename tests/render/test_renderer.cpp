@@ -53,28 +53,105 @@ render::RenderStyle style(int w, int h) {
 
 }  // namespace
 
+const render::DiskPass both_passes[] = {render::DiskPass::sprites, render::DiskPass::grid};
+
+const char* name(render::DiskPass pass) { return pass == render::DiskPass::grid ? "grid pass" : "sprites"; }
+
 TEST(Renderer, DiskAreaAndCentroidMatchPositionAndRadius) {
   // A box of 1 m on 200 px: scale 200 px/m. Disks at sub-pixel positions.
-  for (double r_px : {3.3, 10.0, 27.6}) {
-    Frame f = test::empty_frame(1.0, 1.0);
-    f.species_radius = {r_px / 200.0, 0.1};
-    const double x = 0.4123, z = 0.5871;
-    test::add_disk(f, x, z, 0);
-    const auto img = renderer().render(f, style(200, 200));
-    const Blob b = measure(img, 0, 0, 200, 200);
-    EXPECT_NEAR(b.area, std::numbers::pi * r_px * r_px, 0.01 * std::numbers::pi * r_px * r_px + 1.0) << r_px;
-    EXPECT_NEAR(b.cx, x * 200, 0.02) << r_px;
-    EXPECT_NEAR(b.cy, z * 200, 0.02) << r_px;
-  }
+  for (const auto pass : both_passes)
+    for (double r_px : {3.3, 10.0, 27.6}) {
+      Frame f = test::empty_frame(1.0, 1.0);
+      f.species_radius = {r_px / 200.0, 0.1};
+      const double x = 0.4123, z = 0.5871;
+      test::add_disk(f, x, z, 0);
+      auto s = style(200, 200);
+      s.disk_pass = pass;
+      const auto img = renderer().render(f, s);
+      const Blob b = measure(img, 0, 0, 200, 200);
+      EXPECT_NEAR(b.area, std::numbers::pi * r_px * r_px, 0.01 * std::numbers::pi * r_px * r_px + 1.0) << r_px << name(pass);
+      EXPECT_NEAR(b.cx, x * 200, 0.02) << r_px << name(pass);
+      EXPECT_NEAR(b.cy, z * 200, 0.02) << r_px << name(pass);
+    }
 }
 
-TEST(Renderer, PeriodicCopiesAppearWhereTheyMust) {
+TEST(Renderer, SubPixelDisksKeepTheirArea) {
+  // 400 isolated disks of radius 0.15 to 0.45 px at random sub-pixel offsets
+  // on a 20 px grid: over the offsets, the mean ink of a disk is its area
+  // (the ramp alone would give pi (r + 1/2)^3 / 3: 2.9 times too much at 0.2 px).
+  for (const auto pass : both_passes)
+    for (double r_px : {0.15, 0.25, 0.45}) {
+      Frame f = test::empty_frame(1.0, 1.0);
+      f.species_radius = {r_px / 400.0, 0.1};
+      std::uint64_t state = 12345;
+      auto uniform = [&] {  // a small LCG: reproducible offsets
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<double>(state >> 11) / 9007199254740992.0;
+      };
+      for (int i = 0; i < 20; ++i)
+        for (int j = 0; j < 20; ++j) test::add_disk(f, (20.0 * i + 5 + uniform()) / 400.0, (20.0 * j + 5 + uniform()) / 400.0, 0);
+      auto s = style(400, 400);
+      s.disk_pass = pass;
+      s.reservoir_width = 0;
+      const Blob b = measure(renderer().render(f, s), 0, 0, 400, 400);
+      const double area = 400 * std::numbers::pi * r_px * r_px;
+      EXPECT_NEAR(b.area / area, 1.0, 0.03) << r_px << ' ' << name(pass);
+    }
+}
+
+TEST(Renderer, GridPassAgreesWithSpritesExceptWhereDisksShareAPixel) {
+  // A frame of the paper's r = 0.9 run with 1,296 disks at 256 px (radii of
+  // 1.6 and 3.2 px, touching pairs in its clusters): where one disk covers a
+  // pixel the two passes compute the same coverage; where two do, sprites
+  // composite them in drawing order and the grid pass adds their coverages.
+  auto scene = scene::load_scene_file("assets/scenes/paper/r0.90_T1.toml", {"run.warmup=0", "run.duration=1.0"});
+  sim::Simulation simulation(scene);
+  simulation.run();
+  const Frame f = simulation.frame();
+  auto s = style(256, 256);
+  s.reservoir_width = 0;
+  s.disk_pass = render::DiskPass::sprites;
+  const auto sprites = renderer().render(f, s);
+  s.disk_pass = render::DiskPass::grid;
+  const auto grid = renderer().render(f, s);
+  // Pixels within reach (radius + 1 px) of each disk, counting periodic copies.
+  std::vector<int> reached(256 * 256, 0);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double cx = f.position[i][0] / f.box[0] * 256, cy = 256 - f.position[i][1] / f.box[1] * 256;
+    const double reach = f.radius(i) / f.box[0] * 256 + 1;
+    for (int y = static_cast<int>(cy - reach) - 1; y <= static_cast<int>(cy + reach) + 1; ++y)
+      for (int x = static_cast<int>(cx - reach) - 1; x <= static_cast<int>(cx + reach) + 1; ++x)
+        if (std::hypot(x + 0.5 - cx, y + 0.5 - cy) < reach) ++reached[static_cast<std::size_t>(((y + 256) % 256) * 256 + (x + 256) % 256)];
+  }
+  int shared = 0, differing = 0;
+  for (int y = 0; y < 256; ++y)
+    for (int x = 0; x < 256; ++x) {
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int{sprites.pixel(x, y)[c]} - int{grid.pixel(x, y)[c]}));
+      const int n = reached[static_cast<std::size_t>(y * 256 + x)];
+      shared += n >= 2;
+      if (n < 2) {
+        EXPECT_LE(d, 1) << "pixel " << x << ", " << y;
+      } else {
+        differing += d > 1;
+      }
+    }
+  EXPECT_GT(shared, 100);  // the test sees touching disks
+  RecordProperty("pixels_shared_by_two_disks", shared);
+  RecordProperty("of_which_differing", differing);
+}
+
+class PeriodicCopies : public ::testing::TestWithParam<render::DiskPass> {};
+
+TEST_P(PeriodicCopies, AppearWhereTheyMust) {
   // A disk of 12 px radius centred 5 px from the left and 4 px from the
   // bottom edge: a quarter-ish in each corner, the whole area in all.
   Frame f = test::empty_frame(1.0, 1.0);
   f.species_radius = {12.0 / 200.0, 0.1};
   test::add_disk(f, 5.0 / 200.0, 4.0 / 200.0, 0);
-  const auto img = renderer().render(f, style(200, 200));
+  auto s = style(200, 200);
+  s.disk_pass = GetParam();
+  const auto img = renderer().render(f, s);
   const Blob all = measure(img, 0, 0, 200, 200);
   EXPECT_NEAR(all.area, std::numbers::pi * 144, 0.01 * std::numbers::pi * 144);
   // Each corner holds a piece; the middle is empty.
@@ -84,6 +161,8 @@ TEST(Renderer, PeriodicCopiesAppearWhereTheyMust) {
   EXPECT_GT(measure(img, 180, 0, 200, 20).area, 5);      // top-right
   EXPECT_EQ(measure(img, 40, 40, 160, 160).area, 0);
 }
+INSTANTIATE_TEST_SUITE_P(BothPasses, PeriodicCopies, ::testing::ValuesIn(both_passes),
+                         [](const auto& test) { return std::string(test.param == render::DiskPass::grid ? "Grid" : "Sprites"); });
 
 TEST(Renderer, ReservoirLinesAcrossTheFullWidth) {
   Frame f = test::empty_frame(1.0, 1.0);

@@ -11,11 +11,14 @@
 #include <filesystem>
 #include <numbers>
 
+#include "bench_common.hpp"
+#include "granmovie/render/image_compare.hpp"
 #include "granmovie/render/png_file.hpp"
 #include "granmovie/render/renderer.hpp"
 #include "granmovie/sim/initial_state.hpp"
 
 using namespace granmovie;
+using bench::milliseconds;
 
 namespace {
 
@@ -44,14 +47,6 @@ Frame random_frame(std::int64_t n) {
   return f;
 }
 
-template <class F>
-double milliseconds(int repeat, F f) {
-  f();  // warm-up
-  const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < repeat; ++k) f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / repeat;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -60,10 +55,26 @@ int main(int argc, char** argv) {
   render::Renderer renderer;
   render::RenderStyle style;  // 1024 x 1024
   const auto path = std::filesystem::temp_directory_path() / "granmovie_bench.png";
-  std::printf("| disks | render (ms) | render + PNG default (ms) | PNG bytes | render + PNG level 6 (ms) | PNG bytes |\n");
-  std::printf("|---:|---:|---:|---:|---:|---:|\n");
-  for (std::int64_t n : {1296LL, 100000LL, 1000000LL}) {
+  std::printf("| disks | sprites (ms) | grid pass (ms) | RMS error, sprites (levels) | RMS error, grid pass (levels) "
+              "| render, automatic (ms) | render + PNG default (ms) | PNG bytes | render + PNG level 6 (ms) | PNG bytes |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (std::int64_t n : {1296LL, 10000LL, 30000LL, 100000LL, 300000LL, 1000000LL}) {
     const Frame frame = random_frame(n);
+    render::RenderStyle sprites = style, grid = style, big = style;
+    sprites.disk_pass = render::DiskPass::sprites;
+    grid.disk_pass = render::DiskPass::grid;
+    // The reference: drawn 4x larger with hard edges, 16 samples per pixel
+    // (the same with either pass: hard-edged disks that do not overlap cover
+    // each sample at most once).
+    big.width = big.height = 4 * style.width;
+    big.antialias = false;
+    big.reservoir_width = 4 * style.reservoir_width;
+    const render::Image reference = bench::downsample(renderer.render(frame, big), 4);
+    render::Image a, b;
+    const double sprite_ms = milliseconds(repeat, [&] { a = renderer.render(frame, sprites); });
+    const double grid_ms = milliseconds(repeat, [&] { b = renderer.render(frame, grid); });
+    const double sprite_error = render::compare_images(reference, a, 255).rms;
+    const double grid_error = render::compare_images(reference, b, 255).rms;
     const double render_ms = milliseconds(repeat, [&] { renderer.render(frame, style); });
     render::PngOptions fast, slow;
     slow.compression = 6;
@@ -73,8 +84,9 @@ int main(int argc, char** argv) {
     const auto fast_bytes = std::filesystem::file_size(path);
     const double slow_ms = milliseconds(repeat, [&] { render::write_png(path, renderer.render(frame, style), slow); });
     const auto slow_bytes = std::filesystem::file_size(path);
-    std::printf("| %lld | %.1f | %.1f | %ju | %.1f | %ju |\n", static_cast<long long>(n), render_ms, fast_ms,
-                static_cast<std::uintmax_t>(fast_bytes), slow_ms, static_cast<std::uintmax_t>(slow_bytes));
+    std::printf("| %lld | %.1f | %.1f | %.2f | %.2f | %.1f | %.1f | %ju | %.1f | %ju |\n", static_cast<long long>(n),
+                sprite_ms, grid_ms, sprite_error, grid_error, render_ms, fast_ms, static_cast<std::uintmax_t>(fast_bytes),
+                slow_ms, static_cast<std::uintmax_t>(slow_bytes));
     std::fflush(stdout);
   }
   std::filesystem::remove(path);

@@ -14,35 +14,16 @@
 #include <filesystem>
 #include <string>
 
+#include "bench_common.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/render/png_file.hpp"
 #include "granmovie/render/renderer.hpp"
 
 using namespace granmovie;
+using bench::downsample;
+using bench::milliseconds;
 
 namespace {
-
-template <class F>
-double milliseconds(int repeat, F f) {
-  f();  // warm-up
-  const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < repeat; ++k) f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / repeat;
-}
-
-// Averages each f x f block of pixels.
-render::Image downsample(const render::Image& big, int f) {
-  render::Image out(big.width / f, big.height / f);
-  for (int y = 0; y < out.height; ++y)
-    for (int x = 0; x < out.width; ++x)
-      for (int c = 0; c < 3; ++c) {
-        int sum = 0;
-        for (int dy = 0; dy < f; ++dy)
-          for (int dx = 0; dx < f; ++dx) sum += big.pixel(x * f + dx, y * f + dy)[c];
-        out.pixel(x, y)[c] = static_cast<std::uint8_t>((sum + f * f / 2) / (f * f));
-      }
-  return out;
-}
 
 struct Error {
   double rms = 0, max = 0, off = 0;  // levels; fraction of pixels off by more than 32 levels

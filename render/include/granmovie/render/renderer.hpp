@@ -5,13 +5,19 @@
 // Geometry (DESIGN.md section 3): the box fills the image, x left to right, z
 // bottom to top; a disk at (x, z) of radius a covers the pixels whose centres
 // lie within a * scale of its centre, with an anti-aliased edge one pixel wide
-// (coverage = clamp(a*scale - d + 1/2, 0, 1) at distance d). Disks that cross
-// an edge are drawn on every side they touch, corners included. Reservoir
-// lines span the full width at their heights. A disk is one point sprite (or,
+// (coverage = clamp(a*scale - d + 1/2, 0, 1) at distance d; below a radius of
+// half a pixel scaled so that the disk's ink is its area). Disks that cross an
+// edge are drawn on every side they touch, corners included. Reservoir lines
+// span the full width at their heights.
+//
+// Two ways to reach the pixels, chosen by the number of disks per pixel
+// (tools/bench/bench_render measures both): one point sprite per disk (or,
 // when larger than the largest point or centred outside the image, one
-// instanced quad) whose fragment shader computes the coverage from the pixel
-// centre: sprites and quads give identical pixels, sprites cost a third less
-// at 10^6 disks (tools/bench/bench_render).
+// instanced quad), cheapest for a few thousand disks; or the grid pass, a
+// per-pixel gather over a grid of disks, about 5x cheaper at 10^6 disks, where
+// llvmpipe's per-vertex cost dominates the sprites. They give the same pixels
+// wherever one disk covers a pixel; where two do (touching disks), sprites
+// composite in drawing order and the grid pass adds the coverages.
 
 #include <memory>
 #include <optional>
@@ -21,6 +27,12 @@
 
 namespace granmovie::render {
 
+// How disks reach the pixels (the image is the same either way, to a level
+// where disks overlap): one point sprite per disk, or the grid pass (a
+// per-pixel gather over a grid of disks), cheaper when there are many small
+// disks per pixel. `automatic` picks by the number of disks per pixel.
+enum class DiskPass { automatic, sprites, grid };
+
 struct RenderStyle {
   int width = 1024, height = 1024;   // px
   Rgb background{255, 255, 255};
@@ -29,6 +41,7 @@ struct RenderStyle {
   std::optional<Rgb> outline;        // box outline, none by default
   double outline_width = 1.0;        // px
   bool antialias = true;             // false: a pixel is covered or not (disks only)
+  DiskPass disk_pass = DiskPass::automatic;
 };
 
 // One renderer per thread: it makes its OSMesa context current on the
