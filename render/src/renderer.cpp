@@ -206,11 +206,11 @@ struct TextureBuffer {
   }
 };
 
-// Sprites cost about 0.3 us per disk in llvmpipe's vertex stage, the grid pass
-// about a fixed cost per pixel plus a little per disk: the grid wins when the
-// sprite disks are more than one per `grid_pixels_per_disk` pixels and small
-// (tools/bench/bench_render measures both).
-constexpr double grid_pixels_per_disk = 32.0;
+// Sprites cost about 0.33 us per disk in llvmpipe's vertex stage; the grid
+// pass about 14 ms per 1024^2 image plus 0.05 us per disk: the grid wins above
+// one disk per 20 pixels (measured by tools/bench/bench_render), if the disks
+// are small (large ones make large cells and many candidates per pixel).
+constexpr double grid_pixels_per_disk = 20.0;
 constexpr double grid_max_reach = 4.0;  // px
 
 struct Renderer::Impl {
@@ -416,9 +416,16 @@ struct Renderer::Impl {
     glBindVertexArray(grid_vao);
     glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    for (GLenum unit : {GL_TEXTURE1, GL_TEXTURE0}) {
+      glActiveTexture(unit);
+      glBindTexture(GL_TEXTURE_BUFFER, 0);
+    }
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glUseProgram(0);
+    glBindVertexArray(0);
   }
 
-  Image render(const Frame& frame, const RenderStyle& style) {
+  void render(const Frame& frame, const RenderStyle& style, Image& image) {
     if (style.width < 1 || style.height < 1) throw std::invalid_argument("renderer: image size must be positive");
     if (!(frame.box[0] > 0 && frame.box[1] > 0)) throw std::invalid_argument("renderer: frame has no box");
     build(frame, style);
@@ -459,7 +466,6 @@ struct Renderer::Impl {
       glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances.size() - point_count),
                                         static_cast<GLuint>(point_count));
     }
-    Image image;
     image.width = style.width;
     image.height = style.height;
     image.rgba.resize(static_cast<std::size_t>(style.width) * static_cast<std::size_t>(style.height) * 4);
@@ -467,13 +473,17 @@ struct Renderer::Impl {
     glReadPixels(0, 0, style.width, style.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
     if (const GLenum error = glGetError(); error != GL_NO_ERROR)
       throw std::runtime_error("renderer: OpenGL error " + std::to_string(error));
-    return image;
   }
 };
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
 Renderer::~Renderer() = default;
-Image Renderer::render(const Frame& frame, const RenderStyle& style) { return impl_->render(frame, style); }
+Image Renderer::render(const Frame& frame, const RenderStyle& style) {
+  Image image;
+  impl_->render(frame, style, image);
+  return image;
+}
+void Renderer::render(const Frame& frame, const RenderStyle& style, Image& image) { impl_->render(frame, style, image); }
 
 void blit(Image& dst, const Image& src, int x, int y) {
   for (int row = 0; row < src.height; ++row) {

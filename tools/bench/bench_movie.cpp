@@ -49,7 +49,11 @@ double end_to_end_fps(const sim::Scene& scene, bool threaded, const std::filesys
   const auto start = clock_type::now();
   if (!threaded) {
     sim::RunCallbacks callbacks;
-    callbacks.frame = [&](const Frame& f) { movie.add(renderer.render(f, style)); };
+    render::Image image;  // reused from frame to frame, as `granmovie run` does
+    callbacks.frame = [&](const Frame& f) {
+      renderer.render(f, style, image);
+      movie.add(image);
+    };
     simulation.run(callbacks);
   } else {
     std::mutex mutex;
@@ -59,6 +63,7 @@ double end_to_end_fps(const sim::Scene& scene, bool threaded, const std::filesys
     std::thread worker([&] {
       // The renderer's GL context belongs to this thread.
       render::Renderer own;
+      render::Image image;
       while (true) {
         std::unique_lock lock(mutex);
         changed.wait(lock, [&] { return done || !queue.empty(); });
@@ -67,7 +72,8 @@ double end_to_end_fps(const sim::Scene& scene, bool threaded, const std::filesys
         queue.pop_front();
         lock.unlock();
         changed.notify_all();
-        movie.add(own.render(f, style));
+        own.render(f, style, image);
+        movie.add(image);
       }
     });
     sim::RunCallbacks callbacks;
@@ -110,8 +116,9 @@ int main(int argc, char** argv) {
   std::vector<render::Image> images;
   for (const auto& f : stored) images.push_back(renderer.render(f, style));
   // Timed apart from the storing above, whose fresh 4 MB images page-fault.
+  render::Image image;
   t = clock_type::now();
-  for (const auto& f : stored) renderer.render(f, style);
+  for (const auto& f : stored) renderer.render(f, style, image);
   const double render_ms = 1e3 * seconds_since(t) / static_cast<double>(images.size());
   std::printf("%zu frames of %s at 1024^2: render %.1f ms per frame; simulation %.2f s (warm-up included)\n\n",
               images.size(), "r0.60_T1", render_ms, simulate_s);

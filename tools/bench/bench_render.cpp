@@ -71,18 +71,25 @@ int main(int argc, char** argv) {
     big.reservoir_width = 4 * style.reservoir_width;
     const render::Image reference = bench::downsample(renderer.render(frame, big), 4);
     render::Image a, b;
-    const double sprite_ms = milliseconds(repeat, [&] { a = renderer.render(frame, sprites); });
-    const double grid_ms = milliseconds(repeat, [&] { b = renderer.render(frame, grid); });
+    const double sprite_ms = milliseconds(repeat, [&] { renderer.render(frame, sprites, a); });
+    const double grid_ms = milliseconds(repeat, [&] { renderer.render(frame, grid, b); });
     const double sprite_error = render::compare_images(reference, a, 255).rms;
     const double grid_error = render::compare_images(reference, b, 255).rms;
-    const double render_ms = milliseconds(repeat, [&] { renderer.render(frame, style); });
+    render::Image image;  // reused, as in the movie pipeline
+    const double render_ms = milliseconds(repeat, [&] { renderer.render(frame, style, image); });
     render::PngOptions fast, slow;
     slow.compression = 6;
     slow.filters = true;
     slow.run_length = false;
-    const double fast_ms = milliseconds(repeat, [&] { render::write_png(path, renderer.render(frame, style), fast); });
+    const double fast_ms = milliseconds(repeat, [&] {
+      renderer.render(frame, style, image);
+      render::write_png(path, image, fast);
+    });
     const auto fast_bytes = std::filesystem::file_size(path);
-    const double slow_ms = milliseconds(repeat, [&] { render::write_png(path, renderer.render(frame, style), slow); });
+    const double slow_ms = milliseconds(repeat, [&] {
+      renderer.render(frame, style, image);
+      render::write_png(path, image, slow);
+    });
     const auto slow_bytes = std::filesystem::file_size(path);
     std::printf("| %lld | %.1f | %.1f | %.2f | %.2f | %.1f | %.1f | %ju | %.1f | %ju |\n", static_cast<long long>(n),
                 sprite_ms, grid_ms, sprite_error, grid_error, render_ms, fast_ms, static_cast<std::uintmax_t>(fast_bytes),

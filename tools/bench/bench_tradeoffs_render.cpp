@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
       s.width = s.height = size;
       s.antialias = aa;
       render::Image image;
-      const double ms = milliseconds(repeat, [&] { image = renderer.render(frame, s); });
+      const double ms = milliseconds(repeat, [&] { renderer.render(frame, s, image); });
       const Error e = difference(image, reference);
       std::printf("size,%d,%s,%.2f,,%.2f,%.0f,%.5f\n", size, aa ? "on" : "off", ms, e.rms, e.max, e.off);
     }

@@ -72,7 +72,8 @@ MovieSink::MovieSink(const std::filesystem::path& path, const sim::Scene& scene,
       encoder_(path, scene.render.width, scene.render.height, options) {}
 
 void MovieSink::add(render::Renderer& renderer, const Frame& frame) {
-  render::Image image = renderer.render(frame, style_);
+  render::Image& image = image_;
+  renderer.render(frame, style_, image);
   if (font_) {
     std::string text;
     if (overlay_ == "time" || overlay_ == "both") {

@@ -39,6 +39,7 @@ class MovieSink {
   std::string overlay_;
   std::unique_ptr<render::Font> font_;
   render::MovieEncoder encoder_;
+  render::Image image_;  // the frame being drawn, reused from frame to frame
 };
 
 // Movie options from a scene's [output] table.

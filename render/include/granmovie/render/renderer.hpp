@@ -54,6 +54,10 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   Image render(const Frame& frame, const RenderStyle& style);
+  // The same into `image`, reusing its pixel buffer: for frame after frame.
+  // (A fresh 4 MB image per frame can cost more than the drawing: when the
+  // allocator returns it to the system, each frame page-faults it back in.)
+  void render(const Frame& frame, const RenderStyle& style, Image& image);
 
  private:
   struct Impl;
