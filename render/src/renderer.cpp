@@ -159,8 +159,6 @@ GLuint compile(GLenum type, const char* source) {
   return shader;
 }
 
-}  // namespace
-
 GLuint link(const char* vertex, const char* fragment) {
   const GLuint vs = compile(GL_VERTEX_SHADER, vertex);
   const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment);
@@ -212,6 +210,8 @@ struct TextureBuffer {
 // are small (large ones make large cells and many candidates per pixel).
 constexpr double grid_pixels_per_disk = 20.0;
 constexpr double grid_max_reach = 4.0;  // px
+
+}  // namespace
 
 struct Renderer::Impl {
   detail::OsmesaContext context;
@@ -416,13 +416,6 @@ struct Renderer::Impl {
     glBindVertexArray(grid_vao);
     glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    for (GLenum unit : {GL_TEXTURE1, GL_TEXTURE0}) {
-      glActiveTexture(unit);
-      glBindTexture(GL_TEXTURE_BUFFER, 0);
-    }
-    glBindBuffer(GL_TEXTURE_BUFFER, 0);
-    glUseProgram(0);
-    glBindVertexArray(0);
   }
 
   void render(const Frame& frame, const RenderStyle& style, Image& image) {
