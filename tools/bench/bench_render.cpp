@@ -1,10 +1,11 @@
-// Renderer speed: ms per frame at 1024^2 for 1,296, 10^5 and 10^6 disks, render
-// only and render + PNG (our default: zlib level 1, run-length strategy, no
-// filters; and libpng's default: level 6 with adaptive filters). Prints a table; asserts nothing.
+// Renderer speed: ms per frame at 1024^2 for 1,296 to 10^6 disks, with each
+// disk pass (point sprites, the grid pass) and its RMS error against a
+// 16x-supersampled frame, with the automatic choice, and render + PNG (our
+// default: zlib level 1, run-length strategy, no filters; and libpng's
+// default: level 6 with adaptive filters). Prints a table; asserts nothing.
 //
 //   build/bin/bench_render [--repeat K]
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>

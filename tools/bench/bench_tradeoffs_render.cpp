@@ -7,7 +7,6 @@
 //   build/bin/bench_tradeoffs_render RUN.h5 [--repeat K]
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
