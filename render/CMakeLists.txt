@@ -3,6 +3,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(ZLIB REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 
 # granmovie::render — Frame values to images, PNG files, comparisons, text.
@@ -17,6 +18,6 @@ add_library(granmovie_render
 target_include_directories(granmovie_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granmovie_render
   PUBLIC granmovie::frame
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG Freetype::Freetype granmovie::warnings)
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG ZLIB::ZLIB Freetype::Freetype Threads::Threads granmovie::warnings)
 target_compile_definitions(granmovie_render PRIVATE GL_GLEXT_PROTOTYPES GRANMOVIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_library(granmovie::render ALIAS granmovie_render)

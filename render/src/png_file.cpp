@@ -1,11 +1,13 @@
 #include "granmovie/render/png_file.hpp"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <csetjmp>
 #include <cstdio>
 #include <memory>
 #include <system_error>
+#include <thread>
 
 namespace granmovie::render {
 namespace {
@@ -25,6 +27,66 @@ void on_error(png_structp png, png_const_charp message) {
   png_longjmp(png, 1);
 }
 void on_warning(png_structp, png_const_charp) {}
+
+// One part of an image's deflate stream: raw deflate (no zlib header) of
+// `size` bytes, ended on a byte boundary (Z_SYNC_FLUSH) or, for the last part,
+// with the final block; and the Adler-32 of its input.
+struct DeflatedPart {
+  std::vector<std::uint8_t> bytes;
+  uLong adler = 0;
+  bool ok = false;
+};
+
+DeflatedPart deflate_part(const std::uint8_t* data, std::size_t size, const PngOptions& options, bool last) {
+  DeflatedPart part;
+  z_stream z{};
+  if (deflateInit2(&z, options.compression, Z_DEFLATED, -15, 8, options.run_length ? Z_RLE : Z_DEFAULT_STRATEGY) != Z_OK)
+    return part;
+  part.bytes.resize(deflateBound(&z, size) + 64);  // + room for the sync flush's empty block
+  z.next_in = const_cast<Bytef*>(data);
+  z.avail_in = static_cast<uInt>(size);
+  z.next_out = part.bytes.data();
+  z.avail_out = static_cast<uInt>(part.bytes.size());
+  const int status = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+  part.ok = (last ? status == Z_STREAM_END : status == Z_OK) && z.avail_in == 0;
+  part.bytes.resize(part.bytes.size() - z.avail_out);
+  deflateEnd(&z);
+  part.adler = adler32_z(1, data, size);
+  return part;
+}
+
+// The IDAT data of an unfiltered RGB8 image, compressed on two cores: the rows
+// (each behind its filter byte 0) are cut in two halves, deflated apart and
+// joined into one zlib stream (a sync flush ends the first half on a byte
+// boundary; the Adler-32s are combined). Row data never refers across the cut
+// without filters, so nothing is lost but a few bytes. Deflate is nearly all
+// of a PNG's cost: this halves it (tools/bench/bench_tradeoffs_render).
+std::vector<std::uint8_t> idat_on_two_cores(const Image& image, const PngOptions& options, bool& ok) {
+  const std::size_t stride = static_cast<std::size_t>(image.width) * 3 + 1;
+  std::vector<std::uint8_t> rows(stride * static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    std::uint8_t* out = &rows[static_cast<std::size_t>(y) * stride];
+    *out++ = 0;  // filter: none
+    const std::uint8_t* src = image.pixel(0, y);
+    for (int x = 0; x < image.width; ++x, out += 3, src += 4) {
+      out[0] = src[0];
+      out[1] = src[1];
+      out[2] = src[2];
+    }
+  }
+  const std::size_t cut = stride * static_cast<std::size_t>(image.height / 2);
+  DeflatedPart first;
+  std::thread worker([&] { first = deflate_part(rows.data(), cut, options, false); });
+  const DeflatedPart second = deflate_part(rows.data() + cut, rows.size() - cut, options, true);
+  worker.join();
+  ok = first.ok && second.ok;
+  std::vector<std::uint8_t> stream{0x78, 0x01};  // zlib header: deflate, 32 KB window
+  stream.insert(stream.end(), first.bytes.begin(), first.bytes.end());
+  stream.insert(stream.end(), second.bytes.begin(), second.bytes.end());
+  const uLong adler = adler32_combine(first.adler, second.adler, static_cast<z_off_t>(rows.size() - cut));
+  for (int shift = 24; shift >= 0; shift -= 8) stream.push_back(static_cast<std::uint8_t>(adler >> shift));
+  return stream;
+}
 
 }  // namespace
 
@@ -65,16 +127,26 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
   }
   if (!texts.empty()) png_set_text(png, info, texts.data(), static_cast<int>(texts.size()));
   png_write_info(png, info);
-  for (int y = 0; y < image.height; ++y) {
-    const std::uint8_t* src = image.pixel(0, y);
-    for (int x = 0; x < image.width; ++x) {
-      row[static_cast<std::size_t>(x) * 3] = src[x * 4];
-      row[static_cast<std::size_t>(x) * 3 + 1] = src[x * 4 + 1];
-      row[static_cast<std::size_t>(x) * 3 + 2] = src[x * 4 + 2];
+  if (!options.filters && image.height >= 2) {
+    // Unfiltered images (the default) are compressed here, on two cores, and
+    // written as one IDAT chunk; libpng writes the other chunks.
+    bool ok = false;
+    const std::vector<std::uint8_t> idat = idat_on_two_cores(image, options, ok);
+    if (!ok) png_error(png, "zlib could not compress the image");
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), idat.data(), idat.size());
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
+  } else {
+    for (int y = 0; y < image.height; ++y) {
+      const std::uint8_t* src = image.pixel(0, y);
+      for (int x = 0; x < image.width; ++x) {
+        row[static_cast<std::size_t>(x) * 3] = src[x * 4];
+        row[static_cast<std::size_t>(x) * 3 + 1] = src[x * 4 + 1];
+        row[static_cast<std::size_t>(x) * 3 + 2] = src[x * 4 + 2];
+      }
+      png_write_row(png, row.data());
     }
-    png_write_row(png, row.data());
+    png_write_end(png, info);
   }
-  png_write_end(png, info);
   png_destroy_write_struct(&png, &info);
   const bool flushed = std::fflush(file.get()) == 0;
   const bool closed = std::fclose(file.release()) == 0;

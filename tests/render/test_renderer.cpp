@@ -212,3 +212,32 @@ TEST(Golden, FixedSeedPaperScene) {
   Frame f = simulation.frame();
   check_golden(renderer().render(f, style(512, 512)), "paper_r0.90_t0.05.png");
 }
+
+TEST(Png, WrittenFilesReadBackExactlyWithEveryOption) {
+  // Unfiltered images are deflated on two cores and joined into one stream;
+  // filtered ones go through libpng's row writer. Either way libpng reads back
+  // the same pixels (and checks the stream's Adler-32 and chunk CRCs), for odd
+  // sizes, one-row images and a rendered frame.
+  const fs::path path = fs::temp_directory_path() / "granmovie_png_test.png";
+  std::vector<render::Image> images{render::Image(1, 1, Rgb{1, 2, 3}), render::Image(7, 5, Rgb{9, 8, 7}),
+                                    render::Image(3, 1, Rgb{0, 0, 0})};
+  for (int k = 0; k < 35; ++k) images[1].pixel(k % 7, k / 7)[k % 3] = static_cast<std::uint8_t>(37 * k);
+  images.push_back(renderer().render(test::edge_cases(), style(401, 203)));
+  for (auto& img : images)
+    for (std::uint8_t* p = img.rgba.data() + 3; p < img.rgba.data() + img.rgba.size(); p += 4) *p = 255;  // RGB8 files
+  for (const auto& img : images)
+    for (int level : {0, 1, 9})
+      for (bool filters : {false, true})
+        for (bool run_length : {false, true}) {
+          render::PngOptions options;
+          options.compression = level;
+          options.filters = filters;
+          options.run_length = run_length;
+          options.text = {{"Title", "round trip"}};
+          render::write_png(path, img, options);
+          EXPECT_EQ(render::read_png(path), img) << img.width << "x" << img.height << " level " << level
+                                                 << (filters ? " filters" : "") << (run_length ? " rle" : "");
+          EXPECT_EQ(render::read_png_text(path).at(0).second, "round trip");
+        }
+  fs::remove(path);
+}

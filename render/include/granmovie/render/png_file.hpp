@@ -1,6 +1,8 @@
 #pragma once
 // PNG files through libpng: RGB8 with tEXt metadata. Written to a temporary
 // name and renamed, so a failed write never leaves a complete-looking file.
+// Unfiltered images (the default) are deflated on two cores, each half of the
+// rows apart, and joined into one zlib stream.
 
 #include <filesystem>
 #include <stdexcept>
