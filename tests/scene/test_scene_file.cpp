@@ -2,6 +2,8 @@
 // with the file, the line, the key and what was expected.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <filesystem>
 #include <string>
 
@@ -167,6 +169,18 @@ TEST(SceneFile, OverridesApplyAndAreValidated) {
   EXPECT_NE(m.find("--set restitution: expected table.key=value"), std::string::npos) << m;
   m = error_of(base, {"collisions.restitucion=0.5"});
   EXPECT_NE(m.find("collisions.restitucion: unknown key"), std::string::npos) << m;
+}
+
+TEST(SceneFile, StoredTextWritesFloatsAsPeopleDoAndGivesThemBackExactly) {
+  auto s = parse_scene(base, "scene.toml", {"collisions.restitution=0.3", "run.duration=0.1"});
+  EXPECT_NE(s.text.find("restitution = 0.3\n"), std::string::npos) << s.text;
+  EXPECT_EQ(s.text.find("0.2999999"), std::string::npos) << s.text;
+  // A value that needs 17 digits keeps them all: the text gives back every bit.
+  const double third = 1.0 / 3.0;
+  char digits[32];
+  std::snprintf(digits, sizeof digits, "%.17g", third);
+  s = parse_scene(base, "scene.toml", {std::string("run.duration=") + digits});
+  EXPECT_EQ(parse_scene(s.text, "stored").duration, third);
 }
 
 TEST(SceneFile, MissingFile) {

@@ -426,6 +426,21 @@ void apply_override(toml::table& root, const std::string& spec) {
   parsed.get("v")->visit([&](auto&& node) { target->insert_or_assign(parts.back(), std::move(node)); });
 }
 
+// The scene as TOML text, floats as people write them (0.3, 2.5e-4) when 15
+// significant digits give back the same values, else with the 17 that always
+// do (toml++ writes 0.29999999999999999 by default).
+std::string scene_text(const toml::table& root) {
+  std::ostringstream relaxed;
+  relaxed << toml::toml_formatter(root, toml::toml_formatter::default_flags | toml::format_flags::relaxed_float_precision);
+  try {
+    if (toml::parse(relaxed.str()) == root) return relaxed.str();
+  } catch (const toml::parse_error&) {
+  }
+  std::ostringstream exact;
+  exact << root;
+  return exact.str();
+}
+
 Scene build(toml::table& root, const std::string& source, const std::vector<std::string>& overrides) {
   for (const auto& spec : overrides) apply_override(root, spec);
   Scene scene;
@@ -443,9 +458,7 @@ Scene build(toml::table& root, const std::string& source, const std::vector<std:
   top.finish({"title", "box", "species", "collisions", "reservoir", "initial", "run", "frames", "profiles", "series",
               "render", "output"});
   check_fit(top, scene);
-  std::ostringstream text;
-  text << root;
-  scene.text = text.str();
+  scene.text = scene_text(root);
   return scene;
 }
 
