@@ -105,7 +105,6 @@ uniform usamplerBuffer disks;   // per disk sorted by cell: x, y, radius (px, fl
 uniform isamplerBuffer starts;  // per cell, row-major, and one past the last: first disk
 uniform ivec2 grid;
 uniform float cell;
-uniform int span;
 uniform int antialias;
 out vec4 out_color;
 // The one-pixel ramp puts pi (r^2 + 1/12) of ink on the image for a disk of
@@ -122,8 +121,8 @@ void main() {
   ivec2 c = clamp(ivec2(floor(p / cell)), ivec2(0), grid - 1);
   vec3 color = vec3(0.0);  // premultiplied: the sum of coverage x colour
   float alpha = 0.0;       // the sum of coverages
-  int x0 = max(c.x - span, 0), x1 = min(c.x + span, grid.x - 1);
-  for (int y = max(c.y - span, 0); y <= min(c.y + span, grid.y - 1); ++y) {
+  int x0 = max(c.x - 1, 0), x1 = min(c.x + 1, grid.x - 1);
+  for (int y = max(c.y - 1, 0); y <= min(c.y + 1, grid.y - 1); ++y) {
     int end = texelFetch(starts, y * grid.x + x1 + 1).r;  // the cells of a row are contiguous
     for (int k = texelFetch(starts, y * grid.x + x0).r; k < end; ++k) {
       uvec4 d = texelFetch(disks, k);
@@ -217,7 +216,7 @@ struct Renderer::Impl {
   detail::OsmesaContext context;
   GLuint program = 0, vao = 0, vbo = 0;
   GLuint grid_program = 0, grid_vao = 0;
-  GLint grid_uniform = -1, cell_uniform = -1, span_uniform = -1, grid_antialias_uniform = -1;
+  GLint grid_uniform = -1, cell_uniform = -1, grid_antialias_uniform = -1;
   TextureBuffer disk_texture, start_texture;
   std::vector<GridDisk> sorted, scratch;
   std::vector<std::int32_t> starts;
@@ -234,7 +233,6 @@ struct Renderer::Impl {
     grid_program = link(grid_vertex_source, grid_fragment_source);
     grid_uniform = glGetUniformLocation(grid_program, "grid");
     cell_uniform = glGetUniformLocation(grid_program, "cell");
-    span_uniform = glGetUniformLocation(grid_program, "span");
     grid_antialias_uniform = glGetUniformLocation(grid_program, "antialias");
     glUseProgram(grid_program);
     glUniform1i(glGetUniformLocation(grid_program, "disks"), 0);
@@ -354,23 +352,23 @@ struct Renderer::Impl {
     return reach;
   }
 
-  bool use_grid(const RenderStyle& style) const {
+  bool use_grid(const RenderStyle& style, float reach) const {
     switch (style.disk_pass) {
       case DiskPass::sprites: return false;
       case DiskPass::grid: return true;
       case DiskPass::automatic: break;
     }
     const double pixels = double(style.width) * double(style.height);
-    return double(point_count) * grid_pixels_per_disk >= pixels && max_sprite_reach() <= grid_max_reach;
+    return double(point_count) * grid_pixels_per_disk >= pixels && reach <= grid_max_reach;
   }
 
-  // The sprite disks [0, point_count) through the grid pass.
-  void draw_grid(const RenderStyle& style) {
+  // The sprite disks [0, point_count), the farthest reaching `reach` px,
+  // through the grid pass.
+  void draw_grid(const RenderStyle& style, float reach) {
     // Cells as large as the largest reach: a disk can touch only pixels of its
-    // cell and the 8 around it (span 1). Smaller cells with a wider span were
-    // measured slower (span 2: +25 % at 10^6 disks).
-    constexpr int span = 1;
-    const float cell = std::max(1.0f, max_sprite_reach());
+    // cell and the 8 around it. (Cells half as large, searched 2 cells around,
+    // were measured 25 % slower at 10^6 disks.)
+    const float cell = std::max(1.0f, reach);
     const int gx = std::max(1, static_cast<int>(std::ceil(static_cast<float>(style.width) / cell)));
     const int gy = std::max(1, static_cast<int>(std::ceil(static_cast<float>(style.height) / cell)));
     // Disks sorted by cell: an LSD radix sort on the cell index, 11 bits a
@@ -411,7 +409,6 @@ struct Renderer::Impl {
     glUseProgram(grid_program);
     glUniform2i(grid_uniform, gx, gy);
     glUniform1f(cell_uniform, cell);
-    glUniform1i(span_uniform, span);
     glUniform1i(grid_antialias_uniform, style.antialias ? 1 : 0);
     glBindVertexArray(grid_vao);
     glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied
@@ -440,8 +437,8 @@ struct Renderer::Impl {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)), instances.data(),
                  GL_STREAM_DRAW);
     glEnable(GL_PROGRAM_POINT_SIZE);
-    if (point_count > 0 && use_grid(style)) {
-      draw_grid(style);
+    if (const float reach = max_sprite_reach(); point_count > 0 && use_grid(style, reach)) {
+      draw_grid(style, reach);
       glUseProgram(program);
       glBindVertexArray(vao);
       glBindBuffer(GL_ARRAY_BUFFER, vbo);
