@@ -28,6 +28,16 @@ void on_error(png_structp png, png_const_charp message) {
 }
 void on_warning(png_structp, png_const_charp) {}
 
+// Row y of an RGBA image as RGB bytes.
+void rgb_row(const Image& image, int y, std::uint8_t* out) {
+  const std::uint8_t* src = image.pixel(0, y);
+  for (int x = 0; x < image.width; ++x, out += 3, src += 4) {
+    out[0] = src[0];
+    out[1] = src[1];
+    out[2] = src[2];
+  }
+}
+
 // One part of an image's deflate stream: raw deflate (no zlib header) of
 // `size` bytes, ended on a byte boundary (Z_SYNC_FLUSH) or, for the last part,
 // with the final block; and the Adler-32 of its input.
@@ -66,13 +76,8 @@ std::vector<std::uint8_t> idat_on_two_cores(const Image& image, const PngOptions
   std::vector<std::uint8_t> rows(stride * static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y) {
     std::uint8_t* out = &rows[static_cast<std::size_t>(y) * stride];
-    *out++ = 0;  // filter: none
-    const std::uint8_t* src = image.pixel(0, y);
-    for (int x = 0; x < image.width; ++x, out += 3, src += 4) {
-      out[0] = src[0];
-      out[1] = src[1];
-      out[2] = src[2];
-    }
+    *out = 0;  // filter: none
+    rgb_row(image, y, out + 1);
   }
   const std::size_t cut = stride * static_cast<std::size_t>(image.height / 2);
   DeflatedPart first;
@@ -110,8 +115,8 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
     throw PngError(path.string() + ": libpng: " + message);
   }
   png_init_io(png, file.get());
-  // Large IDAT chunks and file buffer: fewer calls per image (the default 8 KB
-  // chunks made a 1024^2 frame 300 small writes).
+  // Large IDAT chunks on libpng's own path (filtered images): the default
+  // 8 KB made a 1024^2 frame some 300 small writes.
   png_set_compression_buffer_size(png, 1 << 18);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -137,12 +142,7 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
     png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   } else {
     for (int y = 0; y < image.height; ++y) {
-      const std::uint8_t* src = image.pixel(0, y);
-      for (int x = 0; x < image.width; ++x) {
-        row[static_cast<std::size_t>(x) * 3] = src[x * 4];
-        row[static_cast<std::size_t>(x) * 3 + 1] = src[x * 4 + 1];
-        row[static_cast<std::size_t>(x) * 3 + 2] = src[x * 4 + 2];
-      }
+      rgb_row(image, y, row.data());
       png_write_row(png, row.data());
     }
     png_write_end(png, info);
@@ -180,9 +180,6 @@ void with_reader(const std::filesystem::path& path, Body body) {
     throw PngError(path.string() + ": libpng: " + message);
   }
   png_init_io(png, file.get());
-  // Large IDAT chunks and file buffer: fewer calls per image (the default 8 KB
-  // chunks made a 1024^2 frame 300 small writes).
-  png_set_compression_buffer_size(png, 1 << 18);
   png_set_sig_bytes(png, 8);
   png_read_info(png, info);
   body(png, info);
