@@ -1,5 +1,7 @@
 # Unit and validation tests (default: fast enough for every CI run), and long
-# validations under the label "long" (tools/test --long).
+# validations under the label "long" (tools/test --long). Tests that write
+# files make a unique temporary folder each (support/temp_dir.hpp, in_temp_dir.sh).
+set(in_temp_dir ${CMAKE_CURRENT_SOURCE_DIR}/support/in_temp_dir.sh)
 granmovie_add_test(test_sim
   SOURCES sim/test_collision.cpp sim/test_event_queue.cpp sim/test_thermostat.cpp sim/test_simulation.cpp
   LIBS granmovie::sim)
@@ -25,13 +27,13 @@ add_dependencies(test_movie_cli granmovie)
 # The paper's claims on shortened fixed-seed runs (draft quality, about 20 s on
 # 2 cores), and the full paper-quality reproduction (label "long").
 add_test(NAME paper.claims_draft
-  COMMAND ${CMAKE_COMMAND} -E env GRANMOVIE_BIN=$<TARGET_FILE:granmovie>
-          ${PROJECT_SOURCE_DIR}/tools/reproduce-paper --quality draft -o ${PROJECT_BINARY_DIR}/paper-draft
+  COMMAND ${in_temp_dir} ${CMAKE_COMMAND} -E env GRANMOVIE_BIN=$<TARGET_FILE:granmovie>
+          ${PROJECT_SOURCE_DIR}/tools/reproduce-paper --quality draft -o @TMP@/paper-draft
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper.claims_draft PROPERTIES LABELS "paper" TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME paper.reproduce_full
-  COMMAND ${CMAKE_COMMAND} -E env GRANMOVIE_BIN=$<TARGET_FILE:granmovie>
-          ${PROJECT_SOURCE_DIR}/tools/reproduce-paper --quality paper -o ${PROJECT_BINARY_DIR}/paper
+  COMMAND ${in_temp_dir} ${CMAKE_COMMAND} -E env GRANMOVIE_BIN=$<TARGET_FILE:granmovie>
+          ${PROJECT_SOURCE_DIR}/tools/reproduce-paper --quality paper -o @TMP@/paper
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper.reproduce_full PROPERTIES LABELS "paper;long" TIMEOUT 1800 RUN_SERIAL TRUE)
 
@@ -39,12 +41,12 @@ set_tests_properties(paper.reproduce_full PROPERTIES LABELS "paper;long" TIMEOUT
 # suite (about 70 s: the script and every run it makes still work; its numbers
 # are not measurements), the measured report under "long".
 add_test(NAME bench.tradeoffs_quick
-  COMMAND ${CMAKE_COMMAND} -E env GRANMOVIE_BIN_DIR=$<TARGET_FILE_DIR:granmovie>
-          ${PROJECT_SOURCE_DIR}/tools/bench/tradeoffs --quick -o ${PROJECT_BINARY_DIR}/tradeoffs-quick
+  COMMAND ${in_temp_dir} ${CMAKE_COMMAND} -E env GRANMOVIE_BIN_DIR=$<TARGET_FILE_DIR:granmovie>
+          ${PROJECT_SOURCE_DIR}/tools/bench/tradeoffs --quick -o @TMP@/tradeoffs-quick
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench.tradeoffs_quick PROPERTIES LABELS "bench" TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME bench.tradeoffs
-  COMMAND ${CMAKE_COMMAND} -E env GRANMOVIE_BIN_DIR=$<TARGET_FILE_DIR:granmovie>
-          ${PROJECT_SOURCE_DIR}/tools/bench/tradeoffs -o ${PROJECT_BINARY_DIR}/tradeoffs
+  COMMAND ${in_temp_dir} ${CMAKE_COMMAND} -E env GRANMOVIE_BIN_DIR=$<TARGET_FILE_DIR:granmovie>
+          ${PROJECT_SOURCE_DIR}/tools/bench/tradeoffs -o @TMP@/tradeoffs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench.tradeoffs PROPERTIES LABELS "bench;long" TIMEOUT 3600 RUN_SERIAL TRUE)

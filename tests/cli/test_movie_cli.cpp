@@ -11,6 +11,7 @@
 
 #include "granmovie/render/movie_reader.hpp"
 #include "granmovie/render/png_file.hpp"
+#include "temp_dir.hpp"
 
 using namespace granmovie;
 namespace fs = std::filesystem;
@@ -20,16 +21,10 @@ namespace {
 const std::string bin = GRANMOVIE_BIN;
 const std::string scene = "assets/scenes/tests/small_mixture.toml";
 
-fs::path fresh(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("granmovie_movie_cli_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 // Runs a shell command; returns its exit code and fills `output` with stderr+stdout.
 int shell(const std::string& command, std::string* output = nullptr) {
-  const auto log = fs::temp_directory_path() / "granmovie_movie_cli.log";
+  const test::TempDir scratch("movie-cli-log");
+  const auto log = scratch / "output.log";
   const int status = std::system((command + " > " + log.string() + " 2>&1").c_str());
   if (output) {
     std::ifstream in(log);
@@ -43,7 +38,8 @@ int shell(const std::string& command, std::string* output = nullptr) {
 }  // namespace
 
 TEST(MovieCli, RunWritesTheMovieTheSceneAsksFor) {
-  const auto dir = fresh("run");
+  const test::TempDir tmp("movie-cli-run");
+  const fs::path& dir = tmp.path();
   // 0.2 s at frames every 0.02 s from the warm-up on: 11 frames at 10 fps.
   ASSERT_EQ(shell(bin + " run " + scene + " -o " + dir.string() +
                   " --quiet --set output.movie=clip.mp4 --set output.fps=10 --set output.overlay=none"),
@@ -63,7 +59,8 @@ TEST(MovieCli, RunWritesTheMovieTheSceneAsksFor) {
 }
 
 TEST(MovieCli, MovieFromAStoredRun) {
-  const auto dir = fresh("stored");
+  const test::TempDir tmp("movie-cli-stored");
+  const fs::path& dir = tmp.path();
   ASSERT_EQ(shell(bin + " run " + scene + " -o " + dir.string() + " --quiet"), 0);
   ASSERT_EQ(shell(bin + " movie " + (dir / "run.h5").string() + " -o " + (dir / "m.mp4").string() +
                   " --fps 5 --crf 30 --preset ultrafast --set render.width=301 --set render.height=301"),
@@ -77,7 +74,8 @@ TEST(MovieCli, MovieFromAStoredRun) {
 }
 
 TEST(MovieCli, InterruptedRunLeavesAPlayableMovie) {
-  const auto dir = fresh("interrupted");
+  const test::TempDir tmp("movie-cli-interrupted");
+  const fs::path& dir = tmp.path();
   const std::string run = bin + " run " + scene + " -o " + dir.string() +
                           " --quiet --set run.duration=1000 --set frames.interval=0.01 --set output.movie=clip.mp4";
   std::string out;
@@ -91,7 +89,8 @@ TEST(MovieCli, InterruptedRunLeavesAPlayableMovie) {
 }
 
 TEST(MovieCli, BadOptionsExitTwoWithAMessage) {
-  const auto dir = fresh("bad");
+  const test::TempDir tmp("movie-cli-bad");
+  const fs::path& dir = tmp.path();
   ASSERT_EQ(shell(bin + " run " + scene + " -o " + dir.string() + " --quiet"), 0);
   const std::string movie = bin + " movie " + (dir / "run.h5").string();
   std::string out;

@@ -9,6 +9,7 @@
 #include "granmovie/io/run_writer.hpp"
 #include "granmovie/scene/scene_file.hpp"
 #include "granmovie/sim/simulation.hpp"
+#include "temp_dir.hpp"
 
 using namespace granmovie;
 namespace fs = std::filesystem;
@@ -48,12 +49,6 @@ blocks = 4
 interval = 0.01
 )";
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("granmovie_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 fs::path write_run(const fs::path& path, const sim::Scene& scene, double stop_at = -1) {
   sim::Simulation simulation(scene);
@@ -70,7 +65,7 @@ fs::path write_run(const fs::path& path, const sim::Scene& scene, double stop_at
 
 TEST(RunFile, RoundTripFollowsTheLayout) {
   const auto scene = scene::parse_scene(scene_text, "io.toml");
-  const auto dir = temp_dir("roundtrip");
+  const test::TempDir dir("io-roundtrip");
   const auto path = write_run(dir / "run.h5", scene);
   EXPECT_EQ(path, dir / "run.h5");
   EXPECT_FALSE(fs::exists(dir / "run.h5.partial"));
@@ -104,7 +99,7 @@ TEST(RunFile, RoundTripFollowsTheLayout) {
 
 TEST(RunFile, SameSeedSameDatasets) {
   const auto scene = scene::parse_scene(scene_text, "io.toml");
-  const auto dir = temp_dir("determinism");
+  const test::TempDir dir("io-determinism");
   io::RunReader a(write_run(dir / "a.h5", scene)), b(write_run(dir / "b.h5", scene));
   for (std::size_t k = 0; k < a.frame_times().size(); ++k) {
     EXPECT_EQ(a.frame(k).position, b.frame(k).position);
@@ -117,7 +112,7 @@ TEST(RunFile, SameSeedSameDatasets) {
 
 TEST(RunFile, StoppedRunNeverLooksComplete) {
   const auto scene = scene::parse_scene(scene_text, "io.toml");
-  const auto dir = temp_dir("stopped");
+  const test::TempDir dir("io-stopped");
   const auto path = write_run(dir / "run.h5", scene, 0.035);
   EXPECT_EQ(path, dir / "run.h5.partial");
   EXPECT_FALSE(fs::exists(dir / "run.h5"));
@@ -127,7 +122,7 @@ TEST(RunFile, StoppedRunNeverLooksComplete) {
 }
 
 TEST(RunFile, BadFilesAreClearErrors) {
-  const auto dir = temp_dir("bad");
+  const test::TempDir dir("io-bad");
   try {
     io::RunReader run(dir / "missing.h5");
     FAIL();

@@ -9,18 +9,13 @@
 #include "granmovie/render/movie_encoder.hpp"
 #include "granmovie/render/renderer.hpp"
 #include "granmovie/render/movie_reader.hpp"
+#include "temp_dir.hpp"
 
 using namespace granmovie;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / "granmovie_movie_test";
-  fs::create_directories(dir);
-  fs::remove(dir / name);
-  return dir / name;
-}
 
 // Frame k: the edge-case frame with its disks moved k pixels to the right.
 std::vector<render::Image> clip(int count, int width, int height) {
@@ -40,7 +35,8 @@ std::vector<render::Image> clip(int count, int width, int height) {
 }  // namespace
 
 TEST(Movie, Mp4StreamIsWhatWasAskedFor) {
-  const auto path = temp("clip.mp4");
+  const test::TempDir dir("movie");
+  const auto path = dir / "clip.mp4";
   const auto images = clip(45, 320, 160);
   render::MovieEncoder movie(path, 320, 160, {.fps = 15, .crf = 18, .preset = "ultrafast"});  // the defaults
   for (const auto& img : images) movie.add(img);
@@ -62,7 +58,8 @@ TEST(Movie, Mp4StreamIsWhatWasAskedFor) {
 }
 
 TEST(Movie, OddSizesArePaddedToEven) {
-  const auto path = temp("odd.mp4");
+  const test::TempDir dir("movie");
+  const auto path = dir / "odd.mp4";
   const auto images = clip(3, 201, 101);
   render::MovieEncoder movie(path, 201, 101);
   for (const auto& img : images) movie.add(img);
@@ -75,7 +72,8 @@ TEST(Movie, OddSizesArePaddedToEven) {
 }
 
 TEST(Movie, AnimatedGif) {
-  const auto path = temp("clip.gif");
+  const test::TempDir dir("movie");
+  const auto path = dir / "clip.gif";
   const auto images = clip(5, 120, 60);
   render::MovieEncoder movie(path, 120, 60, {.fps = 10, .crf = 23, .preset = "veryfast"});
   for (const auto& img : images) movie.add(img);
@@ -88,7 +86,8 @@ TEST(Movie, AnimatedGif) {
 
 TEST(Movie, UnfinishedEncoderStillLeavesAPlayableFile) {
   // As when a run is stopped: the encoder is destroyed without finish().
-  const auto path = temp("stopped.mp4");
+  const test::TempDir dir("movie");
+  const auto path = dir / "stopped.mp4";
   {
     render::MovieEncoder movie(path, 160, 80);
     for (const auto& img : clip(7, 160, 80)) movie.add(img);

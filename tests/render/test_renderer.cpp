@@ -14,6 +14,7 @@
 #include "granmovie/render/renderer.hpp"
 #include "granmovie/scene/scene_file.hpp"
 #include "granmovie/sim/simulation.hpp"
+#include "temp_dir.hpp"
 
 using namespace granmovie;
 namespace fs = std::filesystem;
@@ -218,7 +219,8 @@ TEST(Png, WrittenFilesReadBackExactlyWithEveryOption) {
   // filtered ones go through libpng's row writer. Either way libpng reads back
   // the same pixels (and checks the stream's Adler-32 and chunk CRCs), for odd
   // sizes, one-row images and a rendered frame.
-  const fs::path path = fs::temp_directory_path() / "granmovie_png_test.png";
+  const test::TempDir dir("png");
+  const fs::path path = dir / "round_trip.png";
   std::vector<render::Image> images{render::Image(1, 1, Rgb{1, 2, 3}), render::Image(7, 5, Rgb{9, 8, 7}),
                                     render::Image(3, 1, Rgb{0, 0, 0})};
   for (int k = 0; k < 35; ++k) images[1].pixel(k % 7, k / 7)[k % 3] = static_cast<std::uint8_t>(37 * k);
@@ -239,5 +241,4 @@ TEST(Png, WrittenFilesReadBackExactlyWithEveryOption) {
                                                  << (filters ? " filters" : "") << (run_length ? " rle" : "");
           EXPECT_EQ(render::read_png_text(path).at(0).second, "round trip");
         }
-  fs::remove(path);
 }

@@ -1,9 +1,9 @@
 # Benchmarks print numbers; they are never tests.
 add_executable(bench_sim bench_sim.cpp)
-target_link_libraries(bench_sim PRIVATE granmovie::sim granmovie::scene granmovie::warnings)
+target_link_libraries(bench_sim PRIVATE granmovie::sim granmovie::scene granmovie::temp_dir granmovie::warnings)
 add_executable(bench_render bench_render.cpp)
-target_link_libraries(bench_render PRIVATE granmovie::render granmovie::sim granmovie::warnings)
+target_link_libraries(bench_render PRIVATE granmovie::render granmovie::sim granmovie::temp_dir granmovie::warnings)
 add_executable(bench_movie bench_movie.cpp)
-target_link_libraries(bench_movie PRIVATE granmovie::render granmovie::sim granmovie::scene Threads::Threads granmovie::warnings)
+target_link_libraries(bench_movie PRIVATE granmovie::render granmovie::sim granmovie::scene Threads::Threads granmovie::temp_dir granmovie::warnings)
 add_executable(bench_tradeoffs_render bench_tradeoffs_render.cpp)
-target_link_libraries(bench_tradeoffs_render PRIVATE granmovie::render granmovie::io granmovie::warnings)
+target_link_libraries(bench_tradeoffs_render PRIVATE granmovie::render granmovie::io granmovie::temp_dir granmovie::warnings)

@@ -20,6 +20,7 @@
 #include "granmovie/render/renderer.hpp"
 #include "granmovie/scene/scene_file.hpp"
 #include "granmovie/sim/simulation.hpp"
+#include "temp_dir.hpp"
 
 using namespace granmovie;
 using clock_type = std::chrono::steady_clock;
@@ -101,7 +102,8 @@ int main(int argc, char** argv) {
   int frames = 60;
   if (argc == 3 && !std::strcmp(argv[1], "--frames")) frames = std::atoi(argv[2]);
   const auto scene = clustering_scene(frames);
-  const auto path = std::filesystem::temp_directory_path() / "granmovie_bench.mp4";
+  const granmovie::test::TempDir scratch("bench-movie");
+  const auto path = scratch / "bench.mp4";
 
   // The frames, simulated and rendered once.
   std::vector<Frame> stored;

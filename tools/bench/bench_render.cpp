@@ -17,6 +17,7 @@
 #include "granmovie/render/png_file.hpp"
 #include "granmovie/render/renderer.hpp"
 #include "granmovie/sim/initial_state.hpp"
+#include "temp_dir.hpp"
 
 using namespace granmovie;
 using bench::milliseconds;
@@ -55,7 +56,8 @@ int main(int argc, char** argv) {
   if (argc == 3 && !std::strcmp(argv[1], "--repeat")) repeat = std::atoi(argv[2]);
   render::Renderer renderer;
   render::RenderStyle style;  // 1024 x 1024
-  const auto path = std::filesystem::temp_directory_path() / "granmovie_bench.png";
+  const granmovie::test::TempDir scratch("bench-render");
+  const auto path = scratch / "bench.png";
   std::printf("| disks | sprites (ms) | grid pass (ms) | RMS error, sprites (levels) | RMS error, grid pass (levels) "
               "| render, automatic (ms) | render + PNG default (ms) | PNG bytes | render + PNG level 6 (ms) | PNG bytes |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");

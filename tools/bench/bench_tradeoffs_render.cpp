@@ -17,6 +17,7 @@
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/render/png_file.hpp"
 #include "granmovie/render/renderer.hpp"
+#include "temp_dir.hpp"
 
 using namespace granmovie;
 using bench::downsample;
@@ -86,7 +87,8 @@ int main(int argc, char** argv) {
   render::RenderStyle s = style;
   s.reservoir_width = 1.5;
   const render::Image image = renderer.render(frame, s);
-  const auto path = std::filesystem::temp_directory_path() / "granmovie_tradeoffs.png";
+  const granmovie::test::TempDir scratch("bench-tradeoffs");
+  const auto path = scratch / "tradeoffs.png";
   for (int level = 0; level <= 9; ++level)
     for (bool run_length : {true, false}) {
       if (level == 0 && !run_length) continue;
