@@ -5,9 +5,15 @@ add_library(granmovie::frame ALIAS granmovie_frame)
 
 # granmovie::sim — the event-driven core. Links Eigen only.
 add_library(granmovie_sim
+  src/cell_grid.cpp
+  src/collapse_detector.cpp
   src/event_queue.cpp
   src/initial_state.cpp
+  src/profile_accumulator.cpp
+  src/reservoir_lines.cpp
   src/scene.cpp
+  src/series_recorder.cpp
+  src/event_loop.cpp
   src/simulation.cpp)
 target_include_directories(granmovie_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granmovie_sim PUBLIC granmovie::frame Eigen3::Eigen PRIVATE granmovie::warnings)

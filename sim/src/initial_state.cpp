@@ -5,6 +5,9 @@
 #include <numeric>
 #include <sstream>
 
+#include "cell_grid.hpp"
+#include "periodic_box.hpp"
+
 namespace granmovie::sim {
 
 std::vector<std::int32_t> species_list(const Scene& scene) {
@@ -26,17 +29,10 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
   }
   const std::size_t n = species.size();
   std::vector<Eigen::Vector2d> position(n);
-  const double a_max = scene.largest_radius();
-  // Grid of cells no smaller than the largest contact distance: any disk that
-  // could overlap a candidate sits in the 3x3 cells around it.
-  const int nx = std::max(1, static_cast<int>(scene.width / (2.0 * a_max)));
-  const int nz = std::max(1, static_cast<int>(scene.height / (2.0 * a_max)));
-  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz));
-  auto cell_of = [&](const Eigen::Vector2d& r) {
-    const int cx = std::min(nx - 1, static_cast<int>(r.x() / scene.width * nx));
-    const int cz = std::min(nz - 1, static_cast<int>(r.y() / scene.height * nz));
-    return std::pair{cx, cz};
-  };
+  const PeriodicBox box{scene.width, scene.height};
+  // Cells no smaller than the largest contact distance: any disk that could
+  // overlap a candidate sits in the cells around it.
+  CellGrid grid(box, 2.0 * scene.largest_radius(), n, scene.smallest_radius());
   auto radius_of = [&](std::size_t i) { return scene.species[static_cast<std::size_t>(species[i])].radius; };
 
   // Largest disks first: they are the hardest to fit.
@@ -51,26 +47,20 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
     bool ok = false;
     for (std::int64_t attempt = 0; attempt < attempts_per_disk && !ok; ++attempt) {
       const Eigen::Vector2d r(rng.uniform() * scene.width, rng.uniform() * scene.height);
-      const auto [cx, cz] = cell_of(r);
       ok = true;
-      for (int dz = -1; dz <= 1 && ok; ++dz)
-        for (int dx = -1; dx <= 1 && ok; ++dx) {
-          const int x = (cx + dx + nx) % nx, z = (cz + dz + nz) % nz;
-          for (std::uint32_t j : grid[static_cast<std::size_t>(z) * nx + x]) {
-            Eigen::Vector2d d = r - position[j];
-            d.x() -= scene.width * std::nearbyint(d.x() / scene.width);
-            d.y() -= scene.height * std::nearbyint(d.y() / scene.height);
-            const double sigma = ai + radius_of(j);
-            if (d.squaredNorm() < sigma * sigma) {
-              ok = false;
-              break;
-            }
+      grid.for_each_neighbour(grid.cell_of(r), [&](std::int32_t cell) {
+        if (!ok) return;
+        for (const std::int32_t j : grid.members(cell)) {
+          const double sigma = ai + radius_of(static_cast<std::size_t>(j));
+          if (box.minimum_image(r - position[static_cast<std::size_t>(j)]).squaredNorm() < sigma * sigma) {
+            ok = false;
+            return;
           }
         }
+      });
       if (ok) {
         position[i] = r;
-        const auto [x, z] = cell_of(r);
-        grid[static_cast<std::size_t>(z) * nx + x].push_back(static_cast<std::uint32_t>(i));
+        grid.insert(static_cast<std::int32_t>(i), grid.index(grid.cell_of(r)));
       }
     }
     if (!ok) {
@@ -102,53 +92,39 @@ std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std:
   const double inflate = 1.0 + 1e-6;
   std::vector<double> a(n);
   for (std::size_t i = 0; i < n; ++i) a[i] = scene.species[static_cast<std::size_t>(species[i])].radius * inflate;
-  const double side = 2.0 * scene.largest_radius() * inflate;
-  const int nx = std::max(1, static_cast<int>(scene.width / side));
-  const int nz = std::max(1, static_cast<int>(scene.height / side));
-  // Distinct neighbour offsets (fewer than 3 cells in a direction: fewer offsets).
-  auto offsets = [](int count) { return count >= 3 ? std::vector<int>{-1, 0, 1} : count == 2 ? std::vector<int>{0, 1} : std::vector<int>{0}; };
-  const std::vector<int> off_x = offsets(nx), off_z = offsets(nz);
-  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz));
+  const PeriodicBox box{scene.width, scene.height};
+  CellGrid grid(box, 2.0 * scene.largest_radius() * inflate, n, scene.smallest_radius() * shrink);
   std::vector<Eigen::Vector2d> push(n);
-  auto wrap = [](double x, double l) { x -= l * std::floor(x / l); return x < l ? x : 0.0; };
 
   const int max_sweeps = 200000;
   for (int sweep = 0; sweep < max_sweeps; ++sweep) {
-    for (auto& c : grid) c.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-      const int cx = std::min(nx - 1, static_cast<int>(r[i].x() / scene.width * nx));
-      const int cz = std::min(nz - 1, static_cast<int>(r[i].y() / scene.height * nz));
-      grid[static_cast<std::size_t>(cz) * nx + cx].push_back(static_cast<std::uint32_t>(i));
-    }
+    grid.clear();
+    for (std::size_t i = 0; i < n; ++i) grid.insert(static_cast<std::int32_t>(i), grid.index(grid.cell_of(r[i])));
     std::fill(push.begin(), push.end(), Eigen::Vector2d::Zero());
     bool overlap = false;
-    for (int cz = 0; cz < nz; ++cz)
-      for (int cx = 0; cx < nx; ++cx)
-        for (std::uint32_t i : grid[static_cast<std::size_t>(cz) * nx + cx])
-          for (int dz : off_z)
-            for (int dx : off_x) {
-              const int x = (cx + dx + nx) % nx, z = (cz + dz + nz) % nz;
-              for (std::uint32_t j : grid[static_cast<std::size_t>(z) * nx + x]) {
-                if (j <= i) continue;  // each pair once
-                Eigen::Vector2d d = r[i] - r[j];
-                d.x() -= scene.width * std::nearbyint(d.x() / scene.width);
-                d.y() -= scene.height * std::nearbyint(d.y() / scene.height);
-                const double sigma = a[i] + a[j], dist = d.norm();
-                if (dist >= sigma) continue;
-                overlap = true;
-                const Eigen::Vector2d normal = dist > 0 ? Eigen::Vector2d(d / dist) : Eigen::Vector2d(1, 0);
-                // Half the overlap per sweep, shared inversely to the disks' areas,
-                // aiming a little beyond contact so that a pair clears in a few sweeps
-                // rather than approaching contact geometrically.
-                const double ai2 = a[i] * a[i], aj2 = a[j] * a[j];
-                const double step = 0.5 * (sigma * (1 + 1e-4) - dist) / (ai2 + aj2);
-                push[i] += normal * (step * aj2);
-                push[j] -= normal * (step * ai2);
-              }
+    for (std::int32_t cz = 0; cz < grid.nz(); ++cz)
+      for (std::int32_t cx = 0; cx < grid.nx(); ++cx)
+        for (const std::int32_t i : grid.members(grid.index(cx, cz)))
+          grid.for_each_neighbour({cx, cz}, [&](std::int32_t cell) {
+            for (const std::int32_t j : grid.members(cell)) {
+              if (j <= i) continue;  // each pair once
+              const auto a_i = a[static_cast<std::size_t>(i)], a_j = a[static_cast<std::size_t>(j)];
+              const Eigen::Vector2d d = box.minimum_image(r[static_cast<std::size_t>(i)] - r[static_cast<std::size_t>(j)]);
+              const double sigma = a_i + a_j, dist = d.norm();
+              if (dist >= sigma) continue;
+              overlap = true;
+              const Eigen::Vector2d normal = dist > 0 ? Eigen::Vector2d(d / dist) : Eigen::Vector2d(1, 0);
+              // Half the overlap per sweep, shared inversely to the disks' areas,
+              // aiming a little beyond contact so that a pair clears in a few sweeps
+              // rather than approaching contact geometrically.
+              const double ai2 = a_i * a_i, aj2 = a_j * a_j;
+              const double step = 0.5 * (sigma * (1 + 1e-4) - dist) / (ai2 + aj2);
+              push[static_cast<std::size_t>(i)] += normal * (step * aj2);
+              push[static_cast<std::size_t>(j)] -= normal * (step * ai2);
             }
+          });
     if (!overlap) return r;
-    for (std::size_t i = 0; i < n; ++i)
-      r[i] = Eigen::Vector2d(wrap(r[i].x() + push[i].x(), scene.width), wrap(r[i].y() + push[i].y(), scene.height));
+    for (std::size_t i = 0; i < n; ++i) r[i] = box.wrap(r[i] + push[i]);
   }
   std::ostringstream msg;
   msg << "compression to area fraction " << nu << " did not converge in " << max_sweeps

@@ -1,7 +1,8 @@
 #pragma once
 // Pair collisions as pure functions, needing no simulation: the prediction of
-// the contact time of two disks in free flight, and the collision rule Eq. (1)
-// of the paper, v1' = v1 - (1+r) m_red/m1 vn, v2' = v2 + (1+r) m_red/m2 vn.
+// the contact time of two disks in free flight, the collision rule Eq. (1)
+// of the paper, v1' = v1 - (1+r) m_red/m1 vn, v2' = v2 + (1+r) m_red/m2 vn,
+// and the TC model that makes some collisions elastic.
 
 #include <Eigen/Core>
 #include <cmath>
@@ -42,6 +43,14 @@ inline CollisionOutcome collide(Eigen::Vector2d& v1, Eigen::Vector2d& v2, double
   v1 += (impulse / m1) * n;
   v2 -= (impulse / m2) * n;
   return {impulse, 0.5 * (1.0 - restitution * restitution) * reduced_mass * vn * vn};
+}
+
+// The TC model (Luding & McNamara 1998) against inelastic collapse: a
+// collision is elastic (r = 1) when either partner's previous collision was
+// less than tc ago (s); `since_1`, `since_2` are those times. tc = 0 turns it
+// off. True when it changes the collision (an inelastic one made elastic).
+inline bool tc_makes_elastic(double restitution, double tc, double since_1, double since_2) {
+  return tc > 0 && restitution < 1.0 && (since_1 < tc || since_2 < tc);
 }
 
 }  // namespace granmovie::sim

@@ -3,26 +3,10 @@
 //
 // Disks fly freely between events. Four kinds of event come from particles —
 // a pair collision (Eq. 1), a linked-cell crossing (bookkeeping only), a
-// reservoir-line crossing (Eq. 2) and a crossing of a passive band line (see
-// below) — and four are scheduled: frame, profile sample, series sample, end.
-// Every event kind has a predict and a resolve.
-//
-// Design, after Lubachevsky and after Smallenburg's EDMD:
-//  - one pending event per particle: the earliest of its best collision and its
-//    next crossing, kept in a calendar EventQueue with one slot per
-//    particle and one per scheduled kind;
-//  - local clocks: a particle is advanced only when an event touches it;
-//  - stale predictions are found by counters: a particle's counter grows
-//    whenever its trajectory changes, and a predicted collision stores the
-//    partner's counter; a mismatch when it comes due means "re-predict";
-//  - a cell crossing keeps the particle's collision prediction and scans only
-//    the cells that came into its neighbourhood;
-//  - the clock is re-origined every few events per particle, so that times stay
-//    small and keep their precision in arbitrarily long runs.
-// Reservoir lines are tracked like cells: each particle knows the band (the gap
-// between two lines) it is in, so a particle sitting on a line is never
-// ambiguous. Gaps longer than half the box are split by passive lines, so that
-// a band's two ends can always be told apart under periodic wrapping.
+// reservoir-line crossing (Eq. 2) and a crossing of a passive band line — and
+// four are scheduled: frame, profile sample, series sample, end. Results are a
+// pure function of the scene (and its seed): the same scene gives the same
+// bits. The engine's design is described in src/event_loop.hpp.
 
 #include <Eigen/Core>
 #include <atomic>
@@ -32,9 +16,7 @@
 #include <vector>
 
 #include "granmovie/frame.hpp"
-#include "granmovie/sim/event_queue.hpp"
 #include "granmovie/sim/observables.hpp"
-#include "granmovie/sim/random.hpp"
 #include "granmovie/sim/run_stats.hpp"
 #include "granmovie/sim/scene.hpp"
 

@@ -1,0 +1,100 @@
+#pragma once
+// CellGrid: linked cells over the periodic box, the neighbour search of the
+// event loop and of the initial placement.
+//
+// Cells are no smaller than a given side (the largest contact distance), so
+// every disk within contact reach of a point lies in the point's cell or in
+// one of the 8 around it. Their number is capped at a few per particle: in a
+// dilute gas in a large box the cells then hold several disks each, which
+// costs nothing in correctness, and memory grows with N, never with the box
+// area. Each cell is a fixed-size record [count, members...], so a scan reads
+// one contiguous record; a record that fills up doubles every record's
+// capacity (rare: the first capacity comes from a packing bound).
+//
+// Members are kept in insertion order, a removal moving the cell's last
+// member into the hole: scans visit them in an order that depends only on the
+// history of the run, which keeps runs bit-identical.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "periodic_box.hpp"
+
+namespace granmovie::sim {
+
+class CellGrid {
+ public:
+  struct Cell {
+    std::int32_t x = 0, z = 0;
+  };
+
+  CellGrid() = default;
+  // Cells at least `min_side` (m) wide and high, at most about 4 per particle.
+  // `smallest_radius` (m) bounds how many disjoint disks a cell can hold.
+  CellGrid(const PeriodicBox& box, double min_side, std::size_t particles, double smallest_radius);
+
+  int nx() const { return nx_; }
+  int nz() const { return nz_; }
+  double cell_width() const { return cell_w_; }
+  double cell_height() const { return cell_h_; }
+  std::size_t cell_count() const { return static_cast<std::size_t>(nx_) * static_cast<std::size_t>(nz_); }
+
+  // The cell of a point in [0, width] x [0, height] (the far edges go to the last cell).
+  Cell cell_of(const Eigen::Vector2d& r) const {
+    return {std::min(nx_ - 1, static_cast<std::int32_t>(r.x() / cell_w_)),
+            std::min(nz_ - 1, static_cast<std::int32_t>(r.y() / cell_h_))};
+  }
+  std::int32_t index(std::int32_t x, std::int32_t z) const { return z * nx_ + x; }
+  std::int32_t index(Cell c) const { return index(c.x, c.z); }
+  // Cell coordinates one step outside the grid, wrapped back in.
+  std::int32_t wrap_x(std::int32_t x) const { return x < 0 ? x + nx_ : (x >= nx_ ? x - nx_ : x); }
+  std::int32_t wrap_z(std::int32_t z) const { return z < 0 ? z + nz_ : (z >= nz_ ? z - nz_ : z); }
+
+  // The distinct offsets -1, 0, 1 along x and z (fewer when the grid has
+  // fewer than 3 cells that way, so that no cell is visited twice).
+  std::span<const int> offsets_x() const { return {off_x_.data(), static_cast<std::size_t>(n_off_x_)}; }
+  std::span<const int> offsets_z() const { return {off_z_.data(), static_cast<std::size_t>(n_off_z_)}; }
+  // At least 3 cells both ways: a move to the next cell brings exactly one new
+  // row (or column) of 3 cells into the neighbourhood.
+  bool full_stencil() const { return nx_ >= 3 && nz_ >= 3; }
+
+  // Calls f(cell index) for the cell of c and each distinct neighbour.
+  template <class F>
+  void for_each_neighbour(Cell c, F&& f) const {
+    for (int dz : offsets_z()) {
+      const std::int32_t z = wrap_z(c.z + dz);
+      for (int dx : offsets_x()) f(index(wrap_x(c.x + dx), z));
+    }
+  }
+
+  // Membership. insert returns the member's slot in its cell; remove moves the
+  // cell's last member into the freed slot and returns that member (or -1).
+  std::int32_t insert(std::int32_t member, std::int32_t cell);
+  std::int32_t remove(std::int32_t cell, std::int32_t slot);
+  std::span<const std::int32_t> members(std::int32_t cell) const {
+    const std::int32_t* record = &records_[static_cast<std::size_t>(cell) * stride_];
+    return {record + 1, static_cast<std::size_t>(record[0])};
+  }
+  void clear();
+
+  // For checkpoints: the records as they are, and their capacity.
+  const std::vector<std::int32_t>& records() const { return records_; }
+  int capacity() const { return capacity_; }
+  void restore(int capacity, std::vector<std::int32_t> records);
+
+ private:
+  void grow();
+
+  int nx_ = 1, nz_ = 1;
+  double cell_w_ = 0, cell_h_ = 0;
+  int capacity_ = 0;
+  std::size_t stride_ = 1;  // ints per record: count + capacity
+  std::vector<std::int32_t> records_;
+  std::array<int, 3> off_x_{}, off_z_{};
+  int n_off_x_ = 0, n_off_z_ = 0;
+};
+
+}  // namespace granmovie::sim
