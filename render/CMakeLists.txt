@@ -8,8 +8,15 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavuti
 
 # granmovie::render — Frame values to images, PNG files, comparisons, text.
 add_library(granmovie_render
+  src/disk_instances.cpp
+  src/gl.cpp
+  src/grid_pass.cpp
+  src/image.cpp
   src/osmesa_context.cpp
   src/renderer.cpp
+  src/overlay.cpp
+  src/rgb.cpp
+  src/shaders.cpp
   src/png_file.cpp
   src/image_compare.cpp
   src/text.cpp

@@ -1,7 +1,4 @@
-# granmovie::frame — the plain Frame value shared by sim and render (no dependencies).
-add_library(granmovie_frame INTERFACE)
-target_include_directories(granmovie_frame INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-add_library(granmovie::frame ALIAS granmovie_frame)
+add_subdirectory(frame)
 
 # granmovie::sim — the event-driven core. Links Eigen only.
 add_library(granmovie_sim

@@ -6,6 +6,7 @@ add_executable(granmovie
   granmovie/figure_command.cpp
   granmovie/movie_command.cpp
   granmovie/profiles_command.cpp
+  granmovie/run_files.cpp
   granmovie/figures.cpp
   granmovie/frame_pipeline.cpp
   granmovie/terminal.cpp)

@@ -36,17 +36,23 @@ const std::vector<std::string>& movie_presets() {
   return presets;
 }
 
+const std::vector<std::string>& movie_containers() {
+  static const std::vector<std::string> containers{".mp4", ".mkv", ".mov", ".gif"};
+  return containers;
+}
+
 void check_movie_options(const std::filesystem::path& path, const MovieOptions& o) {
   const std::string ext = lower_extension(path);
-  if (ext != ".mp4" && ext != ".mkv" && ext != ".mov" && ext != ".gif")
-    throw MovieError(path.string() + ": unknown movie container \"" + ext + "\" (expected .mp4, .mkv, .mov or .gif)");
-  if (!(o.fps > 0 && o.fps <= 240)) throw MovieError("fps must be in (0, 240], got " + std::to_string(o.fps));
-  if (o.crf < 0 || o.crf > 51) throw MovieError("crf must be in [0, 51], got " + std::to_string(o.crf));
+  const auto& containers = movie_containers();
+  if (std::find(containers.begin(), containers.end(), ext) == containers.end())
+    throw RenderError(path.string() + ": unknown movie container \"" + ext + "\" (expected .mp4, .mkv, .mov or .gif)");
+  if (!(o.fps > 0 && o.fps <= max_fps)) throw RenderError("fps must be in (0, 240], got " + std::to_string(o.fps));
+  if (o.crf < 0 || o.crf > max_crf) throw RenderError("crf must be in [0, 51], got " + std::to_string(o.crf));
   const auto& p = movie_presets();
   if (std::find(p.begin(), p.end(), o.preset) == p.end()) {
     std::string list;
     for (const auto& name : p) list += (list.empty() ? "" : ", ") + name;
-    throw MovieError("unknown preset \"" + o.preset + "\" (expected one of " + list + ")");
+    throw RenderError("unknown preset \"" + o.preset + "\" (expected one of " + list + ")");
   }
 }
 
@@ -65,7 +71,7 @@ struct MovieEncoder::Impl {
   bool header_written = false, finished = false;
 
   [[noreturn]] void fail(const std::string& what, int code) const {
-    throw MovieError(final_path.string() + ": " + what + ": " + av_error(code));
+    throw RenderError(final_path.string() + ": " + what + ": " + av_error(code));
   }
 
   ~Impl() {
@@ -113,12 +119,12 @@ MovieEncoder::MovieEncoder(const std::filesystem::path& path, int width, int hei
   if (code < 0 || !s.format) s.fail("choosing the container", code);
   const AVCodec* encoder = gif ? avcodec_find_encoder(AV_CODEC_ID_GIF) : avcodec_find_encoder_by_name("libx264");
   if (!encoder)
-    throw MovieError(path.string() + ": this FFmpeg has no " + (gif ? "GIF" : "libx264") + " encoder");
+    throw RenderError(path.string() + ": this FFmpeg has no " + (gif ? "GIF" : "libx264") + " encoder");
   s.stream = avformat_new_stream(s.format, nullptr);
   s.codec = avcodec_alloc_context3(encoder);
   s.frame = av_frame_alloc();
   s.packet = av_packet_alloc();
-  if (!s.stream || !s.codec || !s.frame || !s.packet) throw MovieError(path.string() + ": out of memory");
+  if (!s.stream || !s.codec || !s.frame || !s.packet) throw RenderError(path.string() + ": out of memory");
   const AVRational rate = av_d2q(options.fps, 100000);
   s.codec->width = s.coded_width;
   s.codec->height = s.coded_height;
@@ -146,7 +152,7 @@ MovieEncoder::MovieEncoder(const std::filesystem::path& path, int width, int hei
   if (code < 0) s.fail("allocating a frame", code);
   s.scaler = sws_getContext(s.coded_width, s.coded_height, AV_PIX_FMT_RGBA, s.coded_width, s.coded_height,
                             s.codec->pix_fmt, SWS_POINT, nullptr, nullptr, nullptr);
-  if (!s.scaler) throw MovieError(path.string() + ": cannot set up the colour conversion");
+  if (!s.scaler) throw RenderError(path.string() + ": cannot set up the colour conversion");
 
   code = avio_open(&s.format->pb, s.partial_path.c_str(), AVIO_FLAG_WRITE);
   if (code < 0) s.fail("cannot create " + s.partial_path.string(), code);
@@ -168,7 +174,7 @@ MovieEncoder::~MovieEncoder() {
 void MovieEncoder::add(const Image& image) {
   auto& s = *impl_;
   if (image.width != s.width || image.height != s.height)
-    throw MovieError(s.final_path.string() + ": frame of " + std::to_string(image.width) + "x" +
+    throw RenderError(s.final_path.string() + ": frame of " + std::to_string(image.width) + "x" +
                      std::to_string(image.height) + " in a movie of " + std::to_string(s.width) + "x" +
                      std::to_string(s.height));
   const std::uint8_t* source = image.rgba.data();
@@ -205,7 +211,7 @@ std::filesystem::path MovieEncoder::finish() {
   if (code < 0) s.fail("closing the file (disk full?)", code);
   std::error_code error;
   std::filesystem::rename(s.partial_path, s.final_path, error);
-  if (error) throw MovieError(s.final_path.string() + ": cannot rename the written file: " + error.message());
+  if (error) throw RenderError(s.final_path.string() + ": cannot rename the written file: " + error.message());
   return s.final_path;
 }
 

@@ -29,14 +29,14 @@ using Owned = std::unique_ptr<T, Closer>;
 
 MovieContents read_movie(const std::filesystem::path& path, bool decode_frames) {
   AVFormatContext* raw = nullptr;
-  if (avformat_open_input(&raw, path.c_str(), nullptr, nullptr) < 0) throw MovieError(path.string() + ": cannot open the movie");
+  if (avformat_open_input(&raw, path.c_str(), nullptr, nullptr) < 0) throw RenderError(path.string() + ": cannot open the movie");
   Owned<AVFormatContext> format(raw);
-  if (avformat_find_stream_info(format.get(), nullptr) < 0) throw MovieError(path.string() + ": no stream information");
+  if (avformat_find_stream_info(format.get(), nullptr) < 0) throw RenderError(path.string() + ": no stream information");
   const int index = av_find_best_stream(format.get(), AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  if (index < 0) throw MovieError(path.string() + ": no video stream");
+  if (index < 0) throw RenderError(path.string() + ": no video stream");
   AVStream* stream = format->streams[index];
   const AVCodec* codec = avcodec_find_decoder(stream->codecpar->codec_id);
-  if (!codec) throw MovieError(path.string() + ": no decoder for its codec");
+  if (!codec) throw RenderError(path.string() + ": no decoder for its codec");
   MovieContents m;
   m.codec = codec->name;
   const char* pixel = av_get_pix_fmt_name(static_cast<AVPixelFormat>(stream->codecpar->format));
@@ -47,7 +47,7 @@ MovieContents read_movie(const std::filesystem::path& path, bool decode_frames) 
   if (stream->duration != AV_NOPTS_VALUE) m.duration = static_cast<double>(stream->duration) * av_q2d(stream->time_base);
   Owned<AVCodecContext> ctx(avcodec_alloc_context3(codec));
   avcodec_parameters_to_context(ctx.get(), stream->codecpar);
-  if (avcodec_open2(ctx.get(), codec, nullptr) < 0) throw MovieError(path.string() + ": cannot open the decoder");
+  if (avcodec_open2(ctx.get(), codec, nullptr) < 0) throw RenderError(path.string() + ": cannot open the decoder");
   Owned<AVPacket> packet(av_packet_alloc());
   Owned<AVFrame> frame(av_frame_alloc());
   Owned<SwsContext> sws;

@@ -2,7 +2,7 @@
 
 #include <GL/gl.h>
 
-#include <stdexcept>
+#include "granmovie/render/error.hpp"
 #include <string>
 
 namespace granmovie::render::detail {
@@ -12,7 +12,7 @@ OsmesaContext::OsmesaContext() {
                             OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                             OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
   context_ = OSMesaCreateContextAttribs(attributes, nullptr);
-  if (!context_) throw std::runtime_error("OSMesa: cannot create an OpenGL 3.3 core context (is libosmesa6 installed?)");
+  if (!context_) throw RenderError("OSMesa: cannot create an OpenGL 3.3 core context (is libosmesa6 installed?)");
 }
 
 OsmesaContext::~OsmesaContext() {
@@ -26,7 +26,7 @@ void OsmesaContext::bind(int width, int height) {
     height_ = height;
   }
   if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height))
-    throw std::runtime_error("OSMesa: cannot make the context current on a " + std::to_string(width) + "x" +
+    throw RenderError("OSMesa: cannot make the context current on a " + std::to_string(width) + "x" +
                              std::to_string(height) + " buffer");
 }
 

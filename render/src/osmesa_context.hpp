@@ -12,7 +12,7 @@ namespace granmovie::render::detail {
 
 class OsmesaContext {
  public:
-  OsmesaContext();  // an OpenGL 3.3+ core context; throws std::runtime_error
+  OsmesaContext();  // an OpenGL 3.3+ core context; throws RenderError
   ~OsmesaContext();
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;

@@ -98,13 +98,13 @@ std::vector<std::uint8_t> idat_on_two_cores(const Image& image, const PngOptions
 void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options) {
   const std::filesystem::path temporary = path.string() + ".partial";
   File file(std::fopen(temporary.c_str(), "wb"));
-  if (!file) throw PngError(path.string() + ": cannot write: " + std::error_code(errno, std::generic_category()).message());
+  if (!file) throw RenderError(path.string() + ": cannot write: " + std::error_code(errno, std::generic_category()).message());
   std::string message;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &message, on_error, on_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_write_struct(&png, nullptr);
-    throw PngError(path.string() + ": libpng: out of memory");
+    throw RenderError(path.string() + ": libpng: out of memory");
   }
   std::vector<std::uint8_t> row(static_cast<std::size_t>(image.width) * 3);
   std::vector<png_text> texts;
@@ -112,7 +112,7 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
     png_destroy_write_struct(&png, &info);
     file.reset();
     std::filesystem::remove(temporary);
-    throw PngError(path.string() + ": libpng: " + message);
+    throw RenderError(path.string() + ": libpng: " + message);
   }
   png_init_io(png, file.get());
   // Large IDAT chunks on libpng's own path (filtered images): the default
@@ -152,11 +152,11 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
   const bool closed = std::fclose(file.release()) == 0;
   if (!flushed || !closed) {
     std::filesystem::remove(temporary);
-    throw PngError(path.string() + ": write failed (disk full?)");
+    throw RenderError(path.string() + ": write failed (disk full?)");
   }
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
-  if (error) throw PngError(path.string() + ": cannot rename the written file: " + error.message());
+  if (error) throw RenderError(path.string() + ": cannot rename the written file: " + error.message());
 }
 
 namespace {
@@ -164,20 +164,20 @@ namespace {
 template <class Body>
 void with_reader(const std::filesystem::path& path, Body body) {
   File file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw PngError(path.string() + ": cannot open: " + std::error_code(errno, std::generic_category()).message());
+  if (!file) throw RenderError(path.string() + ": cannot open: " + std::error_code(errno, std::generic_category()).message());
   png_byte signature[8] = {};
   if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8))
-    throw PngError(path.string() + ": not a PNG file");
+    throw RenderError(path.string() + ": not a PNG file");
   std::string message;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, on_error, on_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_read_struct(&png, nullptr, nullptr);
-    throw PngError(path.string() + ": libpng: out of memory");
+    throw RenderError(path.string() + ": libpng: out of memory");
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw PngError(path.string() + ": libpng: " + message);
+    throw RenderError(path.string() + ": libpng: " + message);
   }
   png_init_io(png, file.get());
   png_set_sig_bytes(png, 8);

@@ -17,15 +17,15 @@ struct Font::Impl {
     if (library) FT_Done_FreeType(library);
   }
   FT_GlyphSlot load(unsigned char c) const {
-    if (FT_Load_Char(face, c, FT_LOAD_RENDER)) throw std::runtime_error("FreeType: cannot render a glyph");
+    if (FT_Load_Char(face, c, FT_LOAD_RENDER)) throw RenderError("FreeType: cannot render a glyph");
     return face->glyph;
   }
 };
 
 Font::Font(const std::filesystem::path& file, int pixel_size) : impl_(std::make_unique<Impl>()) {
-  if (FT_Init_FreeType(&impl_->library)) throw std::runtime_error("FreeType: cannot initialise");
+  if (FT_Init_FreeType(&impl_->library)) throw RenderError("FreeType: cannot initialise");
   if (FT_New_Face(impl_->library, file.c_str(), 0, &impl_->face))
-    throw std::runtime_error(file.string() + ": FreeType cannot open this font");
+    throw RenderError(file.string() + ": FreeType cannot open this font");
   FT_Set_Pixel_Sizes(impl_->face, 0, static_cast<FT_UInt>(pixel_size));
 }
 

@@ -262,12 +262,8 @@ Frame EventLoop::make_frame() const {
     f.velocity[i] = {p.kin[i].v.x(), p.kin[i].v.y()};
   }
   f.species = p.species;
-  for (const auto& s : scene.species) {
-    f.species_radius.push_back(s.radius);
-    f.species_color.push_back(s.color);
-  }
+  for (const auto& s : scene.species) f.species_radius.push_back(s.radius);
   for (const auto& r : scene.reservoirs) f.reservoir_z.push_back(r.z);
-  f.title = scene.title;
   return f;
 }
 

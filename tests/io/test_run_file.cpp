@@ -1,4 +1,4 @@
-// The run file against DESIGN.md section 3: written, read back, identical for
+// The run file against docs/run-file.md: written, read back, identical for
 // the same seed, and never complete-looking when the run did not finish.
 #include <gtest/gtest.h>
 
@@ -50,8 +50,8 @@ interval = 0.01
 )";
 
 
-fs::path write_run(const fs::path& path, const sim::Scene& scene, double stop_at = -1) {
-  sim::Simulation simulation(scene);
+fs::path write_run(const fs::path& path, const scene::SceneFile& scene, double stop_at = -1) {
+  sim::Simulation simulation(scene.physics);
   io::RunWriter writer(path, scene, simulation.frame().species);
   sim::RunCallbacks callbacks;
   callbacks.frame = [&](const Frame& f) { writer.write_frame(f); };
@@ -73,7 +73,7 @@ TEST(RunFile, RoundTripFollowsTheLayout) {
   EXPECT_TRUE(run.complete());
   EXPECT_EQ(run.particle_count(), 220u);
   EXPECT_EQ(run.scene().title, "io test");
-  EXPECT_EQ(run.scene().species[0].color, (Rgb{0x10, 0x20, 0x30}));
+  EXPECT_EQ(run.scene().style.species_color.at(0), (render::Rgb{0x10, 0x20, 0x30}));
   ASSERT_EQ(run.frame_times().size(), 6u);
   EXPECT_NEAR(run.frame_times()[5], 0.06, 1e-15);
   const Frame f = run.frame(5);
@@ -137,5 +137,5 @@ TEST(RunFile, BadFilesAreClearErrors) {
     EXPECT_NE(std::string(e.what()).find("text.h5: not an HDF5 file"), std::string::npos);
   }
   const auto scene = scene::parse_scene(scene_text, "io.toml");
-  EXPECT_THROW(io::RunWriter(dir / "no" / "such" / "dir" / "run.h5", scene, {}), std::runtime_error);
+  EXPECT_THROW(io::RunWriter(dir / "no" / "such" / "dir" / "run.h5", scene, {}), io::IoError);
 }

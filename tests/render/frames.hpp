@@ -9,8 +9,6 @@ inline Frame empty_frame(double w, double h) {
   Frame f;
   f.box = {w, h};
   f.species_radius = {0.025, 0.05};
-  f.species_color = {{0, 0, 0}, {200, 200, 200}};
-  f.title = "test";
   return f;
 }
 

@@ -11,14 +11,14 @@ using namespace granmovie;
 namespace {
 constexpr int threshold = 32;  // the default of granmovie compare
 
-render::Image draw(double x_px, double r_px, Rgb color = {0, 0, 0}) {
+render::Image draw(double x_px, double r_px, render::Rgb color = {0, 0, 0}) {
   static render::Renderer renderer;
   Frame f = test::empty_frame(1.0, 1.0);
   f.species_radius = {r_px / 256.0, 0.1};
-  f.species_color[0] = color;
   for (int k = 0; k < 5; ++k) test::add_disk(f, (x_px + 40 * k) / 256.0, 0.5, 0);
   render::RenderStyle s;
   s.width = s.height = 256;
+  s.species_color = {color};
   return renderer.render(f, s);
 }
 }  // namespace

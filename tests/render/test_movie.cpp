@@ -99,7 +99,7 @@ TEST(Movie, BadOptionsAreClearErrors) {
   auto message = [](const fs::path& p, render::MovieOptions o) {
     try {
       render::check_movie_options(p, o);
-    } catch (const render::MovieError& e) {
+    } catch (const render::RenderError& e) {
       return std::string(e.what());
     }
     return std::string();
@@ -111,7 +111,7 @@ TEST(Movie, BadOptionsAreClearErrors) {
   try {
     render::MovieEncoder movie("/no/such/folder/a.mp4", 64, 64);
     FAIL();
-  } catch (const render::MovieError& e) {
+  } catch (const render::RenderError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot create"), std::string::npos) << e.what();
   }
 }

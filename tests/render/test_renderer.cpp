@@ -54,9 +54,9 @@ render::RenderStyle style(int w, int h) {
 
 }  // namespace
 
-const render::DiskPass both_passes[] = {render::DiskPass::sprites, render::DiskPass::grid};
+const render::DiskPass both_passes[] = {render::DiskPass::Sprites, render::DiskPass::Grid};
 
-const char* name(render::DiskPass pass) { return pass == render::DiskPass::grid ? "grid pass" : "sprites"; }
+const char* name(render::DiskPass pass) { return pass == render::DiskPass::Grid ? "grid pass" : "sprites"; }
 
 TEST(Renderer, DiskAreaAndCentroidMatchPositionAndRadius) {
   // A box of 1 m on 200 px: scale 200 px/m. Disks at sub-pixel positions.
@@ -106,14 +106,14 @@ TEST(Renderer, GridPassAgreesWithSpritesExceptWhereDisksShareAPixel) {
   // pixel the two passes compute the same coverage; where two do, sprites
   // composite them in drawing order and the grid pass adds their coverages.
   auto scene = scene::load_scene_file("assets/scenes/paper/r0.90_T1.toml", {"run.warmup=0", "run.duration=1.0"});
-  sim::Simulation simulation(scene);
+  sim::Simulation simulation(scene.physics);
   simulation.run();
   const Frame f = simulation.frame();
   auto s = style(256, 256);
   s.reservoir_width = 0;
-  s.disk_pass = render::DiskPass::sprites;
+  s.disk_pass = render::DiskPass::Sprites;
   const auto sprites = renderer().render(f, s);
-  s.disk_pass = render::DiskPass::grid;
+  s.disk_pass = render::DiskPass::Grid;
   const auto grid = renderer().render(f, s);
   // Pixels within reach (radius + 1 px) of each disk, counting periodic copies.
   std::vector<int> reached(256 * 256, 0);
@@ -163,7 +163,7 @@ TEST_P(PeriodicCopies, AppearWhereTheyMust) {
   EXPECT_EQ(measure(img, 40, 40, 160, 160).area, 0);
 }
 INSTANTIATE_TEST_SUITE_P(BothPasses, PeriodicCopies, ::testing::ValuesIn(both_passes),
-                         [](const auto& test) { return std::string(test.param == render::DiskPass::grid ? "Grid" : "Sprites"); });
+                         [](const auto& test) { return std::string(test.param == render::DiskPass::Grid ? "Grid" : "Sprites"); });
 
 TEST(Renderer, ReservoirLinesAcrossTheFullWidth) {
   Frame f = test::empty_frame(1.0, 1.0);
@@ -202,13 +202,13 @@ void check_golden(const render::Image& img, const std::string& name) {
 
 TEST(Golden, HandBuiltFrameWithEdgesCornerLinesNonSquareBox) {
   auto s = style(400, 200);
-  s.outline = Rgb{255, 0, 0};
+  s.outline = render::Rgb{255, 0, 0};
   check_golden(renderer().render(test::edge_cases(), s), "edge_cases.png");
 }
 
 TEST(Golden, FixedSeedPaperScene) {
   auto scene = scene::load_scene_file("assets/scenes/paper/r0.90_T1.toml", {"run.warmup=0", "run.duration=0.05"});
-  sim::Simulation simulation(scene);
+  sim::Simulation simulation(scene.physics);
   simulation.run();
   Frame f = simulation.frame();
   check_golden(renderer().render(f, style(512, 512)), "paper_r0.90_t0.05.png");
@@ -221,8 +221,9 @@ TEST(Png, WrittenFilesReadBackExactlyWithEveryOption) {
   // sizes, one-row images and a rendered frame.
   const test::TempDir dir("png");
   const fs::path path = dir / "round_trip.png";
-  std::vector<render::Image> images{render::Image(1, 1, Rgb{1, 2, 3}), render::Image(7, 5, Rgb{9, 8, 7}),
-                                    render::Image(3, 1, Rgb{0, 0, 0})};
+  std::vector<render::Image> images{render::Image(1, 1, render::Rgb{1, 2, 3}),
+                                    render::Image(7, 5, render::Rgb{9, 8, 7}),
+                                    render::Image(3, 1, render::Rgb{0, 0, 0})};
   for (int k = 0; k < 35; ++k) images[1].pixel(k % 7, k / 7)[k % 3] = static_cast<std::uint8_t>(37 * k);
   images.push_back(renderer().render(test::edge_cases(), style(401, 203)));
   for (auto& img : images)

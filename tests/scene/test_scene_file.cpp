@@ -47,7 +47,8 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
 }  // namespace
 
 TEST(SceneFile, BaseSceneLoadsWithDefaults) {
-  const auto s = parse_scene(base, "scene.toml");
+  const auto file = parse_scene(base, "scene.toml");
+  const auto& s = file.physics;
   EXPECT_EQ(s.species.size(), 2u);
   EXPECT_DOUBLE_EQ(s.species_mass(1), 8.0);  // m proportional to a^3
   EXPECT_DOUBLE_EQ(s.restitution, 1.0);
@@ -55,7 +56,9 @@ TEST(SceneFile, BaseSceneLoadsWithDefaults) {
   EXPECT_EQ(s.reservoirs[0].sign, granmovie::sim::SignMode::Random);
   EXPECT_FALSE(s.frame_interval);
   EXPECT_FALSE(s.profiles);
-  EXPECT_EQ(s.species[1].color, (granmovie::Rgb{200, 200, 200}));
+  ASSERT_EQ(file.style.species_color.size(), 2u);
+  EXPECT_EQ(file.style.species_color[1], (granmovie::render::Rgb{200, 200, 200}));
+  EXPECT_EQ(file.output.overlay, granmovie::render::Overlay::Time);
 }
 
 TEST(SceneFile, EveryShippedSceneLoads) {
@@ -149,16 +152,16 @@ TEST(SceneFile, OverridesApplyAndAreValidated) {
   auto s = parse_scene(base, "scene.toml",
                        {"collisions.restitution=0.9", "species.large.count=20", "reservoir.0.temperature=9",
                         "frames.interval=0.01", "output.movie=clip.mp4", "title=\"Override\""});
-  EXPECT_DOUBLE_EQ(s.restitution, 0.9);
-  EXPECT_EQ(s.species[1].count, 20);
-  EXPECT_DOUBLE_EQ(s.reservoirs[0].temperature, 9.0);
-  EXPECT_DOUBLE_EQ(*s.frame_interval, 0.01);
+  EXPECT_DOUBLE_EQ(s.physics.restitution, 0.9);
+  EXPECT_EQ(s.physics.species[1].count, 20);
+  EXPECT_DOUBLE_EQ(s.physics.reservoirs[0].temperature, 9.0);
+  EXPECT_DOUBLE_EQ(*s.physics.frame_interval, 0.01);
   EXPECT_EQ(s.output.movie, "clip.mp4");
   EXPECT_EQ(s.title, "Override");
   // The stored text carries the overrides and parses back to the same scene.
   const auto again = parse_scene(s.text, "stored");
-  EXPECT_DOUBLE_EQ(again.restitution, 0.9);
-  EXPECT_EQ(again.species[1].count, 20);
+  EXPECT_DOUBLE_EQ(again.physics.restitution, 0.9);
+  EXPECT_EQ(again.physics.species[1].count, 20);
 
   auto m = error_of(base, {"collisions.restitution=2"});
   EXPECT_NE(m.find("--set collisions.restitution=2: collisions.restitution: expected a number in [0, 1], got 2"),
@@ -180,7 +183,7 @@ TEST(SceneFile, StoredTextWritesFloatsAsPeopleDoAndGivesThemBackExactly) {
   char digits[32];
   std::snprintf(digits, sizeof digits, "%.17g", third);
   s = parse_scene(base, "scene.toml", {std::string("run.duration=") + digits});
-  EXPECT_EQ(parse_scene(s.text, "stored").duration, third);
+  EXPECT_EQ(parse_scene(s.text, "stored").physics.duration, third);
 }
 
 TEST(SceneFile, MissingFile) {

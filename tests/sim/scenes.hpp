@@ -10,9 +10,8 @@ namespace granmovie::test {
 
 inline sim::Scene monodisperse(std::int64_t n, double area_fraction, double restitution, std::uint64_t seed = 1) {
   sim::Scene s;
-  s.title = "test";
   s.width = s.height = 1.0;
-  s.species.push_back({"disk", std::sqrt(area_fraction / (static_cast<double>(n) * std::numbers::pi)), n, {}, {}});
+  s.species.push_back({"disk", std::sqrt(area_fraction / (static_cast<double>(n) * std::numbers::pi)), n, {}});
   s.restitution = restitution;
   s.seed = seed;
   s.initial_temperature = 1.0;
@@ -24,10 +23,9 @@ inline sim::Scene monodisperse(std::int64_t n, double area_fraction, double rest
 // The paper's mixture scaled to N_S + N_L disks at its area fraction (0.2032).
 inline sim::Scene paper_mixture(double restitution, double hot_over_cold, std::uint64_t seed = 1) {
   sim::Scene s;
-  s.title = "paper";
   s.width = s.height = 0.04;
-  s.species.push_back({"small", 2.5e-4, 1176, {}, {0, 0, 0}});
-  s.species.push_back({"large", 5.0e-4, 120, {}, {200, 200, 200}});
+  s.species.push_back({"small", 2.5e-4, 1176, {}});
+  s.species.push_back({"large", 5.0e-4, 120, {}});
   s.restitution = restitution;
   s.reservoirs.push_back({0.0075, hot_over_cold, sim::SignMode::Random, {}});
   s.reservoirs.push_back({0.0275, 1.0, sim::SignMode::Random, {}});

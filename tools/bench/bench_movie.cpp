@@ -30,7 +30,7 @@ namespace {
 double seconds_since(clock_type::time_point t) { return std::chrono::duration<double>(clock_type::now() - t).count(); }
 
 sim::Scene clustering_scene(int frames) {
-  auto scene = scene::load_scene_file("assets/scenes/paper/r0.60_T1.toml");
+  auto scene = scene::load_scene_file("assets/scenes/paper/r0.60_T1.toml").physics;
   scene.warmup = 1.0;
   scene.frame_interval = 0.02;
   scene.duration = 0.02 * (frames - 1);

@@ -29,8 +29,8 @@ Frame random_frame(std::int64_t n) {
   sim::Scene scene;
   scene.width = scene.height = 1.0;
   const double a = std::sqrt(0.2 / (static_cast<double>(n) * std::numbers::pi));
-  scene.species.push_back({"small", a, n - n / 10, {}, {0, 0, 0}});
-  scene.species.push_back({"large", 2 * a, n / 10, {}, {200, 200, 200}});
+  scene.species.push_back({"small", a, n - n / 10, {}});
+  scene.species.push_back({"large", 2 * a, n / 10, {}});
   // Keep the paper's area fraction with 10 % large disks.
   const double scale = std::sqrt(0.2 / scene.area_fraction());
   for (auto& s : scene.species) s.radius *= scale;
@@ -41,10 +41,7 @@ Frame random_frame(std::int64_t n) {
   f.box = {1.0, 1.0};
   f.species = species;
   for (const auto& p : r) f.position.push_back({p.x(), p.y()});
-  for (const auto& s : scene.species) {
-    f.species_radius.push_back(s.radius);
-    f.species_color.push_back(s.color);
-  }
+  for (const auto& s : scene.species) f.species_radius.push_back(s.radius);
   f.reservoir_z = {0.1875, 0.6875};
   return f;
 }
@@ -64,8 +61,8 @@ int main(int argc, char** argv) {
   for (std::int64_t n : {1296LL, 10000LL, 30000LL, 100000LL, 300000LL, 1000000LL}) {
     const Frame frame = random_frame(n);
     render::RenderStyle sprites = style, grid = style, big = style;
-    sprites.disk_pass = render::DiskPass::sprites;
-    grid.disk_pass = render::DiskPass::grid;
+    sprites.disk_pass = render::DiskPass::Sprites;
+    grid.disk_pass = render::DiskPass::Grid;
     // The reference: drawn 4x larger with hard edges, 16 samples per pixel
     // (the same with either pass: hard-edged disks that do not overlap cover
     // each sample at most once).

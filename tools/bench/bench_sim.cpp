@@ -33,7 +33,7 @@ double resident_bytes() {
 sim::Scene elastic_scene(std::int64_t n) {
   sim::Scene s;
   s.width = s.height = 1.0;
-  s.species.push_back({"disk", std::sqrt(0.2 / (static_cast<double>(n) * std::numbers::pi)), n, {}, {}});
+  s.species.push_back({"disk", std::sqrt(0.2 / (static_cast<double>(n) * std::numbers::pi)), n, {}});
   s.restitution = 1.0;
   s.duration = 1e9;
   return s;
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   }
   if (scene_file.empty()) return 0;
   try {
-    sim::Scene paper = scene::load_scene_file(scene_file);
+    sim::Scene paper = scene::load_scene_file(scene_file).physics;
     paper.duration = 1e9;
     paper.frame_interval.reset();  // the engine alone
     paper.profiles.reset();

@@ -1,14 +1,25 @@
 #pragma once
 // The granmovie subcommands: each registers its options on the CLI11 app and
 // returns the function that runs it (exit code: 0 ok, 1 check failed, 2 bad
-// input or I/O error; 130/143 when stopped by SIGINT/SIGTERM).
+// input or I/O error, 3 inelastic collapse; 128 + the signal when stopped by
+// SIGINT, SIGTERM or SIGHUP). A command reports bad input by throwing (any
+// library error, or UsageError); main prints one line, "granmovie COMMAND:
+// message", and exits 2.
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <stdexcept>
+#include <string>
 
 namespace granmovie::tools {
 
 using Command = std::function<int()>;
+
+// Bad input that no library reported: a wrong combination of options, a run
+// file without what the command needs.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 Command add_run_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
@@ -17,7 +28,11 @@ Command add_figure_command(CLI::App& app);
 Command add_movie_command(CLI::App& app);
 Command add_profiles_command(CLI::App& app);
 
-// Default tolerances of `granmovie compare` (README, "Image regression tests").
+// Prints "granmovie COMMAND: message" on stderr (for the outcomes that are not
+// exceptions: a collapse, a stop, a warning).
+void report(const std::string& command, const std::string& message);
+
+// Default tolerances of `granmovie compare` (docs/figures-and-movies.md).
 inline constexpr int default_compare_threshold = 32;
 inline constexpr long long default_compare_max_bad_pixels = 0;
 

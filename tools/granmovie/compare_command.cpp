@@ -19,20 +19,12 @@ struct CompareOptions {
 };
 
 int compare(const CompareOptions& o) {
-  render::Image expected, actual;
-  try {
-    expected = render::read_png(o.expected);
-    actual = render::read_png(o.actual);
-  } catch (const render::PngError& e) {
-    std::cerr << "granmovie compare: " << e.what() << '\n';
-    return 2;
-  }
+  const render::Image expected = render::read_png(o.expected), actual = render::read_png(o.actual);
   const auto c = render::compare_images(expected, actual, o.threshold);
-  if (!c.same_size) {
-    std::cerr << "granmovie compare: sizes differ: " << o.expected << " is " << expected.width << "x" << expected.height
-              << ", " << o.actual << " is " << actual.width << "x" << actual.height << '\n';
-    return 2;
-  }
+  if (!c.same_size)
+    throw UsageError("sizes differ: " + o.expected + " is " + std::to_string(expected.width) + "x" +
+                     std::to_string(expected.height) + ", " + o.actual + " is " + std::to_string(actual.width) + "x" +
+                     std::to_string(actual.height));
   std::printf("rms %.4f levels, max difference %d levels, %lld pixels off by more than %d levels (allowed %lld)\n",
               c.rms, c.max_difference, c.bad_pixels, o.threshold, o.max_bad);
   if (!o.diff.empty()) render::write_png(o.diff, render::difference_image(expected, actual, o.threshold));

@@ -1,6 +1,8 @@
 // granmovie figure RUN.h5... -o FIGURE.png [--labels L...] [--columns C] [--size PX]
 // The last frame of each run, side by side in a grid, each labelled (Figure 1).
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -8,6 +10,7 @@
 #include "commands.hpp"
 #include "figures.hpp"
 #include "granmovie/io/run_reader.hpp"
+#include "run_files.hpp"
 
 namespace granmovie::tools {
 namespace {
@@ -19,35 +22,31 @@ struct FigureOptions {
   int size = 512;
 };
 
-std::string default_label(const sim::Scene& scene) {
+std::string default_label(const scene::SceneFile& scene) {
   std::ostringstream out;
-  out << "r = " << scene.restitution;
+  out << "r = " << scene.physics.restitution;
   return out.str();
 }
 
 int figure(const FigureOptions& o) {
-  if (!o.labels.empty() && o.labels.size() != o.runs.size()) {
-    std::cerr << "granmovie figure: " << o.labels.size() << " labels for " << o.runs.size() << " runs\n";
-    return 2;
-  }
+  if (!o.labels.empty() && o.labels.size() != o.runs.size())
+    throw UsageError(std::to_string(o.labels.size()) + " labels for " + std::to_string(o.runs.size()) + " runs");
   render::Renderer renderer;
   std::vector<render::Image> panels;
   std::vector<std::string> labels;
   for (std::size_t k = 0; k < o.runs.size(); ++k) {
     io::RunReader run(o.runs[k]);
-    if (run.frame_times().empty()) {
-      std::cerr << "granmovie figure: " << o.runs[k] << ": the run has no frames\n";
-      return 2;
-    }
-    auto style = style_of(run.scene().render);
-    style.height = static_cast<int>(std::lround(o.size * run.scene().height / run.scene().width));
+    warn_if_incomplete("figure", run, o.runs[k]);
+    if (run.frame_times().empty()) throw UsageError(o.runs[k] + ": " + no_frames_reason(run));
+    auto style = run.scene().style;
+    const auto& physics = run.scene().physics;
+    style.height = std::clamp(static_cast<int>(std::lround(o.size * physics.height / physics.width)), 1,
+                              render::max_image_side);
     style.width = o.size;
     panels.push_back(renderer.render(run.frame(run.frame_times().size() - 1), style));
     labels.push_back(o.labels.empty() ? default_label(run.scene()) : o.labels[k]);
   }
-  Frame meta;
-  meta.title = "granmovie figure";
-  render::write_png(o.output, labelled_grid(panels, labels, o.columns), png_options(meta));
+  render::write_png(o.output, labelled_grid(panels, labels, o.columns), png_options("granmovie figure", 0));
   return 0;
 }
 

@@ -10,31 +10,18 @@
 
 namespace granmovie::tools {
 
-render::RenderStyle style_of(const sim::RenderSpec& spec) {
-  render::RenderStyle s;
-  s.width = spec.width;
-  s.height = spec.height;
-  s.background = spec.background;
-  s.reservoir_color = spec.reservoir_color;
-  s.reservoir_width = spec.reservoir_width;
-  s.outline = spec.outline;
-  s.outline_width = spec.outline_width;
-  s.antialias = spec.antialias;
-  return s;
-}
-
-render::PngOptions png_options(const Frame& frame, int compression) {
+render::PngOptions png_options(const std::string& title, double time, int compression) {
   render::PngOptions o;
   o.compression = compression;
-  char time[64];
-  std::snprintf(time, sizeof time, "%.9g s", frame.time);
-  o.text = {{"Title", frame.title}, {"Time", time}, {"Software", "granmovie " + io::program_version()}};
+  char text[64];
+  std::snprintf(text, sizeof text, "%.9g s", time);
+  o.text = {{"Title", title}, {"Time", text}, {"Software", "granmovie " + io::program_version()}};
   return o;
 }
 
-void write_snapshot(render::Renderer& renderer, const Frame& frame, const sim::RenderSpec& spec,
-                    const std::filesystem::path& path) {
-  render::write_png(path, renderer.render(frame, style_of(spec)), png_options(frame));
+void write_snapshot(render::Renderer& renderer, const Frame& frame, const render::RenderStyle& style,
+                    const std::string& title, const std::filesystem::path& path) {
+  render::write_png(path, renderer.render(frame, style), png_options(title, frame.time));
 }
 
 render::Image labelled_grid(const std::vector<render::Image>& panels, const std::vector<std::string>& labels,
@@ -55,42 +42,20 @@ render::Image labelled_grid(const std::vector<render::Image>& panels, const std:
   return out;
 }
 
-render::MovieOptions movie_options(const sim::OutputSpec& output) {
-  render::MovieOptions o;
-  o.fps = output.fps;
-  o.crf = output.crf;
-  o.preset = output.preset;
-  return o;
-}
-
-MovieSink::MovieSink(const std::filesystem::path& path, const sim::Scene& scene, const render::MovieOptions& options)
-    : style_(style_of(scene.render)),
+MovieSink::MovieSink(const std::filesystem::path& path, const scene::SceneFile& scene,
+                     const render::MovieOptions& options)
+    : style_(scene.style),
       overlay_(scene.output.overlay),
-      font_(overlay_ == "none" ? nullptr
-                               : std::make_unique<render::Font>(render::default_font_path(),
-                                                                std::max(12, scene.render.height / 32))),
-      encoder_(path, scene.render.width, scene.render.height, options) {}
+      title_(scene.title),
+      font_(overlay_ == render::Overlay::None
+                ? nullptr
+                : std::make_unique<render::Font>(render::default_font_path(), std::max(12, style_.height / 32))),
+      encoder_(path, style_.width, style_.height, options) {}
 
 void MovieSink::add(render::Renderer& renderer, const Frame& frame) {
-  render::Image& image = image_;
-  renderer.render(frame, style_, image);
-  if (font_) {
-    std::string text;
-    if (overlay_ == "time" || overlay_ == "both") {
-      char buffer[64];
-      std::snprintf(buffer, sizeof buffer, "t = %.3f s", frame.time);
-      text = buffer;
-    }
-    if ((overlay_ == "title" || overlay_ == "both") && !frame.title.empty())
-      text = text.empty() ? frame.title : frame.title + "   " + text;
-    const int margin = font_->line_height() / 3;
-    // A white plate under the text keeps it readable over disks.
-    const int w = font_->text_width(text) + 2 * margin, h = font_->line_height() + margin;
-    render::Image plate(std::min(w, image.width), std::min(h, image.height), Rgb{255, 255, 255});
-    render::blit(image, plate, 0, 0);
-    font_->draw(image, margin, margin / 2, text, Rgb{0, 0, 0});
-  }
-  encoder_.add(image);
+  renderer.render(frame, style_, image_);
+  if (font_) render::draw_overlay(image_, *font_, render::overlay_text(overlay_, frame.time, title_));
+  encoder_.add(image_);
 }
 
 std::filesystem::path MovieSink::finish() { return encoder_.finish(); }

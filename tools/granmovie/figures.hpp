@@ -1,6 +1,6 @@
 #pragma once
-// Glue between scenes and the renderer: styles from [render], PNG metadata,
-// and the labelled grid of Figure 1.
+// Glue between scene files and the renderer: PNG metadata, snapshots, the
+// labelled grid of Figure 1, and movies with their text overlay.
 
 #include <filesystem>
 #include <memory>
@@ -10,40 +10,41 @@
 #include "granmovie/frame.hpp"
 #include "granmovie/render/image.hpp"
 #include "granmovie/render/movie_encoder.hpp"
-#include "granmovie/render/text.hpp"
+#include "granmovie/render/overlay.hpp"
 #include "granmovie/render/png_file.hpp"
 #include "granmovie/render/renderer.hpp"
-#include "granmovie/sim/scene.hpp"
+#include "granmovie/render/text.hpp"
+#include "granmovie/scene/scene_file.hpp"
 
 namespace granmovie::tools {
 
-render::RenderStyle style_of(const sim::RenderSpec& spec);
-render::PngOptions png_options(const Frame& frame, int compression = 1);
+// tEXt chunks of a figure: its title, the simulated time (s), the program.
+render::PngOptions png_options(const std::string& title, double time, int compression = 1);
 // Renders a frame and writes it as PNG.
-void write_snapshot(render::Renderer& renderer, const Frame& frame, const sim::RenderSpec& spec,
-                    const std::filesystem::path& path);
+void write_snapshot(render::Renderer& renderer, const Frame& frame, const render::RenderStyle& style,
+                    const std::string& title, const std::filesystem::path& path);
 // Panels in a grid (columns given), each with its label set above it.
 render::Image labelled_grid(const std::vector<render::Image>& panels, const std::vector<std::string>& labels,
                             int columns);
-// Frames rendered, overlaid with the simulated time and/or title, and encoded.
+
+// Frames rendered in a scene's style, overlaid with the simulated time and/or
+// title, and encoded.
 class MovieSink {
  public:
   // Opens the movie file at once (so a bad path fails before the run starts).
-  MovieSink(const std::filesystem::path& path, const sim::Scene& scene, const render::MovieOptions& options);
+  MovieSink(const std::filesystem::path& path, const scene::SceneFile& scene, const render::MovieOptions& options);
   void add(render::Renderer& renderer, const Frame& frame);
   std::filesystem::path finish();
   long long frames() const { return encoder_.frames(); }
 
  private:
   render::RenderStyle style_;
-  std::string overlay_;
+  render::Overlay overlay_;
+  std::string title_;
   std::unique_ptr<render::Font> font_;
   render::MovieEncoder encoder_;
   render::Image image_;  // the frame being drawn, reused from frame to frame
 };
-
-// Movie options from a scene's [output] table.
-render::MovieOptions movie_options(const sim::OutputSpec& output);
 
 // "snap_%04d.png" with k -> "snap_0007.png"; a name without '%' gets "_k" before the extension.
 std::filesystem::path numbered(const std::string& pattern, std::size_t k);

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "figures.hpp"
 #include "granmovie/io/run_reader.hpp"
+#include "run_files.hpp"
 #include "terminal.hpp"
 
 namespace granmovie::tools {
@@ -21,24 +22,18 @@ struct MovieOptions {
 };
 
 int make_movie(const MovieOptions& o) {
+  check_look_overrides(o.overrides);
   std::vector<std::string> overrides = o.overrides;
   if (o.overlay) overrides.push_back("output.overlay=\"" + *o.overlay + "\"");
   io::RunReader run(o.run, overrides);
+  warn_if_incomplete("movie", run, o.run);
   const auto& times = run.frame_times();
-  if (times.empty()) {
-    std::cerr << "granmovie movie: " << o.run << ": the run has no frames (its scene has no [frames] table)\n";
-    return 2;
-  }
-  auto options = movie_options(run.scene().output);
+  if (times.empty()) throw UsageError(o.run + ": " + no_frames_reason(run));
+  auto options = run.scene().output.movie_options;
   if (o.fps) options.fps = *o.fps;
   if (o.crf) options.crf = *o.crf;
   if (o.preset) options.preset = *o.preset;
-  try {
-    render::check_movie_options(o.output, options);
-  } catch (const render::MovieError& e) {
-    std::cerr << "granmovie movie: " << e.what() << '\n';
-    return 2;
-  }
+  render::check_movie_options(o.output, options);
   render::Renderer renderer;
   MovieSink movie(o.output, run.scene(), options);
   const auto& stop = install_stop_handlers();
@@ -51,8 +46,8 @@ int make_movie(const MovieOptions& o) {
   line.clear();
   const auto written = movie.finish();
   if (stop) {
-    std::cerr << "granmovie movie: stopped after " << movie.frames() << " frames; " << written.string()
-              << " plays up to there\n";
+    report("movie", "stopped after " + std::to_string(movie.frames()) + " frames; " + written.string() +
+                        " plays up to there");
     return 128 + stop_signal();
   }
   return 0;
@@ -69,7 +64,7 @@ Command add_movie_command(CLI::App& app) {
   cmd->add_option("--crf", o->crf, "H.264 quality, 0 (lossless) to 51 (default 18)");
   cmd->add_option("--preset", o->preset, "libx264 preset, ultrafast ... placebo (default ultrafast)");
   cmd->add_option("--overlay", o->overlay, "Text on the frames: none, time, title, both (default time)");
-  cmd->add_option("--set", o->overrides, "Override render.key=value (size, colours)");
+  cmd->add_option("--set", o->overrides, "Override a key of the look: render.*, species.NAME.color, title, output.overlay");
   return [o] { return make_movie(*o); };
 }
 

@@ -6,7 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +16,7 @@
 
 #include "commands.hpp"
 #include "granmovie/io/run_reader.hpp"
+#include "run_files.hpp"
 
 namespace granmovie::tools {
 namespace {
@@ -25,35 +28,25 @@ struct ProfilesOptions {
 
 int write_csv(const ProfilesOptions& o) {
   std::ofstream out(o.csv);
-  if (!out) {
-    std::cerr << "granmovie profiles: cannot write " << o.csv << '\n';
-    return 2;
-  }
+  if (!out) throw UsageError("cannot write " + o.csv);
   out << "run,species,z_m,Z,density,density_error,temperature,temperature_error\n";
   for (const auto& path : o.runs) {
     io::RunReader run(path);
     const auto p = run.profiles();
-    if (p.bins == 0) {
-      std::cerr << "granmovie profiles: " << path << ": the run has no profiles (its scene has no [profiles] table)\n";
-      return 2;
-    }
-    const double unit = run.scene().largest_radius();  // Z = z / a_L, the paper's axis
+    const double unit = run.scene().physics.largest_radius();  // Z = z / a_L, the paper's axis
     for (int k = 0; k < p.species; ++k)
       for (int b = 0; b < p.bins; ++b) {
         const auto at = static_cast<std::size_t>(k * p.bins + b);
         char line[512];
         std::snprintf(line, sizeof line, "%s,%s,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g\n", path.c_str(),
-                      run.scene().species[static_cast<std::size_t>(k)].name.c_str(), p.z[static_cast<std::size_t>(b)],
+                      run.scene().physics.species[static_cast<std::size_t>(k)].name.c_str(), p.z[static_cast<std::size_t>(b)],
                       p.z[static_cast<std::size_t>(b)] / unit, p.density[at], p.density_error[at], p.temperature[at],
                       p.temperature_error[at]);
         out << line;
       }
   }
   out.close();
-  if (!out) {
-    std::cerr << "granmovie profiles: writing " << o.csv << " failed (disk full?)\n";
-    return 2;
-  }
+  if (!out) throw UsageError("writing " + o.csv + " failed (disk full?)");
   return 0;
 }
 
@@ -71,10 +64,7 @@ int plot(const ProfilesOptions& o) {
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   const pid_t pid = fork();
-  if (pid < 0) {
-    std::perror("granmovie profiles: fork");
-    return 2;
-  }
+  if (pid < 0) throw UsageError(std::string("cannot start the plotting script: ") + std::strerror(errno));
   if (pid == 0) {
     execv(argv[0], argv.data());
     std::perror("granmovie profiles: cannot run /usr/bin/python3 (tools/install-deps installs it)");
@@ -82,28 +72,20 @@ int plot(const ProfilesOptions& o) {
   }
   int status = 0;
   waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::cerr << "granmovie profiles: plotting failed (python3-matplotlib and python3-h5py are needed)\n";
-    return 2;
-  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw UsageError("plotting failed (python3-matplotlib and python3-h5py are needed)");
   return 0;
 }
 
 int profiles(const ProfilesOptions& o) {
-  if (o.plot.empty() && o.csv.empty()) {
-    std::cerr << "granmovie profiles: nothing to do: give -o PLOT.png and/or --csv OUT.csv\n";
-    return 2;
-  }
-  if (!o.labels.empty() && o.labels.size() != o.runs.size()) {
-    std::cerr << "granmovie profiles: " << o.labels.size() << " labels for " << o.runs.size() << " runs\n";
-    return 2;
-  }
+  if (o.plot.empty() && o.csv.empty()) throw UsageError("nothing to do: give -o PLOT.png and/or --csv OUT.csv");
+  if (!o.labels.empty() && o.labels.size() != o.runs.size())
+    throw UsageError(std::to_string(o.labels.size()) + " labels for " + std::to_string(o.runs.size()) + " runs");
   for (const auto& path : o.runs) {
     io::RunReader run(path);  // a clear error for a bad file, before python sees it
-    if (run.profiles().bins == 0) {
-      std::cerr << "granmovie profiles: " << path << ": the run has no profiles (its scene has no [profiles] table)\n";
-      return 2;
-    }
+    warn_if_incomplete("profiles", run, path);
+    if (run.profiles().bins == 0)
+      throw UsageError(path + ": the run has no profiles (its scene has no [profiles] table)");
   }
   if (!o.csv.empty())
     if (const int code = write_csv(o)) return code;

@@ -1,5 +1,6 @@
-// granmovie run SCENE.toml [-o DIR] [--set table.key=value]... [--quiet]
-// Simulates a scene and writes DIR/<output.hdf5> (DESIGN.md section 3).
+// granmovie run SCENE.toml [-o DIR] [--set table.key=value]... [--quality Q] [--quiet]
+// Simulates a scene and writes DIR/<output.hdf5> (docs/run-file.md), and the
+// snapshots and movie the scene asks for.
 
 #include <algorithm>
 #include <charconv>
@@ -31,7 +32,7 @@ struct RunOptions {
 };
 
 // Quality presets: points on the cost-against-error curves of the trade-off
-// report (tools/bench/tradeoffs, README). "paper" is the scene as written (the
+// report (tools/bench/tradeoffs, docs/performance.md). "paper" is the scene as written (the
 // paper scenes' durations hold errors of rho_L near 3 % of its peak); the
 // others shorten the recording, errors growing as 1/sqrt(duration):
 //   standard  duration / 4                                  (errors x 2)
@@ -88,48 +89,39 @@ void print_summary(const sim::Simulation& simulation, const sim::RunStats& s, co
 }
 
 int run(const RunOptions& options) {
-  sim::Scene scene;
-  try {
-    scene = scene::load_scene_file(options.scene, options.overrides);
-    if (options.quality != "paper")
-      scene = scene::load_scene_file(options.scene, quality_overrides(scene, options.quality, options.overrides));
-  } catch (const scene::SceneError& e) {
-    std::cerr << "granmovie run: " << e.what() << '\n';
-    return 2;
-  }
+  scene::SceneFile file = scene::load_scene_file(options.scene, options.overrides);
+  if (options.quality != "paper")
+    file = scene::load_scene_file(options.scene, quality_overrides(file.physics, options.quality, options.overrides));
+  const sim::Scene& scene = file.physics;
+  const auto& output = file.output;
   const std::filesystem::path dir = options.out_dir;
   std::error_code error;
   std::filesystem::create_directories(dir, error);
-  if (error) {
-    std::cerr << "granmovie run: cannot create the output folder " << dir << ": " << error.message() << '\n';
-    return 2;
-  }
+  if (error) throw UsageError("cannot create the output folder " + dir.string() + ": " + error.message());
 
   std::unique_ptr<sim::Simulation> simulation;
   try {
     simulation = std::make_unique<sim::Simulation>(scene);
   } catch (const sim::InfeasibleError& e) {
-    std::cerr << "granmovie run: " << options.scene << ": initial state: " << e.what() << '\n';
-    return 2;
+    throw UsageError(options.scene + ": initial state: " + e.what());
   }
-  std::vector<std::int32_t> species = simulation->frame().species;
-  io::RunWriter writer(dir / scene.output.hdf5, scene, species);
+  io::RunWriter writer(dir / output.hdf5, file, simulation->frame().species);
 
   // Pictures: snapshots (the last frame, and the frames nearest to the
   // requested times) and the movie, drawn on a second thread while the
   // simulation goes on. The movie file is opened now, so a bad path fails early.
-  const bool snapshots = scene.frame_interval && !scene.output.snapshot.empty();
+  const bool snapshots = scene.frame_interval && !output.snapshot.empty();
   std::unique_ptr<MovieSink> movie;
-  if (scene.frame_interval && !scene.output.movie.empty())
-    movie = std::make_unique<MovieSink>(dir / scene.output.movie, scene, movie_options(scene.output));
+  if (scene.frame_interval && !output.movie.empty())
+    movie = std::make_unique<MovieSink>(dir / output.movie, file, output.movie_options);
   std::unique_ptr<render::Renderer> renderer;  // made on the worker thread, which owns its GL context
   Frame last;
   auto draw = [&](const Frame& f) {
     if (!renderer) renderer = std::make_unique<render::Renderer>();
     if (snapshots) {
-      for (std::size_t k = 0; k < scene.output.snapshot_times.size(); ++k)
-        if (std::abs(f.time - scene.output.snapshot_times[k]) <= 0.5 * *scene.frame_interval * (1 + 1e-9))
-          write_snapshot(*renderer, f, scene.render, dir / numbered(scene.output.snapshot, k));
+      for (std::size_t k = 0; k < output.snapshot_times.size(); ++k)
+        if (std::abs(f.time - output.snapshot_times[k]) <= 0.5 * *scene.frame_interval * (1 + 1e-9))
+          write_snapshot(*renderer, f, file.style, file.title, dir / numbered(output.snapshot, k));
       last = f;
     }
     if (movie) movie->add(*renderer, f);
@@ -156,25 +148,28 @@ int run(const RunOptions& options) {
   if (movie) movie_file = movie->finish();  // a stopped run's movie plays up to its last frame
   if (status == sim::RunStatus::Collapsed) {
     const auto& c = simulation->collapse();
-    std::cerr << "granmovie run: " << options.scene << ": inelastic collapse at t = " << c.time << " s: "
-              << c.collisions << " collisions "
-              << (c.window > 0 ? "in " + std::to_string(c.window) + " s of simulated time" : std::string("with the clock stalled"))
-              << " (mean free path " << c.free_path << " of the smallest radius): collisions per unit time diverge and the run "
-              << "cannot go on. Use the TC model: set [collisions] tc, the time after a collision during which "
-              << "a disk's next collisions are elastic, e.g. tc = " << 0.02 * c.initial_free_time
-              << " (2 % of the initial mean free time by Enskog, " << c.initial_free_time
-              << " s). The partial run is in " << written.string() << " (attribute complete = 0)\n";
+    std::ostringstream msg;
+    msg << options.scene << ": inelastic collapse at t = " << c.time << " s: " << c.collisions << " collisions "
+        << (c.window > 0 ? "in " + std::to_string(c.window) + " s of simulated time" : std::string("with the clock stalled"))
+        << " (mean free path " << c.free_path << " of the smallest radius): collisions per unit time diverge and the run "
+        << "cannot go on. Use the TC model: set [collisions] tc, the time after a collision during which "
+        << "a disk's next collisions are elastic, e.g. tc = " << 0.02 * c.initial_free_time
+        << " (2 % of the initial mean free time by Enskog, " << c.initial_free_time
+        << " s). The partial run is in " << written.string() << " (attribute complete = 0)";
+    report("run", msg.str());
     return 3;
   }
   if (!complete) {
-    std::cerr << "granmovie run: stopped at t = " << simulation->time() << " s; the partial run is in "
-              << written.string() << " (attribute complete = 0)";
-    if (movie) std::cerr << "; " << movie_file.string() << " holds the " << movie->frames() << " frames made";
-    std::cerr << '\n';
+    std::ostringstream msg;
+    msg << "stopped at t = " << simulation->time() << " s; the partial run is in " << written.string()
+        << " (attribute complete = 0)";
+    if (movie) msg << "; " << movie_file.string() << " holds the " << movie->frames() << " frames made";
+    report("run", msg.str());
     return 128 + stop_signal();
   }
 
-  if (snapshots && last.size() > 0) write_snapshot(*renderer, last, scene.render, dir / scene.output.snapshot);  // workers are done
+  if (snapshots && last.size() > 0)  // the workers are done
+    write_snapshot(*renderer, last, file.style, file.title, dir / output.snapshot);
   if (!options.quiet) {
     print_summary(*simulation, simulation->stats(), written);
     if (movie) std::cout << "  wrote " << movie_file.string() << " (" << movie->frames() << " frames)\n";

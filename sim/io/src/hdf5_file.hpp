@@ -35,18 +35,28 @@ void write_attribute(hid_t object, const std::string& name, double value, const 
 bool exists(hid_t parent, const std::string& path);
 std::vector<hsize_t> dataset_dims(hid_t parent, const std::string& name, const std::string& context);
 
+// Throws IoError unless the dataset's shape is `expected` ("[a, b]" in the message).
+void expect_dims(hid_t parent, const std::string& name, const std::vector<hsize_t>& expected, const std::string& context);
+// Throws IoError when the dataset claims more bytes than the file stores for
+// it: a damaged file must not make a reader allocate what it claims.
+void expect_stored(hid_t dataset, const std::string& name, hsize_t bytes, const std::string& context);
+
+// A whole dataset of the given shape (IoError for any other shape).
 template <class T>
-std::vector<T> read_dataset(hid_t parent, const std::string& name, const std::string& context) {
-  const auto dims = dataset_dims(parent, name, context);
+std::vector<T> read_dataset(hid_t parent, const std::string& name, const std::vector<hsize_t>& expected,
+                            const std::string& context) {
+  expect_dims(parent, name, expected, context);
   hsize_t count = 1;
-  for (auto d : dims) count *= d;
-  std::vector<T> data(count);
+  for (auto d : expected) count *= d;
   Handle set = dataset_handle(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), context, "open " + name);
+  expect_stored(set, name, count * sizeof(T), context);
+  std::vector<T> data(count);
   if (count > 0) check(H5Dread(set, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), context, "read " + name);
   return data;
 }
 
-std::vector<std::string> read_strings(hid_t parent, const std::string& name, const std::string& context);
+// A one-dimensional string dataset of `count` entries.
+std::vector<std::string> read_strings(hid_t parent, const std::string& name, hsize_t count, const std::string& context);
 std::string read_string_attribute(hid_t object, const std::string& name, const std::string& context);
 long long read_integer_attribute(hid_t object, const std::string& name, const std::string& context);
 

@@ -1,7 +1,8 @@
 #include "hdf5_handle.hpp"
 
 #include <mutex>
-#include <stdexcept>
+
+#include "granmovie/io/error.hpp"
 
 namespace granmovie::io::detail {
 namespace {
@@ -29,12 +30,12 @@ void quiet_errors() {
 }
 
 herr_t check(herr_t status, const std::string& context, const std::string& what) {
-  if (status < 0) throw std::runtime_error(context + ": " + what + ": " + hdf5_message());
+  if (status < 0) throw IoError(context + ": " + what + ": " + hdf5_message());
   return status;
 }
 
 hid_t check_id(hid_t id, const std::string& context, const std::string& what) {
-  if (id < 0) throw std::runtime_error(context + ": " + what + ": " + hdf5_message());
+  if (id < 0) throw IoError(context + ": " + what + ": " + hdf5_message());
   return id;
 }
 
@@ -51,110 +52,6 @@ Handle string_type(const std::string& context) {
   check(H5Tset_size(t, H5T_VARIABLE), context, "string type");
   check(H5Tset_cset(t, H5T_CSET_UTF8), context, "string type");
   return t;
-}
-
-}  // namespace granmovie::io::detail
-
-// --- typed helpers (hdf5_file.hpp) ---------------------------------------------
-
-#include "hdf5_file.hpp"
-
-namespace granmovie::io::detail {
-
-Handle make_group(hid_t parent, const std::string& name, const std::string& context) {
-  return group_handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), context,
-                      "create group " + name);
-}
-
-void write_strings(hid_t parent, const std::string& name, const std::vector<std::string>& values,
-                   const std::string& context) {
-  Handle type = string_type(context);
-  const hsize_t dims[1] = {values.size()};
-  Handle space = space_handle(H5Screate_simple(1, dims, nullptr), context, name);
-  Handle set = dataset_handle(H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                              context, "create " + name);
-  std::vector<const char*> pointers;
-  for (const auto& v : values) pointers.push_back(v.c_str());
-  if (!pointers.empty()) check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()), context, "write " + name);
-}
-
-void write_attribute(hid_t object, const std::string& name, const std::string& value, const std::string& context) {
-  Handle type = string_type(context);
-  Handle space = space_handle(H5Screate(H5S_SCALAR), context, name);
-  Handle attr = attribute_handle(H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), context,
-                                 "create attribute " + name);
-  const char* pointer = value.c_str();
-  check(H5Awrite(attr, type, &pointer), context, "write attribute " + name);
-}
-
-namespace {
-template <class T>
-void write_scalar_attribute(hid_t object, const std::string& name, T value, hid_t type, const std::string& context) {
-  Handle space = space_handle(H5Screate(H5S_SCALAR), context, name);
-  Handle attr = attribute_handle(H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), context,
-                                 "create attribute " + name);
-  check(H5Awrite(attr, type, &value), context, "write attribute " + name);
-}
-}  // namespace
-
-void write_attribute(hid_t object, const std::string& name, long long value, const std::string& context) {
-  write_scalar_attribute(object, name, static_cast<std::int64_t>(value), H5T_NATIVE_INT64, context);
-}
-
-void write_attribute(hid_t object, const std::string& name, double value, const std::string& context) {
-  write_scalar_attribute(object, name, value, H5T_NATIVE_DOUBLE, context);
-}
-
-bool exists(hid_t parent, const std::string& path) {
-  // Check each link along the path, as H5Lexists requires.
-  std::size_t start = 0;
-  while (true) {
-    const auto slash = path.find('/', start);
-    const std::string prefix = path.substr(0, slash);
-    if (H5Lexists(parent, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
-    if (slash == std::string::npos) return true;
-    start = slash + 1;
-  }
-}
-
-std::vector<hsize_t> dataset_dims(hid_t parent, const std::string& name, const std::string& context) {
-  Handle set = dataset_handle(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), context, "open " + name);
-  Handle space = space_handle(H5Dget_space(set), context, name);
-  const int rank = check(H5Sget_simple_extent_ndims(space), context, name);
-  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
-  check(H5Sget_simple_extent_dims(space, dims.data(), nullptr), context, name);
-  return dims;
-}
-
-std::vector<std::string> read_strings(hid_t parent, const std::string& name, const std::string& context) {
-  const auto dims = dataset_dims(parent, name, context);
-  Handle set = dataset_handle(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), context, "open " + name);
-  Handle type = string_type(context);
-  std::vector<char*> pointers(dims.empty() ? 0 : dims[0], nullptr);
-  std::vector<std::string> out;
-  if (pointers.empty()) return out;
-  check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()), context, "read " + name);
-  for (char* p : pointers) out.emplace_back(p ? p : "");
-  Handle space = space_handle(H5Dget_space(set), context, name);
-  H5Dvlen_reclaim(type, space, H5P_DEFAULT, pointers.data());
-  return out;
-}
-
-std::string read_string_attribute(hid_t object, const std::string& name, const std::string& context) {
-  Handle attr = attribute_handle(H5Aopen(object, name.c_str(), H5P_DEFAULT), context, "attribute " + name);
-  Handle type = string_type(context);
-  char* pointer = nullptr;
-  check(H5Aread(attr, type, &pointer), context, "read attribute " + name);
-  std::string value = pointer ? pointer : "";
-  H5free_memory(pointer);
-  return value;
-}
-
-long long read_integer_attribute(hid_t object, const std::string& name, const std::string& context) {
-  Handle attr = attribute_handle(H5Aopen(object, name.c_str(), H5P_DEFAULT), context, "attribute " + name);
-  std::int64_t value = 0;
-  check(H5Aread(attr, H5T_NATIVE_INT64, &value), context, "read attribute " + name);
-  return value;
 }
 
 }  // namespace granmovie::io::detail

@@ -42,7 +42,7 @@ class Handle {
 
 // Silences HDF5's automatic error printing once per process; errors are reported by exceptions.
 void quiet_errors();
-// Throws std::runtime_error("<context>: <what>: <HDF5 message>") when status < 0.
+// Throws IoError("<context>: <what>: <HDF5 message>") when status < 0.
 herr_t check(herr_t status, const std::string& context, const std::string& what);
 hid_t check_id(hid_t id, const std::string& context, const std::string& what);
 

@@ -1,7 +1,8 @@
 #include "granmovie/io/run_reader.hpp"
 
+#include <cmath>
+
 #include "granmovie/io/run_writer.hpp"
-#include "granmovie/scene/scene_file.hpp"
 #include "hdf5_file.hpp"
 
 namespace granmovie::io {
@@ -11,11 +12,25 @@ using namespace detail;
 struct RunReader::Impl {
   std::string context;
   Handle file;
-  sim::Scene scene;
-  std::string scene_text;
+  scene::SceneFile scene;
   bool complete = false;
+  hsize_t particles = 0, species_count = 0;
   std::vector<std::int32_t> species;
   std::vector<double> frame_times;
+
+  // The per-frame datasets hold [F, N, 2] doubles in chunks no larger than the
+  // writer makes (about 4 MiB; a claim of more is a damaged file, and reading
+  // it would allocate the claim).
+  void check_frames(const char* name) const {
+    expect_dims(file, name, {frame_times.size(), particles, 2}, context);
+    Handle set = dataset_handle(H5Dopen2(file, name, H5P_DEFAULT), context, name);
+    Handle plist = plist_handle(H5Dget_create_plist(set), context, name);
+    if (H5Pget_layout(plist) == H5D_CHUNKED) {
+      hsize_t chunk[3] = {0, 0, 0};
+      if (H5Pget_chunk(plist, 3, chunk) != 3 || chunk[0] * chunk[1] * chunk[2] * sizeof(double) > (hsize_t{1} << 26))
+        throw IoError(context + ": " + name + " has chunks larger than any run file's (a damaged file)");
+    }
+  }
 };
 
 RunReader::RunReader(const std::filesystem::path& path, const std::vector<std::string>& overrides)
@@ -23,34 +38,49 @@ RunReader::RunReader(const std::filesystem::path& path, const std::vector<std::s
   quiet_errors();
   auto& s = *impl_;
   s.context = path.string();
-  if (!std::filesystem::exists(path)) throw IoError(s.context + ": no such file");
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) throw IoError(s.context + ": no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw IoError(s.context + ": not an HDF5 file");
-  try {
-    s.file = file_handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), s.context, "cannot open");
-    if (!H5Aexists(s.file, "format") || read_string_attribute(s.file, "format", s.context) != "granmovie-run")
-      throw IoError(s.context + ": not a granmovie run file (no format = \"granmovie-run\")");
-    const auto version = read_integer_attribute(s.file, "format_version", s.context);
-    if (version != format_version)
-      throw IoError(s.context + ": format_version " + std::to_string(version) + " is not supported (expected " +
-                    std::to_string(format_version) + ")");
-    s.complete = H5Aexists(s.file, "complete") > 0 && read_integer_attribute(s.file, "complete", s.context) == 1;
-    s.scene_text = read_string_attribute(s.file, "scene", s.context);
-    s.scene = scene::parse_scene(s.scene_text, s.context + " (stored scene)", overrides);
-    s.species = read_dataset<std::int32_t>(s.file, "particles/species", s.context);
-    if (exists(s.file, "frames/time")) s.frame_times = read_dataset<double>(s.file, "frames/time", s.context);
-  } catch (const scene::SceneError&) {
-    throw;
-  } catch (const IoError&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw IoError(e.what());
+  s.file = file_handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), s.context, "cannot open");
+  if (H5Aexists(s.file, "format") <= 0 || read_string_attribute(s.file, "format", s.context) != "granmovie-run")
+    throw IoError(s.context + ": not a granmovie run file (no format = \"granmovie-run\")");
+  if (H5Aexists(s.file, "format_version") <= 0) throw IoError(s.context + ": no format_version attribute");
+  const auto version = read_integer_attribute(s.file, "format_version", s.context);
+  if (version != format_version)
+    throw IoError(s.context + ": format_version " + std::to_string(version) + " is not supported (expected " +
+                  std::to_string(format_version) + ")");
+  s.complete = H5Aexists(s.file, "complete") > 0 && read_integer_attribute(s.file, "complete", s.context) == 1;
+  if (H5Aexists(s.file, "scene") <= 0) throw IoError(s.context + ": no stored scene (attribute scene)");
+  s.scene = scene::parse_scene(read_string_attribute(s.file, "scene", s.context), s.context + " (stored scene)",
+                               overrides);
+  const sim::Scene& physics = s.scene.physics;
+  // The scene fixes N and the species: every dataset is checked against them.
+  s.particles = static_cast<hsize_t>(physics.particle_count());
+  s.species_count = physics.species.size();
+  s.species = read_dataset<std::int32_t>(s.file, "particles/species", {s.particles}, s.context);
+  std::vector<hsize_t> per_species(s.species_count, 0);
+  for (const std::int32_t k : s.species) {
+    if (k < 0 || static_cast<hsize_t>(k) >= s.species_count)
+      throw IoError(s.context + ": particles/species holds index " + std::to_string(k) + ", but the scene has " +
+                    std::to_string(s.species_count) + " species");
+    ++per_species[static_cast<std::size_t>(k)];
+  }
+  for (std::size_t k = 0; k < s.species_count; ++k)
+    if (per_species[k] != static_cast<hsize_t>(physics.species[k].count))
+      throw IoError(s.context + ": particles/species holds " + std::to_string(per_species[k]) + " disks of species " +
+                    physics.species[k].name + ", the scene " + std::to_string(physics.species[k].count));
+  if (exists(s.file, "frames/time")) {
+    const auto dims = dataset_dims(s.file, "frames/time", s.context);
+    if (dims.size() != 1) throw IoError(s.context + ": frames/time is not one-dimensional");
+    s.frame_times = read_dataset<double>(s.file, "frames/time", dims, s.context);
+    s.check_frames("frames/position");
+    s.check_frames("frames/velocity");
   }
 }
 
 RunReader::~RunReader() = default;
 
-const sim::Scene& RunReader::scene() const { return impl_->scene; }
-const std::string& RunReader::scene_text() const { return impl_->scene_text; }
+const scene::SceneFile& RunReader::scene() const { return impl_->scene; }
 bool RunReader::complete() const { return impl_->complete; }
 std::size_t RunReader::particle_count() const { return impl_->species.size(); }
 const std::vector<double>& RunReader::frame_times() const { return impl_->frame_times; }
@@ -60,32 +90,28 @@ Frame RunReader::frame(std::size_t index) const {
   if (index >= s.frame_times.size())
     throw IoError(s.context + ": frame " + std::to_string(index) + " does not exist (the run has " +
                   std::to_string(s.frame_times.size()) + " frames)");
-  const hsize_t n = s.species.size();
+  const sim::Scene& physics = s.scene.physics;
+  const hsize_t n = s.particles;
   Frame f;
   f.time = s.frame_times[index];
-  f.box = {s.scene.width, s.scene.height};
+  f.box = {physics.width, physics.height};
   f.species = s.species;
-  for (const auto& sp : s.scene.species) {
-    f.species_radius.push_back(sp.radius);
-    f.species_color.push_back(sp.color);
-  }
-  for (const auto& r : s.scene.reservoirs) f.reservoir_z.push_back(r.z);
-  f.title = s.scene.title;
+  for (const auto& sp : physics.species) f.species_radius.push_back(sp.radius);
+  for (const auto& r : physics.reservoirs) f.reservoir_z.push_back(r.z);
   auto read_slab = [&](const char* name, std::vector<std::array<double, 2>>& out) {
-    try {
-      Handle set = dataset_handle(H5Dopen2(s.file, name, H5P_DEFAULT), s.context, name);
-      Handle space = space_handle(H5Dget_space(set), s.context, name);
-      const hsize_t start[3] = {index, 0, 0}, count[3] = {1, n, 2};
-      check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), s.context, name);
-      Handle memory = space_handle(H5Screate_simple(3, count, nullptr), s.context, name);
-      out.resize(n);
-      if (n > 0) check(H5Dread(set, H5T_NATIVE_DOUBLE, memory, space, H5P_DEFAULT, out.data()->data()), s.context, name);
-    } catch (const std::runtime_error& e) {
-      throw IoError(e.what());
-    }
+    Handle set = dataset_handle(H5Dopen2(s.file, name, H5P_DEFAULT), s.context, name);
+    Handle space = space_handle(H5Dget_space(set), s.context, name);
+    const hsize_t start[3] = {index, 0, 0}, count[3] = {1, n, 2};
+    check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), s.context, name);
+    Handle memory = space_handle(H5Screate_simple(3, count, nullptr), s.context, name);
+    out.resize(n);
+    if (n > 0) check(H5Dread(set, H5T_NATIVE_DOUBLE, memory, space, H5P_DEFAULT, out.data()->data()), s.context, name);
   };
   read_slab("frames/position", f.position);
   read_slab("frames/velocity", f.velocity);
+  for (const auto& p : f.position)
+    if (!(p[0] >= 0 && p[0] <= physics.width && p[1] >= 0 && p[1] <= physics.height))
+      throw IoError(s.context + ": frames/position of frame " + std::to_string(index) + " holds a disk outside the box");
   return f;
 }
 
@@ -93,39 +119,40 @@ sim::Profiles RunReader::profiles() const {
   const auto& s = *impl_;
   sim::Profiles p;
   if (!exists(s.file, "profiles/density")) return p;
-  try {
-    const auto dims = dataset_dims(s.file, "profiles/density", s.context);
-    p.species = static_cast<int>(dims.at(0));
-    p.bins = static_cast<int>(dims.at(1));
-    p.z = read_dataset<double>(s.file, "profiles/z", s.context);
-    p.density = read_dataset<double>(s.file, "profiles/density", s.context);
-    p.density_error = read_dataset<double>(s.file, "profiles/density_error", s.context);
-    p.temperature = read_dataset<double>(s.file, "profiles/temperature", s.context);
-    p.temperature_error = read_dataset<double>(s.file, "profiles/temperature_error", s.context);
-    if (exists(s.file, "profiles/density_blocks"))  // absent from files written before it was added
-      p.density_blocks = read_dataset<double>(s.file, "profiles/density_blocks", s.context);
-    Handle g = group_handle(H5Gopen2(s.file, "profiles", H5P_DEFAULT), s.context, "profiles");
-    p.samples = read_integer_attribute(g, "samples", s.context);
-    p.blocks = static_cast<int>(read_integer_attribute(g, "blocks", s.context));
-  } catch (const std::runtime_error& e) {
-    throw IoError(e.what());
-  }
+  const auto dims = dataset_dims(s.file, "profiles/density", s.context);
+  if (dims.size() != 2 || dims[0] != s.species_count || dims[1] == 0)
+    throw IoError(s.context + ": profiles/density is not [species, bins] with the scene's " +
+                  std::to_string(s.species_count) + " species");
+  const hsize_t S = dims[0], B = dims[1];
+  p.species = static_cast<int>(S);
+  p.bins = static_cast<int>(B);
+  p.z = read_dataset<double>(s.file, "profiles/z", {B}, s.context);
+  p.density = read_dataset<double>(s.file, "profiles/density", {S, B}, s.context);
+  p.density_error = read_dataset<double>(s.file, "profiles/density_error", {S, B}, s.context);
+  p.temperature = read_dataset<double>(s.file, "profiles/temperature", {S, B}, s.context);
+  p.temperature_error = read_dataset<double>(s.file, "profiles/temperature_error", {S, B}, s.context);
+  Handle g = group_handle(H5Gopen2(s.file, "profiles", H5P_DEFAULT), s.context, "profiles");
+  p.samples = read_integer_attribute(g, "samples", s.context);
+  p.blocks = static_cast<int>(read_integer_attribute(g, "blocks", s.context));
+  if (p.blocks < 0 || p.samples < 0) throw IoError(s.context + ": profiles has a negative count of blocks or samples");
+  if (exists(s.file, "profiles/density_blocks"))  // absent from files written before it was added
+    p.density_blocks =
+        read_dataset<double>(s.file, "profiles/density_blocks", {static_cast<hsize_t>(p.blocks), S, B}, s.context);
   return p;
 }
 
 sim::Series RunReader::series() const {
   const auto& s = *impl_;
   sim::Series out;
-  out.species = static_cast<int>(s.scene.species.size());
+  out.species = static_cast<int>(s.species_count);
   if (!exists(s.file, "series/time")) return out;
-  try {
-    out.time = read_dataset<double>(s.file, "series/time", s.context);
-    out.temperature = read_dataset<double>(s.file, "series/temperature", s.context);
-    out.collisions = read_dataset<std::int64_t>(s.file, "series/collisions", s.context);
-    out.pressure = read_dataset<double>(s.file, "series/pressure", s.context);
-  } catch (const std::runtime_error& e) {
-    throw IoError(e.what());
-  }
+  const auto dims = dataset_dims(s.file, "series/time", s.context);
+  if (dims.size() != 1) throw IoError(s.context + ": series/time is not one-dimensional");
+  const hsize_t M = dims[0];
+  out.time = read_dataset<double>(s.file, "series/time", {M}, s.context);
+  out.temperature = read_dataset<double>(s.file, "series/temperature", {M, s.species_count}, s.context);
+  out.collisions = read_dataset<std::int64_t>(s.file, "series/collisions", {M}, s.context);
+  out.pressure = read_dataset<double>(s.file, "series/pressure", {M}, s.context);
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "granmovie/io/run_writer.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <system_error>
 
 #include "hdf5_file.hpp"
@@ -18,6 +20,13 @@ struct RunWriter::Impl {
   Handle frame_time, frame_position, frame_velocity;
   hsize_t frames = 0;
   bool finished = false;
+
+  void close() noexcept {
+    frame_time.reset();
+    frame_position.reset();
+    frame_velocity.reset();
+    file.reset();
+  }
 
   Handle create_frames(const char* name, int rank, hsize_t n, hsize_t chunk_rows) {
     const hsize_t dims[3] = {0, n, 2}, max[3] = {H5S_UNLIMITED, n, 2}, chunk[3] = {chunk_rows, std::max<hsize_t>(n, 1), 2};
@@ -40,8 +49,10 @@ struct RunWriter::Impl {
   }
 };
 
-RunWriter::RunWriter(const std::filesystem::path& path, const sim::Scene& scene, const std::vector<std::int32_t>& species)
+RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& file,
+                     const std::vector<std::int32_t>& species)
     : impl_(std::make_unique<Impl>()) {
+  const sim::Scene& scene = file.physics;
   quiet_errors();
   auto& s = *impl_;
   s.final_path = path;
@@ -54,7 +65,7 @@ RunWriter::RunWriter(const std::filesystem::path& path, const sim::Scene& scene,
   write_attribute(s.file, "format", std::string("granmovie-run"), s.context);
   write_attribute(s.file, "format_version", static_cast<long long>(format_version), s.context);
   write_attribute(s.file, "program_version", program_version(), s.context);
-  write_attribute(s.file, "scene", scene.text, s.context);
+  write_attribute(s.file, "scene", file.text, s.context);
   write_attribute(s.file, "complete", 0LL, s.context);
 
   const std::size_t S = scene.species.size();
@@ -84,18 +95,25 @@ RunWriter::RunWriter(const std::filesystem::path& path, const sim::Scene& scene,
 
   if (scene.frame_interval) {
     Handle frames = make_group(s.file, "frames", s.context);
-    // About 4 MiB per chunk of positions, at least one frame.
-    const hsize_t rows = std::max<hsize_t>(1, (hsize_t{1} << 22) / (16 * std::max<std::size_t>(s.particles, 1)));
-    s.frame_time = s.create_frames("frames/time", 1, 0, 1024);
+    // About 4 MiB per chunk of positions, at least one frame, and no more
+    // frames than the run makes (a short run's chunk would be mostly empty).
+    const auto expected = static_cast<hsize_t>(std::floor(scene.duration / *scene.frame_interval + 1e-9)) + 1;
+    const hsize_t rows = std::clamp<hsize_t>((hsize_t{1} << 22) / (16 * std::max<std::size_t>(s.particles, 1)), 1, expected);
+    s.frame_time = s.create_frames("frames/time", 1, 0, std::min<hsize_t>(1024, expected));
     s.frame_position = s.create_frames("frames/position", 3, s.particles, rows);
     s.frame_velocity = s.create_frames("frames/velocity", 3, s.particles, rows);
   }
   check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), s.context, "flush");
 }
 
-RunWriter::~RunWriter() = default;
+RunWriter::~RunWriter() { close(); }
+
+void RunWriter::close() noexcept {
+  if (impl_) impl_->close();
+}
 
 const std::filesystem::path& RunWriter::partial_path() const { return impl_->partial_path; }
+std::size_t RunWriter::frames() const { return impl_->frames; }
 
 void RunWriter::write_frame(const Frame& frame) {
   auto& s = *impl_;
@@ -164,11 +182,8 @@ std::filesystem::path RunWriter::finish(const sim::Profiles& profiles, const sim
     check(H5Adelete(s.file, "complete"), s.context, "complete");
     write_attribute(s.file, "complete", 1LL, s.context);
   }
-  s.frame_time.reset();
-  s.frame_position.reset();
-  s.frame_velocity.reset();
   check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), s.context, "flush");
-  s.file.reset();
+  s.close();
   if (!complete) return s.partial_path;
   std::error_code error;
   std::filesystem::rename(s.partial_path, s.final_path, error);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -16,6 +17,7 @@ namespace granmovie::scene {
 namespace {
 
 using sim::Scene;
+using render::Rgb;
 
 // Where a node came from, as "file:line" (or the --set text for an override).
 std::string where(const toml::source_region& region, const std::string& fallback) {
@@ -128,11 +130,8 @@ class TableReader {
     if (!n) return std::nullopt;
     auto s = n->as_string();
     if (!s) fail_at(n, name, "expected a colour \"#rrggbb\", got " + type_name(*n));
-    try {
-      return parse_color(s->get());
-    } catch (const std::invalid_argument&) {
-      fail_at(n, name, "expected a colour \"#rrggbb\", got \"" + s->get() + "\"");
-    }
+    if (const auto c = render::parse_rgb(s->get())) return c;
+    fail_at(n, name, "expected a colour \"#rrggbb\", got \"" + s->get() + "\"");
   }
 
   const toml::table* table(std::string_view name) {
@@ -183,7 +182,7 @@ void read_box(TableReader& top, Scene& scene, const std::string& source) {
   r.finish({"width", "height"});
 }
 
-void read_species(TableReader& top, Scene& scene, const std::string& source) {
+void read_species(TableReader& top, Scene& scene, render::RenderStyle& style, const std::string& source) {
   const toml::array* list = top.array_of_tables("species");
   if (!list || list->empty())
     top.fail_at(top.node("species"), "species", "missing; expected at least one [[species]] with radius and count");
@@ -200,7 +199,7 @@ void read_species(TableReader& top, Scene& scene, const std::string& source) {
     r.require("count", "a non-negative integer");
     s.count = *r.integer("count", "a non-negative integer below 2^31", [](std::int64_t v) { return v >= 0 && v < (1LL << 31); });
     s.mass = r.number("mass", "a positive number (mass units)", positive);
-    s.color = r.color("color").value_or(k == 0 ? Rgb{0, 0, 0} : Rgb{200, 200, 200});
+    style.species_color.push_back(r.color("color").value_or(render::RenderStyle::default_species_color(k)));
     r.finish({"name", "radius", "count", "mass", "color"});
     scene.species.push_back(s);
   }
@@ -287,32 +286,35 @@ void read_sampling(TableReader& top, Scene& scene, const std::string& source) {
   }
 }
 
-void read_render(TableReader& top, Scene& scene, const std::string& source) {
+void read_render(TableReader& top, render::RenderStyle& style, const std::string& source) {
   const toml::table* t = top.table("render");
   if (!t) return;
   TableReader r(*t, "render", source);
-  auto& render = scene.render;
-  const std::string size = "an integer number of pixels in [1, 16384]";
-  auto size_ok = [](std::int64_t v) { return v >= 1 && v <= 16384; };
-  render.width = static_cast<int>(r.integer("width", size, size_ok).value_or(render.width));
-  render.height = static_cast<int>(r.integer("height", size, size_ok).value_or(render.height));
-  render.background = r.color("background").value_or(render.background);
-  render.reservoir_color = r.color("reservoir_color").value_or(render.reservoir_color);
-  render.reservoir_width = r.number_or("reservoir_width", render.reservoir_width, "a non-negative width (px)", non_negative);
-  render.outline = r.color("outline");
-  render.outline_width = r.number_or("outline_width", render.outline_width, "a non-negative width (px)", non_negative);
-  render.antialias = r.boolean("antialias").value_or(render.antialias);
+  const std::string size = "an integer number of pixels in [1, " + std::to_string(render::max_image_side) + "]";
+  auto size_ok = [](std::int64_t v) { return v >= 1 && v <= render::max_image_side; };
+  style.width = static_cast<int>(r.integer("width", size, size_ok).value_or(style.width));
+  style.height = static_cast<int>(r.integer("height", size, size_ok).value_or(style.height));
+  style.background = r.color("background").value_or(style.background);
+  style.reservoir_color = r.color("reservoir_color").value_or(style.reservoir_color);
+  style.reservoir_width = r.number_or("reservoir_width", style.reservoir_width, "a non-negative width (px)", non_negative);
+  style.outline = r.color("outline");
+  style.outline_width = r.number_or("outline_width", style.outline_width, "a non-negative width (px)", non_negative);
+  style.antialias = r.boolean("antialias").value_or(style.antialias);
   r.finish({"width", "height", "background", "reservoir_color", "reservoir_width", "outline", "outline_width",
             "antialias"});
 }
 
-void read_output(TableReader& top, Scene& scene, const std::string& source) {
+std::string joined(const std::vector<std::string>& names) {
+  std::string list;
+  for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
+void read_output(TableReader& top, const Scene& scene, OutputSpec& out, const std::string& source) {
   const toml::table* t = top.table("output");
   if (!t) return;
   TableReader r(*t, "output", source);
-  auto& out = scene.output;
   out.hdf5 = r.string("hdf5", "a file name").value_or(out.hdf5);
-  if (out.hdf5.empty()) r.fail_at(r.node("hdf5"), "hdf5", "expected a file name, got an empty string");
   out.snapshot = r.string("snapshot", "a file name").value_or("");
   if (const toml::node* n = r.node("snapshot_times")) {
     const toml::array* a = n->as_array();
@@ -322,29 +324,36 @@ void read_output(TableReader& top, Scene& scene, const std::string& source) {
                                                [&](double v) { return v >= 0 && v <= scene.end_time(); }));
   }
   out.movie = r.string("movie", "a file name").value_or("");
-  out.fps = r.number_or("fps", out.fps, "a frame rate in (0, 240]", [](double v) { return v > 0 && v <= 240; });
-  out.crf = static_cast<int>(r.integer("crf", "an integer in [0, 51]", [](std::int64_t v) { return v >= 0 && v <= 51; }).value_or(out.crf));
-  const std::vector<std::string> presets{"ultrafast", "superfast", "veryfast", "faster", "fast",
-                                         "medium", "slow", "slower", "veryslow", "placebo"};
+  auto& movie = out.movie_options;
+  const std::string fps = "a frame rate in (0, " + format_number(render::max_fps) + "]";
+  movie.fps = r.number_or("fps", movie.fps, fps, [](double v) { return v > 0 && v <= render::max_fps; });
+  const std::string crf = "an integer in [0, " + std::to_string(render::max_crf) + "]";
+  movie.crf = static_cast<int>(
+      r.integer("crf", crf, [](std::int64_t v) { return v >= 0 && v <= render::max_crf; }).value_or(movie.crf));
+  const auto& presets = render::movie_presets();
   if (auto preset = r.string("preset", "a libx264 preset")) {
     if (std::find(presets.begin(), presets.end(), *preset) == presets.end())
-      r.fail_at(r.node("preset"), "preset", "expected a libx264 preset (ultrafast ... placebo), got \"" + *preset + "\"");
-    out.preset = *preset;
+      r.fail_at(r.node("preset"), "preset", "expected a libx264 preset (" + joined(presets) + "), got \"" + *preset + "\"");
+    movie.preset = *preset;
   }
-  if (auto overlay = r.string("overlay", "\"none\", \"time\", \"title\" or \"both\"")) {
-    if (*overlay != "none" && *overlay != "time" && *overlay != "title" && *overlay != "both")
-      r.fail_at(r.node("overlay"), "overlay", "expected \"none\", \"time\", \"title\" or \"both\", got \"" + *overlay + "\"");
-    out.overlay = *overlay;
+  if (auto overlay = r.string("overlay", render::overlay_names)) {
+    const auto parsed = render::parse_overlay(*overlay);
+    if (!parsed)
+      r.fail_at(r.node("overlay"), "overlay", std::string("expected ") + render::overlay_names + ", got \"" + *overlay + "\"");
+    out.overlay = *parsed;
   }
-  for (const auto& [key, name] : {std::pair{"movie", out.movie}, std::pair{"snapshot", out.snapshot}}) {
-    if (name.find('/') != std::string::npos || name == "." || name == "..")
+  // Every file is written in the output folder: a plain name, never a path.
+  for (const auto& [key, name] : {std::pair{"hdf5", out.hdf5}, std::pair{"movie", out.movie}, std::pair{"snapshot", out.snapshot}}) {
+    if (std::string(key) == "hdf5" && name.empty()) r.fail_at(r.node(key), key, "expected a file name, got an empty string");
+    if (name.find('/') != std::string::npos || name == "." || name == ".." || name.find('\0') != std::string::npos)
       r.fail_at(r.node(key), key, std::string("expected a plain file name (written in the output folder), got \"") + name + "\"");
   }
   if (!out.movie.empty()) {
     std::string ext = std::filesystem::path(out.movie).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext != ".mp4" && ext != ".mkv" && ext != ".mov" && ext != ".gif")
-      r.fail_at(r.node("movie"), "movie", "expected a name ending in .mp4, .mkv, .mov or .gif, got \"" + out.movie + "\"");
+    const auto& containers = render::movie_containers();
+    if (std::find(containers.begin(), containers.end(), ext) == containers.end())
+      r.fail_at(r.node("movie"), "movie", "expected a name ending in " + joined(containers) + ", got \"" + out.movie + "\"");
   }
   r.finish({"hdf5", "snapshot", "snapshot_times", "movie", "fps", "crf", "preset", "overlay"});
 }
@@ -375,6 +384,24 @@ toml::table* child_table(toml::table& parent, const std::string& name, const std
   }
   if (n->is_table()) return n->as_table();
   throw SceneError("--set " + spec + ": " + name + " is not a table");
+}
+
+// Text as a TOML basic string: quotes, backslashes and control characters escaped.
+std::string toml_string(const std::string& text) {
+  std::string out = "\"";
+  for (const unsigned char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+      out += escaped;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
 }
 
 void apply_override(toml::table& root, const std::string& spec) {
@@ -420,8 +447,13 @@ void apply_override(toml::table& root, const std::string& spec) {
   try {
     parsed = toml::parse("v = " + value, label);
   } catch (const toml::parse_error&) {
-    parsed = toml::parse("v = \"\"", label);
-    parsed.insert_or_assign("v", value);
+    // Not TOML: the text itself, as a TOML string, parsed under the same
+    // label so that a message about it names the --set, not the file.
+    try {
+      parsed = toml::parse("v = " + toml_string(value), label);
+    } catch (const toml::parse_error& e) {
+      throw SceneError(label + ": " + std::string(e.description()));
+    }
   }
   parsed.get("v")->visit([&](auto&& node) { target->insert_or_assign(parts.back(), std::move(node)); });
 }
@@ -441,47 +473,31 @@ std::string scene_text(const toml::table& root) {
   return exact.str();
 }
 
-Scene build(toml::table& root, const std::string& source, const std::vector<std::string>& overrides) {
+SceneFile build(toml::table& root, const std::string& source, const std::vector<std::string>& overrides) {
   for (const auto& spec : overrides) apply_override(root, spec);
-  Scene scene;
-  scene.source = source;
+  SceneFile file;
+  file.source = source;
+  Scene& scene = file.physics;
   TableReader top(root, "", source);
-  scene.title = top.string("title", "a string").value_or("");
+  file.title = top.string("title", "a string").value_or("");
   read_box(top, scene, source);
-  read_species(top, scene, source);
+  read_species(top, scene, file.style, source);
   read_collisions(top, scene, source);
   read_reservoirs(top, scene, source);
   read_run(top, scene, source);
   read_sampling(top, scene, source);
-  read_render(top, scene, source);
-  read_output(top, scene, source);
+  read_render(top, file.style, source);
+  read_output(top, scene, file.output, source);
   top.finish({"title", "box", "species", "collisions", "reservoir", "initial", "run", "frames", "profiles", "series",
               "render", "output"});
   check_fit(top, scene);
-  scene.text = scene_text(root);
-  return scene;
+  file.text = scene_text(root);
+  return file;
 }
 
 }  // namespace
 
-Rgb parse_color(std::string_view text) {
-  if (text.size() != 7 || text[0] != '#') throw std::invalid_argument("colour");
-  auto hex = [&](std::size_t at) {
-    int v = 0;
-    for (std::size_t k = at; k < at + 2; ++k) {
-      const char c = text[k];
-      v *= 16;
-      if (c >= '0' && c <= '9') v += c - '0';
-      else if (c >= 'a' && c <= 'f') v += c - 'a' + 10;
-      else if (c >= 'A' && c <= 'F') v += c - 'A' + 10;
-      else throw std::invalid_argument("colour");
-    }
-    return static_cast<std::uint8_t>(v);
-  };
-  return Rgb{hex(1), hex(3), hex(5)};
-}
-
-Scene parse_scene(std::string_view text, const std::string& source, const std::vector<std::string>& overrides) {
+SceneFile parse_scene(std::string_view text, const std::string& source, const std::vector<std::string>& overrides) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -493,7 +509,7 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::v
   return build(root, source, overrides);
 }
 
-Scene load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+SceneFile load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path.string() + ": cannot open the scene file");
   std::ostringstream text;

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "granmovie/frame.hpp"
+#include "granmovie/render/rgb.hpp"
 
 namespace granmovie::render {
 

@@ -11,17 +11,13 @@
 
 #include <filesystem>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "granmovie/render/error.hpp"
 #include "granmovie/render/image.hpp"
 
 namespace granmovie::render {
-
-struct MovieError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // Defaults: ultrafast at CRF 18 encodes about 190 frames/s of 1024^2 paper
 // frames at 37 dB PSNR; slower presets make smaller files at lower speed
@@ -32,9 +28,13 @@ struct MovieOptions {
   std::string preset = "ultrafast"; // libx264 preset
 };
 
-// The libx264 presets, fastest first.
+// What a movie may be: the libx264 presets, fastest first; the containers
+// (lower-case file extensions); frame rate and CRF ranges.
 const std::vector<std::string>& movie_presets();
-// Throws MovieError naming the problem (fps, crf, preset, container).
+const std::vector<std::string>& movie_containers();
+inline constexpr double max_fps = 240;
+inline constexpr int max_crf = 51;
+// Throws RenderError naming the problem (fps, crf, preset, container).
 void check_movie_options(const std::filesystem::path& path, const MovieOptions& options);
 
 class MovieEncoder {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "granmovie/render/error.hpp"
 #include "granmovie/render/image.hpp"
 
 namespace granmovie::render {
@@ -20,7 +21,7 @@ struct MovieContents {
   std::vector<Image> frames;          // empty unless decoded
 };
 
-// Throws MovieError (movie_encoder.hpp) on a missing or unreadable file.
+// Throws RenderError on a missing or unreadable file.
 MovieContents read_movie(const std::filesystem::path& path, bool decode_frames = true);
 
 // Peak signal-to-noise ratio of b against a over RGB (dB; 99 when identical).

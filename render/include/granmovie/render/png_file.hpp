@@ -5,18 +5,14 @@
 // rows apart, and joined into one zlib stream.
 
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "granmovie/render/error.hpp"
 #include "granmovie/render/image.hpp"
 
 namespace granmovie::render {
-
-struct PngError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct PngOptions {
   // zlib level 1 with no row filters: about 4x faster than libpng's default

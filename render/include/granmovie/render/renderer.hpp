@@ -2,7 +2,7 @@
 // Renderer: draws a Frame off screen with OSMesa (llvmpipe, OpenGL core
 // profile) into an Image.
 //
-// Geometry (DESIGN.md section 3): the box fills the image, x left to right, z
+// Geometry (docs/run-file.md, "Image geometry"): the box fills the image, x left to right, z
 // bottom to top; a disk at (x, z) of radius a covers the pixels whose centres
 // lie within a * scale of its centre, with an anti-aliased edge one pixel wide
 // (coverage = clamp(a*scale - d + 1/2, 0, 1) at distance d; below a radius of
@@ -21,9 +21,12 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "granmovie/frame.hpp"
+#include "granmovie/render/error.hpp"
 #include "granmovie/render/image.hpp"
+#include "granmovie/render/rgb.hpp"
 
 namespace granmovie::render {
 
@@ -31,24 +34,37 @@ namespace granmovie::render {
 // where disks overlap): one point sprite per disk, or the grid pass (a
 // per-pixel gather over a grid of disks), cheaper when there are many small
 // disks per pixel. `automatic` picks by the number of disks per pixel.
-enum class DiskPass { automatic, sprites, grid };
+enum class DiskPass { Automatic, Sprites, Grid };
+
+// The largest image side the renderer makes (px).
+inline constexpr int max_image_side = 16384;
 
 struct RenderStyle {
-  int width = 1024, height = 1024;   // px
+  int width = 1024, height = 1024;   // px, each in [1, max_image_side]
+  // Per species; a species beyond the list is drawn in default_species_color().
+  std::vector<Rgb> species_color;
   Rgb background{255, 255, 255};
   Rgb reservoir_color{0, 0, 0};
   double reservoir_width = 1.5;      // px; 0 = no lines
   std::optional<Rgb> outline;        // box outline, none by default
   double outline_width = 1.0;        // px
   bool antialias = true;             // false: a pixel is covered or not (disks only)
-  DiskPass disk_pass = DiskPass::automatic;
+  DiskPass disk_pass = DiskPass::Automatic;
+
+  Rgb color_of(std::size_t species) const {
+    return species < species_color.size() ? species_color[species] : default_species_color(species);
+  }
+  // Black for the first species, light grey for the others (the paper's Figure 1).
+  static Rgb default_species_color(std::size_t species) {
+    return species == 0 ? Rgb{0, 0, 0} : Rgb{200, 200, 200};
+  }
 };
 
 // One renderer per thread: it makes its OSMesa context current on the
 // calling thread at every render.
 class Renderer {
  public:
-  Renderer();  // throws std::runtime_error if no OSMesa context can be made
+  Renderer();  // throws RenderError if no OSMesa context can be made
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

@@ -5,13 +5,14 @@
 #include <memory>
 #include <string>
 
+#include "granmovie/render/error.hpp"
 #include "granmovie/render/image.hpp"
 
 namespace granmovie::render {
 
 class Font {
  public:
-  Font(const std::filesystem::path& file, int pixel_size);  // throws std::runtime_error
+  Font(const std::filesystem::path& file, int pixel_size);  // throws RenderError
   ~Font();
   Font(const Font&) = delete;
   Font& operator=(const Font&) = delete;

@@ -1,15 +1,15 @@
 #pragma once
-// A scene: everything a run needs, as plain validated data. The TOML loader
-// (granmovie::scene) fills it; the simulation only reads it. Units: SI lengths
-// (m) and times (s); masses in units of the lightest species unless given;
-// temperatures in mass-unit (m/s)^2, T = m <|v|^2> / 2 per particle in 2D.
+// A scene's physics: everything the simulation needs, as plain validated data
+// (nothing about pictures or files: those belong to the scene file's other
+// owners, see granmovie::scene). The TOML loader fills it; the simulation only
+// reads it. Units: SI lengths (m) and times (s); masses in units of the
+// lightest species unless given; temperatures in mass-unit (m/s)^2,
+// T = m <|v|^2> / 2 per particle in 2D.
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "granmovie/frame.hpp"
 
 namespace granmovie::sim {
 
@@ -18,7 +18,6 @@ struct SpeciesSpec {
   double radius = 0;              // m
   std::int64_t count = 0;
   std::optional<double> mass;     // mass units; default (radius / smallest radius)^mass_exponent
-  Rgb color{0, 0, 0};
 };
 
 // What Eq. (2) does with the sign of the redrawn speed.
@@ -41,33 +40,7 @@ struct ProfileSpec {
   int blocks = 16;         // blocks for the standard errors (block averaging)
 };
 
-struct RenderSpec {
-  int width = 1024;                 // px
-  int height = 1024;                // px
-  Rgb background{255, 255, 255};
-  Rgb reservoir_color{0, 0, 0};
-  double reservoir_width = 1.5;     // px
-  std::optional<Rgb> outline;       // box outline colour; none = no outline
-  double outline_width = 1.0;       // px
-  bool antialias = true;            // false: hard disk edges (for the trade-off report)
-};
-
-struct OutputSpec {
-  std::string hdf5 = "run.h5";
-  std::string snapshot;             // empty = none; the last frame
-  std::vector<double> snapshot_times;  // s; extra snapshots at these times (if frames exist)
-  std::string movie;                // empty = none; .mp4/.mkv/.mov (H.264) or .gif
-  double fps = 30;
-  int crf = 18;                      // H.264 quality: 0 lossless .. 51
-  std::string preset = "ultrafast";  // libx264 preset
-  std::string overlay = "time";     // on movie frames: "none", "time", "title" or "both"
-};
-
 struct Scene {
-  std::string title;
-  std::string source;      // file name the scene came from (for messages)
-  std::string text;        // the TOML text as given, with --set overrides applied
-
   double width = 0, height = 0;  // m; the periodic box
   std::vector<SpeciesSpec> species;
 
@@ -86,9 +59,6 @@ struct Scene {
   std::optional<double> frame_interval;   // s
   std::optional<ProfileSpec> profiles;
   std::optional<double> series_interval;  // s
-
-  RenderSpec render;
-  OutputSpec output;
 
   // Derived quantities, computed from the fields above.
   std::int64_t particle_count() const;

@@ -1,7 +1,11 @@
 #pragma once
 // RunReader: reads a run file written by RunWriter. The scene is parsed back
 // from the text stored in the file (with optional --set overrides, e.g. of
-// [render] keys), so a stored run needs nothing else to be re-rendered.
+// [render] keys), so a stored run needs nothing else to be re-rendered. Every
+// dataset is checked against the stored scene (the number of disks, species
+// and bins, ranks and shapes, species indices) before it is used, and never
+// read beyond what the file stores: a damaged or inconsistent file is an
+// IoError naming the dataset, never a wrong picture.
 
 #include <filesystem>
 #include <memory>
@@ -9,8 +13,9 @@
 #include <vector>
 
 #include "granmovie/frame.hpp"
+#include "granmovie/io/error.hpp"
+#include "granmovie/scene/scene_file.hpp"
 #include "granmovie/sim/observables.hpp"
-#include "granmovie/sim/scene.hpp"
 
 namespace granmovie::io {
 
@@ -21,14 +26,14 @@ class RunReader {
   RunReader(const RunReader&) = delete;
   RunReader& operator=(const RunReader&) = delete;
 
-  const sim::Scene& scene() const;
-  const std::string& scene_text() const;
+  const scene::SceneFile& scene() const;
+  // False for the ".partial" file of a stopped or failed run (attribute complete = 0).
   bool complete() const;
   std::size_t particle_count() const;
   const std::vector<double>& frame_times() const;
-  Frame frame(std::size_t index) const;  // with species radii and colours from the scene
-  sim::Profiles profiles() const;        // bins = 0 when the run has none
-  sim::Series series() const;            // empty when the run has none
+  Frame frame(std::size_t index) const;
+  sim::Profiles profiles() const;  // bins = 0 when the run has none
+  sim::Series series() const;      // empty when the run has none
 
  private:
   struct Impl;

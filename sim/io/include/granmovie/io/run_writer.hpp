@@ -1,37 +1,35 @@
 #pragma once
-// RunWriter: the HDF5 run file of DESIGN.md section 3, written as the run goes.
+// RunWriter: the HDF5 run file of docs/run-file.md, written as the run goes.
 //
 // The file is created as "<name>.partial" and renamed to its final name only by
 // finish(): a run that fails or is stopped never leaves a file that looks
 // complete. Frames are appended to extendable datasets, so memory does not grow
 // with the number of frames. A stopped run can still be closed cleanly
 // (finish(..., complete = false)): the file stays readable, keeps its
-// ".partial" name and carries complete = 0.
+// ".partial" name and carries complete = 0. After a write error, close() (or
+// the destructor) still closes the file, so the frames written before the
+// error stay readable.
 
 #include <filesystem>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "granmovie/frame.hpp"
+#include "granmovie/io/error.hpp"
+#include "granmovie/scene/scene_file.hpp"
 #include "granmovie/sim/observables.hpp"
 #include "granmovie/sim/run_stats.hpp"
-#include "granmovie/sim/scene.hpp"
 
 namespace granmovie::io {
-
-struct IoError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 inline constexpr int format_version = 1;
 std::string program_version();
 
 class RunWriter {
  public:
-  // species: per particle, as the simulation holds them.
-  RunWriter(const std::filesystem::path& path, const sim::Scene& scene, const std::vector<std::int32_t>& species);
-  ~RunWriter();
+  // species: per particle, as the simulation holds them. Throws IoError.
+  RunWriter(const std::filesystem::path& path, const scene::SceneFile& scene, const std::vector<std::int32_t>& species);
+  ~RunWriter();  // closes the file if finish() did not (errors swallowed)
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
 
@@ -40,8 +38,11 @@ class RunWriter {
   // complete, moves it to its final name. Returns the path written.
   std::filesystem::path finish(const sim::Profiles& profiles, const sim::Series& series, const sim::RunStats& stats,
                                bool complete);
+  // Closes the file as it is (after an error), keeping its ".partial" name. Never throws.
+  void close() noexcept;
 
   const std::filesystem::path& partial_path() const;
+  std::size_t frames() const;
 
  private:
   struct Impl;

@@ -1,10 +1,17 @@
 #pragma once
-// Scene files: TOML in the layout of DESIGN.md section 3, every key validated.
-// Errors name the file, the line, the key and what was expected.
+// Scene files: TOML in the layout of docs/scene-format.md, every key
+// validated. Errors name the file, the line, the key and what was expected.
+//
+// A scene file holds three things for three owners: the physics, handed to
+// the simulation (sim::Scene); the look of its pictures, handed to the
+// renderer (render::RenderStyle, with each species' colour); and what to
+// write (OutputSpec). Render and movie settings are validated against the
+// renderer's and the encoder's own lists and limits.
 //
 // Overrides (`--set table.key=value`) are applied to the TOML tree before
-// validation, so they are checked exactly like keys in the file. Array tables
-// are addressed by index or, for species, by name: `species.large.count=60`,
+// validation, so they are checked exactly like keys in the file, and named
+// as `--set table.key=value` in messages. Array tables are addressed by index
+// or, for species, by name: `species.large.count=60`,
 // `reservoir.0.temperature=9`. A value is read as TOML (`0.9`, `true`,
 // `[0.1, 0.2]`, `"text"`) and, if it is not valid TOML, taken as a string.
 
@@ -14,6 +21,9 @@
 #include <string_view>
 #include <vector>
 
+#include "granmovie/render/movie_encoder.hpp"
+#include "granmovie/render/overlay.hpp"
+#include "granmovie/render/renderer.hpp"
 #include "granmovie/sim/scene.hpp"
 
 namespace granmovie::scene {
@@ -22,13 +32,29 @@ struct SceneError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// [output]: the files a run writes in its output folder, and how.
+struct OutputSpec {
+  std::string hdf5 = "run.h5";
+  std::string snapshot;                // empty = none; the last frame
+  std::vector<double> snapshot_times;  // s; extra snapshots at these times (if frames exist)
+  std::string movie;                   // empty = none; .mp4/.mkv/.mov (H.264) or .gif
+  render::MovieOptions movie_options;  // fps, crf, preset
+  render::Overlay overlay = render::Overlay::Time;  // text on movie frames
+};
+
+struct SceneFile {
+  std::string title;
+  std::string source;  // where the scene came from (for messages)
+  std::string text;    // the TOML text as given, with --set overrides applied
+  sim::Scene physics;
+  render::RenderStyle style;  // [render], and the species' colours
+  OutputSpec output;
+};
+
 // Reads and validates a scene file. Throws SceneError.
-sim::Scene load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+SceneFile load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
 
 // Parses scene text; `source` names it in messages. Throws SceneError.
-sim::Scene parse_scene(std::string_view text, const std::string& source, const std::vector<std::string>& overrides = {});
-
-// "#rrggbb" to a colour; throws std::invalid_argument.
-Rgb parse_color(std::string_view text);
+SceneFile parse_scene(std::string_view text, const std::string& source, const std::vector<std::string>& overrides = {});
 
 }  // namespace granmovie::scene

@@ -1,0 +1,31 @@
+#include "run_files.hpp"
+
+#include <algorithm>
+
+#include "commands.hpp"
+
+namespace granmovie::tools {
+
+void check_look_overrides(const std::vector<std::string>& overrides) {
+  for (const auto& o : overrides) {
+    const std::string key = o.substr(0, o.find('='));
+    const bool look = key.rfind("render.", 0) == 0 || key == "title" || key == "output.overlay" ||
+                      (key.rfind("species.", 0) == 0 && key.size() > 6 && key.substr(key.size() - 6) == ".color");
+    if (!look)
+      throw UsageError("--set " + o + ": only the look can change here (render.*, species.NAME.color, title, "
+                       "output.overlay); the physics is what the run stored");
+  }
+}
+
+void warn_if_incomplete(const std::string& command, const io::RunReader& run, const std::string& path) {
+  if (!run.complete())
+    report(command, "warning: " + path + " is the file of a run that did not finish (complete = 0); it holds " +
+                        std::to_string(run.frame_times().size()) + " frames and no final statistics");
+}
+
+std::string no_frames_reason(const io::RunReader& run) {
+  if (!run.scene().physics.frame_interval) return "the run has no frames (its scene has no [frames] table)";
+  return "the run has no frames (it stopped before the first frame, at the end of its warm-up)";
+}
+
+}  // namespace granmovie::tools
