@@ -16,8 +16,10 @@ add_test(NAME cli.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.sh $<TARGE
 set_tests_properties(cli.run PROPERTIES LABELS cli TIMEOUT 300)
 
 granmovie_add_test(test_render
-  SOURCES render/test_renderer.cpp render/test_compare.cpp render/test_movie.cpp
+  SOURCES render/test_renderer.cpp render/test_compare.cpp render/test_movie.cpp render/test_instances.cpp
   LIBS granmovie::render granmovie::sim granmovie::scene granmovie::io)
+# The renderer's CPU half (render/src/disk_instances.hpp) is tested alone, without GL.
+target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 add_test(NAME cli.render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.render PROPERTIES LABELS cli TIMEOUT 300)
 granmovie_add_test(test_movie_cli SOURCES cli/test_movie_cli.cpp LIBS granmovie::render LABELS cli)

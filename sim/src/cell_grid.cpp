@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+
+#include "granmovie/sim/error.hpp"
 
 namespace granmovie::sim {
 
@@ -71,7 +72,7 @@ void CellGrid::grow() {
 
 void CellGrid::restore(int capacity, std::vector<std::int32_t> records) {
   if (capacity < 1 || records.size() != cell_count() * (static_cast<std::size_t>(capacity) + 1))
-    throw std::invalid_argument("CellGrid: records do not fit the grid");
+    throw SimulationError("CellGrid: records do not fit the grid");
   capacity_ = capacity;
   stride_ = static_cast<std::size_t>(capacity) + 1;
   records_ = std::move(records);

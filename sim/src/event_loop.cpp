@@ -4,8 +4,8 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
-#include <stdexcept>
 
+#include "granmovie/sim/error.hpp"
 #include "granmovie/sim/collision.hpp"
 
 namespace granmovie::sim {
@@ -17,12 +17,12 @@ EventLoop::EventLoop(const Scene& s, std::vector<Vector2d> position, std::vector
     : scene(s), box{s.width, s.height}, n(position.size()),
       queue(position.size() + scheduled_kinds), rng(s.seed ^ 0x9e3779b97f4a7c15ULL), clock_events(scene) {
   if (velocity.size() != n || species.size() != n)
-    throw std::invalid_argument("Simulation: positions, velocities and species differ in length");
+    throw SimulationError("Simulation: positions, velocities and species differ in length");
   p.kin.resize(n);
   p.mass.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(species[i]);
-    if (k >= scene.species.size()) throw std::invalid_argument("Simulation: species index out of range");
+    if (k >= scene.species.size()) throw SimulationError("Simulation: species index out of range");
     p.kin[i] = {box.wrap(position[i]), velocity[i], 0.0, scene.species[k].radius, 0, 0, 0, 0};
     p.mass[i] = scene.species_mass(k);
   }

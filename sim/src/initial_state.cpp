@@ -25,7 +25,7 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
     std::ostringstream msg;
     msg << "area fraction " << nu << " is above " << max_random_area_fraction
         << ", beyond what random insertion can place (it jams near 0.547)";
-    throw InfeasibleError(msg.str());
+    throw SimulationError(msg.str());
   }
   const std::size_t n = species.size();
   std::vector<Eigen::Vector2d> position(n);
@@ -67,7 +67,7 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
       std::ostringstream msg;
       msg << "random insertion stalled: placed " << placed << " of " << n << " disks (area fraction " << nu
           << "); lower the area fraction or the size ratio";
-      throw InfeasibleError(msg.str());
+      throw SimulationError(msg.str());
     }
   }
   return position;
@@ -80,7 +80,7 @@ std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std:
     std::ostringstream msg;
     msg << "area fraction " << nu << " is above " << max_area_fraction
         << ": disordered disks jam near 0.84 (random close packing), so no random start is possible";
-    throw InfeasibleError(msg.str());
+    throw SimulationError(msg.str());
   }
   // Random insertion at a feasible size first.
   Scene shrunk = scene;
@@ -129,7 +129,7 @@ std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std:
   std::ostringstream msg;
   msg << "compression to area fraction " << nu << " did not converge in " << max_sweeps
       << " sweeps (the disks jam); lower the area fraction";
-  throw InfeasibleError(msg.str());
+  throw SimulationError(msg.str());
 }
 
 std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& mass, double temperature, Rng& rng) {

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
+
+#include "granmovie/sim/error.hpp"
 
 namespace granmovie::sim {
 namespace {
@@ -55,7 +56,7 @@ void ProfileAccumulator::finish_sample() {
 void ProfileAccumulator::restore(State state) {
   if (state.count.size() != count_.size() || state.energy.size() != energy_.size() ||
       state.block_samples.size() != block_samples_.size())
-    throw std::invalid_argument("ProfileAccumulator: the stored sums do not fit the scene's profiles");
+    throw SimulationError("ProfileAccumulator: the stored sums do not fit the scene's profiles");
   samples_ = state.samples;
   count_ = std::move(state.count);
   energy_ = std::move(state.energy);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# granmovie run end to end: exit codes, messages, files (DESIGN.md section 3).
+# granmovie run end to end: exit codes, messages, files (docs/cli.md, docs/run-file.md).
 # Usage: run_cli.sh BUILD_BIN_DIR SOURCE_DIR
 set -u
 bin="$1/granmovie"; src="$2"

@@ -1,4 +1,4 @@
-"""Reads a run file with h5py and checks it against DESIGN.md section 3."""
+"""Reads a run file with h5py and checks it against docs/run-file.md."""
 import sys
 
 import h5py

@@ -93,7 +93,7 @@ TEST(DenseStart, AreaFractionsUpTo083AreReachedWithoutOverlaps) {
     EXPECT_NEAR(simulation.kinetic_energy(), e0, 1e-10 * e0);
   }
   sim::Scene scene = test::monodisperse(100, 0.86, 1.0);
-  EXPECT_THROW(sim::make_initial_state(scene), sim::InfeasibleError);
+  EXPECT_THROW(sim::make_initial_state(scene), sim::SimulationError);
 }
 
 TEST(DiluteAndModerate, CollisionRateMatchesEnskogWithHendersonContactValue) {

@@ -190,7 +190,7 @@ TEST(InitialState, RandomInsertionIsFastDenseAndRefusesTheImpossible) {
   sim::Simulation simulation(scene, r, std::vector<Vector2d>(r.size(), Vector2d::Zero()), species);
   EXPECT_EQ(simulation.stats().overlaps, 0);
   scene = test::monodisperse(1000, 0.6, 1.0);
-  EXPECT_THROW(sim::random_positions(scene, sim::species_list(scene), rng), sim::InfeasibleError);
+  EXPECT_THROW(sim::random_positions(scene, sim::species_list(scene), rng), sim::SimulationError);
 }
 
 TEST(InitialState, MaxwellianHasZeroMomentumAndExactTemperature) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "commands.hpp"
 #include "granmovie/io/run_writer.hpp"
 #include "granmovie/render/text.hpp"
 
@@ -68,7 +69,7 @@ std::filesystem::path numbered(const std::string& pattern, std::size_t k) {
     while (end < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[end])))
       width = width * 10 + (pattern[end++] - '0');
     if (end >= pattern.size() || pattern[end] != 'd' || pattern.find('%', end) != std::string::npos || width > 12)
-      throw std::invalid_argument("output pattern \"" + pattern + "\": expected one %d or %0Nd");
+      throw UsageError("output pattern \"" + pattern + "\": expected one %d or %0Nd");
     std::string number = std::to_string(k);
     if (static_cast<int>(number.size()) < width) number.insert(0, static_cast<std::size_t>(width) - number.size(), '0');
     return pattern.substr(0, at) + number + pattern.substr(end + 1);

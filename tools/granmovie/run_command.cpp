@@ -102,7 +102,7 @@ int run(const RunOptions& options) {
   std::unique_ptr<sim::Simulation> simulation;
   try {
     simulation = std::make_unique<sim::Simulation>(scene);
-  } catch (const sim::InfeasibleError& e) {
+  } catch (const sim::SimulationError& e) {
     throw UsageError(options.scene + ": initial state: " + e.what());
   }
   io::RunWriter writer(dir / output.hdf5, file, simulation->frame().species);

@@ -3,9 +3,9 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <stdexcept>
 #include <vector>
 
+#include "granmovie/sim/error.hpp"
 #include "granmovie/sim/random.hpp"
 #include "granmovie/sim/scene.hpp"
 
@@ -15,11 +15,6 @@ struct InitialState {
   std::vector<Eigen::Vector2d> position;  // m
   std::vector<Eigen::Vector2d> velocity;  // m/s
   std::vector<std::int32_t> species;
-};
-
-// Thrown when the request cannot be met (e.g. an area fraction too high for random insertion).
-struct InfeasibleError : std::runtime_error {
-  using std::runtime_error::runtime_error;
 };
 
 // Random sequential insertion on a cell grid: large disks first, each candidate
@@ -38,7 +33,7 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
 // harmonic overlap energy), the lighter disk moving more. Below jamming
 // (random close packing, about 0.84 in 2D) the energy has zero-overlap
 // minima and the sweeps reach one; disks are inflated by 1e-6 while relaxing (and pushed 1e-4 beyond contact),
-// so that the final gaps are clear of rounding. Fails with InfeasibleError
+// so that the final gaps are clear of rounding. Fails with SimulationError
 // when it does not converge.
 inline constexpr double max_area_fraction = 0.84;
 std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std::vector<std::int32_t>& species,

@@ -1,5 +1,5 @@
 #pragma once
-// Results the simulation measures while it runs (DESIGN.md section 3).
+// Results the simulation measures while it runs (docs/run-file.md gives their layout on disk).
 
 #include <cstdint>
 #include <vector>
