@@ -11,6 +11,8 @@ extern "C" {
 #include <cmath>
 #include <cstring>
 
+#include "output_target.hpp"
+
 namespace granmovie::render {
 namespace {
 
@@ -36,6 +38,10 @@ const std::vector<std::string>& movie_presets() {
   return presets;
 }
 
+std::filesystem::path movie_partial_path(const std::filesystem::path& path) {
+  return path.parent_path() / (path.stem().string() + ".partial" + path.extension().string());
+}
+
 const std::vector<std::string>& movie_containers() {
   static const std::vector<std::string> containers{".mp4", ".mkv", ".mov", ".gif"};
   return containers;
@@ -57,7 +63,7 @@ void check_movie_options(const std::filesystem::path& path, const MovieOptions& 
 }
 
 struct MovieEncoder::Impl {
-  std::filesystem::path final_path, partial_path;
+  std::filesystem::path final_path, partial_path, closed_path;
   int width = 0, height = 0;          // of the images
   int coded_width = 0, coded_height = 0;
   AVFormatContext* format = nullptr;
@@ -104,9 +110,12 @@ struct MovieEncoder::Impl {
 MovieEncoder::MovieEncoder(const std::filesystem::path& path, int width, int height, const MovieOptions& options)
     : impl_(std::make_unique<Impl>()) {
   check_movie_options(path, options);
+  const std::filesystem::path target = detail::output_target(path);
+  // A movie needs a seekable file (its index is written at the end).
+  if (detail::is_special_file(target)) throw RenderError(path.string() + ": not a regular file (a movie needs one)");
   auto& s = *impl_;
-  s.final_path = path;
-  s.partial_path = path.parent_path() / (path.stem().string() + ".partial" + path.extension().string());
+  s.final_path = target;
+  s.partial_path = movie_partial_path(target);
   s.width = width;
   s.height = height;
   const bool gif = is_gif(path);
@@ -161,12 +170,13 @@ MovieEncoder::MovieEncoder(const std::filesystem::path& path, int width, int hei
   s.header_written = true;
 }
 
+// Unfinished (an exception, a stop): the movie is closed so that it plays up
+// to its last frame, and keeps its ".partial" name. Never throws.
 MovieEncoder::~MovieEncoder() {
   if (impl_ && impl_->header_written && !impl_->finished) {
     try {
-      finish();
+      close(false);
     } catch (...) {
-      // A destructor never throws; the file keeps its ".partial" name.
     }
   }
 }
@@ -195,23 +205,30 @@ void MovieEncoder::add(const Image& image) {
   if (code < 0) s.fail("preparing a frame", code);
   const std::uint8_t* planes[1] = {source};
   const int strides[1] = {stride};
-  sws_scale(s.scaler, planes, strides, 0, s.coded_height, s.frame->data, s.frame->linesize);
+  if (sws_scale(s.scaler, planes, strides, 0, s.coded_height, s.frame->data, s.frame->linesize) != s.coded_height)
+    throw RenderError(s.final_path.string() + ": converting a frame to the movie's colours failed");
   s.frame->pts = s.count++;
   s.send(s.frame);
 }
 
-std::filesystem::path MovieEncoder::finish() {
+std::filesystem::path MovieEncoder::finish() { return close(true); }
+std::filesystem::path MovieEncoder::finish_partial() { return close(false); }
+
+std::filesystem::path MovieEncoder::close(bool complete) {
   auto& s = *impl_;
-  if (s.finished) return s.final_path;
+  if (s.finished) return s.closed_path;
   s.finished = true;
+  s.closed_path = s.partial_path;
   s.send(nullptr);
   int code = av_write_trailer(s.format);
   if (code < 0) s.fail("writing the trailer", code);
   code = avio_closep(&s.format->pb);
   if (code < 0) s.fail("closing the file (disk full?)", code);
+  if (!complete) return s.partial_path;
   std::error_code error;
   std::filesystem::rename(s.partial_path, s.final_path, error);
   if (error) throw RenderError(s.final_path.string() + ": cannot rename the written file: " + error.message());
+  s.closed_path = s.final_path;
   return s.final_path;
 }
 

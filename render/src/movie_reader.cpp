@@ -15,6 +15,15 @@ extern "C" {
 namespace granmovie::render {
 namespace {
 
+std::string av_error(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof text);
+  return text;
+}
+
+}  // namespace
+namespace {
+
 struct Closer {
   void operator()(AVFormatContext* f) const { avformat_close_input(&f); }
   void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
@@ -59,18 +68,24 @@ MovieContents read_movie(const std::filesystem::path& path, bool decode_frames) 
       sws.reset(sws_getCachedContext(sws.release(), frame->width, frame->height,
                                      static_cast<AVPixelFormat>(frame->format), frame->width, frame->height,
                                      AV_PIX_FMT_RGBA, SWS_POINT | SWS_ACCURATE_RND, nullptr, nullptr, nullptr));
+      if (!sws) throw RenderError(path.string() + ": cannot convert its frames to RGBA");
       std::uint8_t* planes[1] = {img.rgba.data()};
       const int strides[1] = {img.width * 4};
-      sws_scale(sws.get(), frame->data, frame->linesize, 0, frame->height, planes, strides);
+      if (sws_scale(sws.get(), frame->data, frame->linesize, 0, frame->height, planes, strides) != frame->height)
+        throw RenderError(path.string() + ": converting a frame to RGBA failed");
       m.frames.push_back(std::move(img));
     }
   };
-  while (av_read_frame(format.get(), packet.get()) >= 0) {
-    if (packet->stream_index == index) avcodec_send_packet(ctx.get(), packet.get());
+  int code = 0;
+  while ((code = av_read_frame(format.get(), packet.get())) >= 0) {
+    const int sent = packet->stream_index == index ? avcodec_send_packet(ctx.get(), packet.get()) : 0;
     av_packet_unref(packet.get());
+    if (sent < 0 && sent != AVERROR(EAGAIN)) throw RenderError(path.string() + ": a damaged packet: " + av_error(sent));
     take();
   }
-  avcodec_send_packet(ctx.get(), nullptr);
+  if (code != AVERROR_EOF) throw RenderError(path.string() + ": reading the movie failed: " + av_error(code));
+  if ((code = avcodec_send_packet(ctx.get(), nullptr)) < 0)
+    throw RenderError(path.string() + ": draining the decoder failed: " + av_error(code));
   take();
   return m;
 }

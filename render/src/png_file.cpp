@@ -3,11 +3,15 @@
 #include <png.h>
 #include <zlib.h>
 
+#include <cerrno>
 #include <csetjmp>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <system_error>
 #include <thread>
+
+#include "output_target.hpp"
 
 namespace granmovie::render {
 namespace {
@@ -19,11 +23,10 @@ struct FileCloser {
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
-// libpng reports errors through this callback; we turn them into exceptions
-// by longjmp back into the function that set the jump buffer.
+// libpng reports errors through this callback: the message is kept (in a
+// plain buffer) and control jumps back to the setjmp of the libpng call.
 void on_error(png_structp png, png_const_charp message) {
-  auto* text = static_cast<std::string*>(png_get_error_ptr(png));
-  if (text) *text = message;
+  if (auto* text = static_cast<char*>(png_get_error_ptr(png))) std::snprintf(text, 256, "%s", message);
   png_longjmp(png, 1);
 }
 void on_warning(png_structp, png_const_charp) {}
@@ -93,36 +96,136 @@ std::vector<std::uint8_t> idat_on_two_cores(const Image& image, const PngOptions
   return stream;
 }
 
-}  // namespace
+// --- the libpng calls ----------------------------------------------------------
+//
+// libpng reports errors by longjmp back to the setjmp of the function that
+// called it. Jumping over a live C++ object with a destructor is undefined
+// behaviour, so every libpng call happens in the functions below, which hold
+// only plain C data: the buffers they use are made, and the exceptions
+// thrown, by their callers.
 
-void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options) {
-  const std::filesystem::path temporary = path.string() + ".partial";
-  File file(std::fopen(temporary.c_str(), "wb"));
-  if (!file) throw RenderError(path.string() + ": cannot write: " + std::error_code(errno, std::generic_category()).message());
-  std::string message;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &message, on_error, on_warning);
+// What write_with_libpng writes: the header, the tEXt chunks, and either the
+// IDAT stream made here (idat) or the rows for libpng to filter and deflate.
+struct PngWrite {
+  std::FILE* file;
+  png_uint_32 width, height;
+  const PngOptions* options;
+  png_text* texts;
+  int text_count;
+  const std::uint8_t* idat;  // null: libpng deflates `rows`
+  std::size_t idat_size;
+  png_bytep* rows;
+  char message[256];
+};
+
+bool write_with_libpng(PngWrite& w) {
+  w.message[0] = '\0';
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, w.message, on_error, on_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_write_struct(&png, nullptr);
-    throw RenderError(path.string() + ": libpng: out of memory");
+    std::snprintf(w.message, sizeof w.message, "out of memory");
+    return false;
   }
-  std::vector<std::uint8_t> row(static_cast<std::size_t>(image.width) * 3);
-  std::vector<png_text> texts;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    file.reset();
-    std::filesystem::remove(temporary);
-    throw RenderError(path.string() + ": libpng: " + message);
+    return false;
   }
-  png_init_io(png, file.get());
+  png_init_io(png, w.file);
   // Large IDAT chunks on libpng's own path (filtered images): the default
   // 8 KB made a 1024^2 frame some 300 small writes.
   png_set_compression_buffer_size(png, 1 << 18);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, options.compression);
-  if (options.run_length) png_set_compression_strategy(png, 3 /* Z_RLE */);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, options.filters ? PNG_ALL_FILTERS : PNG_FILTER_NONE);
+  png_set_IHDR(png, info, w.width, w.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, w.options->compression);
+  if (w.options->run_length) png_set_compression_strategy(png, 3 /* Z_RLE */);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, w.options->filters ? PNG_ALL_FILTERS : PNG_FILTER_NONE);
+  if (w.text_count > 0) png_set_text(png, info, w.texts, w.text_count);
+  png_write_info(png, info);
+  if (w.idat) {
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), w.idat, w.idat_size);
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
+  } else {
+    png_write_image(png, w.rows);
+    png_write_end(png, info);
+  }
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+// Reading in two steps, so that the caller allocates the image (in C++)
+// between them: the header, with its size, and then the rows.
+struct PngRead {
+  std::FILE* file;
+  png_structp png;
+  png_infop info;
+  png_uint_32 width, height;
+  png_textp texts;
+  int text_count;
+  char message[256];
+};
+
+bool read_header_with_libpng(PngRead& r, bool expand_to_rgba) {
+  r.message[0] = '\0';
+  r.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, r.message, on_error, on_warning);
+  r.info = r.png ? png_create_info_struct(r.png) : nullptr;
+  if (!r.info) {
+    std::snprintf(r.message, sizeof r.message, "out of memory");
+    return false;
+  }
+  if (setjmp(png_jmpbuf(r.png))) return false;
+  png_init_io(r.png, r.file);
+  png_set_sig_bytes(r.png, 8);
+  // Bounds before any allocation: the sides a PNG may claim, and the memory
+  // libpng may spend on one ancillary chunk.
+  png_set_user_limits(r.png, max_png_side, max_png_side);
+  png_set_chunk_malloc_max(r.png, 8u << 20);
+  png_read_info(r.png, r.info);
+  r.width = png_get_image_width(r.png, r.info);
+  r.height = png_get_image_height(r.png, r.info);
+  png_get_text(r.png, r.info, &r.texts, &r.text_count);
+  if (expand_to_rgba) {
+    const auto type = png_get_color_type(r.png, r.info);
+    if (png_get_bit_depth(r.png, r.info) == 16) png_set_strip_16(r.png);
+    if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(r.png);
+    if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(r.png);
+    if (png_get_bit_depth(r.png, r.info) < 8) png_set_expand(r.png);
+    if (png_get_valid(r.png, r.info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(r.png);
+    else if (!(type & PNG_COLOR_MASK_ALPHA)) png_set_add_alpha(r.png, 0xff, PNG_FILLER_AFTER);
+    png_set_interlace_handling(r.png);
+    png_read_update_info(r.png, r.info);
+    if (png_get_rowbytes(r.png, r.info) != static_cast<std::size_t>(r.width) * 4) {
+      std::snprintf(r.message, sizeof r.message, "unsupported pixel layout");
+      return false;
+    }
+  }
+  return true;
+}
+
+bool read_rows_with_libpng(PngRead& r, png_bytep* rows) {
+  if (setjmp(png_jmpbuf(r.png))) return false;
+  png_read_image(r.png, rows);
+  png_read_end(r.png, nullptr);
+  return true;
+}
+
+}  // namespace
+
+void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options) {
+  if (image.width < 1 || image.height < 1 || image.width > max_png_side || image.height > max_png_side)
+    throw RenderError(path.string() + ": cannot write a " + std::to_string(image.width) + "x" +
+                      std::to_string(image.height) + " image as PNG");
+  const std::filesystem::path target = detail::output_target(path);
+  std::error_code error;
+  // A device or a pipe (/dev/null, a fifo) is written in place; a file is
+  // written under a temporary name and renamed, so that a failed write never
+  // leaves a complete-looking PNG.
+  const bool in_place = detail::is_special_file(target);
+  const std::filesystem::path temporary = in_place ? target : std::filesystem::path(target.string() + ".partial");
+  File file(std::fopen(temporary.c_str(), "wb"));
+  if (!file) throw RenderError(path.string() + ": cannot write: " + std::error_code(errno, std::generic_category()).message());
+
+  std::vector<png_text> texts;
   for (const auto& [key, value] : options.text) {
     png_text t{};
     t.compression = PNG_TEXT_COMPRESSION_NONE;
@@ -130,93 +233,102 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
     t.text = const_cast<char*>(value.c_str());
     texts.push_back(t);
   }
-  if (!texts.empty()) png_set_text(png, info, texts.data(), static_cast<int>(texts.size()));
-  png_write_info(png, info);
+  PngWrite w{file.get(), static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), &options,
+             texts.data(), static_cast<int>(texts.size()), nullptr, 0, nullptr, {}};
+  std::vector<std::uint8_t> idat, pixels;
+  std::vector<png_bytep> rows;
   if (!options.filters && image.height >= 2) {
     // Unfiltered images (the default) are compressed here, on two cores, and
     // written as one IDAT chunk; libpng writes the other chunks.
     bool ok = false;
-    const std::vector<std::uint8_t> idat = idat_on_two_cores(image, options, ok);
-    if (!ok) png_error(png, "zlib could not compress the image");
-    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), idat.data(), idat.size());
-    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
+    idat = idat_on_two_cores(image, options, ok);
+    if (!ok) throw RenderError(path.string() + ": zlib could not compress the image");
+    w.idat = idat.data();
+    w.idat_size = idat.size();
   } else {
+    const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
+    pixels.resize(stride * static_cast<std::size_t>(image.height));
     for (int y = 0; y < image.height; ++y) {
-      rgb_row(image, y, row.data());
-      png_write_row(png, row.data());
+      rgb_row(image, y, &pixels[static_cast<std::size_t>(y) * stride]);
+      rows.push_back(&pixels[static_cast<std::size_t>(y) * stride]);
     }
-    png_write_end(png, info);
+    w.rows = rows.data();
   }
-  png_destroy_write_struct(&png, &info);
-  const bool flushed = std::fflush(file.get()) == 0;
+  const bool written = write_with_libpng(w);
+  const bool flushed = written && std::fflush(file.get()) == 0;
   const bool closed = std::fclose(file.release()) == 0;
-  if (!flushed || !closed) {
-    std::filesystem::remove(temporary);
-    throw RenderError(path.string() + ": write failed (disk full?)");
+  if (!written || !flushed || !closed) {
+    if (!in_place) std::filesystem::remove(temporary, error);
+    throw RenderError(path.string() + ": " + (written ? "write failed (disk full?)" : std::string("libpng: ") + w.message));
   }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
+  if (in_place) return;
+  std::filesystem::rename(temporary, target, error);
   if (error) throw RenderError(path.string() + ": cannot rename the written file: " + error.message());
 }
 
 namespace {
 
-template <class Body>
-void with_reader(const std::filesystem::path& path, Body body) {
-  File file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw RenderError(path.string() + ": cannot open: " + std::error_code(errno, std::generic_category()).message());
-  png_byte signature[8] = {};
-  if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8))
-    throw RenderError(path.string() + ": not a PNG file");
-  std::string message;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, on_error, on_warning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_read_struct(&png, nullptr, nullptr);
-    throw RenderError(path.string() + ": libpng: out of memory");
+// Opens a PNG and reads its header (and, with expand, sets up RGBA8 rows).
+// Frees libpng's state on every path out.
+class PngReader {
+ public:
+  PngReader(const std::filesystem::path& path, bool expand) : path_(path) {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw RenderError(path.string() + ": is a folder, not a PNG file");
+    file_.reset(std::fopen(path.c_str(), "rb"));
+    if (!file_) throw RenderError(path.string() + ": cannot open: " + std::error_code(errno, std::generic_category()).message());
+    png_byte signature[8] = {};
+    if (std::fread(signature, 1, 8, file_.get()) != 8 || png_sig_cmp(signature, 0, 8))
+      throw RenderError(path.string() + ": not a PNG file");
+    r_ = PngRead{file_.get(), nullptr, nullptr, 0, 0, nullptr, 0, {}};
+    if (!read_header_with_libpng(r_, expand)) fail();
   }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    throw RenderError(path.string() + ": libpng: " + message);
+  ~PngReader() { png_destroy_read_struct(&r_.png, &r_.info, nullptr); }
+  PngReader(const PngReader&) = delete;
+  PngReader& operator=(const PngReader&) = delete;
+
+  int width() const { return static_cast<int>(r_.width); }
+  int height() const { return static_cast<int>(r_.height); }
+  std::vector<std::pair<std::string, std::string>> text() const {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (int k = 0; k < r_.text_count; ++k) out.emplace_back(r_.texts[k].key, r_.texts[k].text ? r_.texts[k].text : "");
+    return out;
   }
-  png_init_io(png, file.get());
-  png_set_sig_bytes(png, 8);
-  png_read_info(png, info);
-  body(png, info);
-  png_destroy_read_struct(&png, &info, nullptr);
-}
+  void read(Image& image) {
+    std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+    for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = image.pixel(0, y);
+    if (!read_rows_with_libpng(r_, rows.data())) fail();
+  }
+
+ private:
+  [[noreturn]] void fail() const { throw RenderError(path_.string() + ": libpng: " + r_.message); }
+  std::filesystem::path path_;
+  File file_;
+  PngRead r_{};
+};
 
 }  // namespace
 
+ImageSize read_png_size(const std::filesystem::path& path) {
+  const PngReader reader(path, false);
+  return {reader.width(), reader.height()};
+}
+
 Image read_png(const std::filesystem::path& path) {
+  PngReader reader(path, true);
   Image image;
-  with_reader(path, [&](png_structp png, png_infop info) {
-    const auto type = png_get_color_type(png, info);
-    if (png_get_bit_depth(png, info) == 16) png_set_strip_16(png);
-    if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
-    if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
-    if (png_get_bit_depth(png, info) < 8) png_set_expand(png);
-    if (!(type & PNG_COLOR_MASK_ALPHA)) png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
-    png_read_update_info(png, info);
-    image.width = static_cast<int>(png_get_image_width(png, info));
-    image.height = static_cast<int>(png_get_image_height(png, info));
-    image.rgba.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4);
-    std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-    for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = image.pixel(0, y);
-    png_read_image(png, rows.data());
-  });
+  image.width = reader.width();
+  image.height = reader.height();
+  if (static_cast<double>(image.width) * image.height > max_png_pixels)
+    throw RenderError(path.string() + ": " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                      " pixels, more than granmovie reads (" + std::to_string(max_png_pixels) + ")");
+  image.rgba.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4);
+  reader.read(image);
   return image;
 }
 
 std::vector<std::pair<std::string, std::string>> read_png_text(const std::filesystem::path& path) {
-  std::vector<std::pair<std::string, std::string>> out;
-  with_reader(path, [&](png_structp png, png_infop info) {
-    png_textp texts = nullptr;
-    int count = 0;
-    png_get_text(png, info, &texts, &count);
-    for (int k = 0; k < count; ++k) out.emplace_back(texts[k].key, texts[k].text);
-  });
-  return out;
+  return PngReader(path, false).text();
 }
 
 }  // namespace granmovie::render

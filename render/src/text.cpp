@@ -26,7 +26,8 @@ Font::Font(const std::filesystem::path& file, int pixel_size) : impl_(std::make_
   if (FT_Init_FreeType(&impl_->library)) throw RenderError("FreeType: cannot initialise");
   if (FT_New_Face(impl_->library, file.c_str(), 0, &impl_->face))
     throw RenderError(file.string() + ": FreeType cannot open this font");
-  FT_Set_Pixel_Sizes(impl_->face, 0, static_cast<FT_UInt>(pixel_size));
+  if (pixel_size < 1 || FT_Set_Pixel_Sizes(impl_->face, 0, static_cast<FT_UInt>(pixel_size)))
+    throw RenderError(file.string() + ": FreeType cannot set the size " + std::to_string(pixel_size) + " px");
 }
 
 Font::~Font() = default;

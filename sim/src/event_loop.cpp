@@ -356,24 +356,29 @@ RunStatus EventLoop::run(double until, const RunCallbacks& callbacks) {
     if (!(t < never)) break;  // nothing left at all (cannot happen: End is always due)
     now = t;
     ++stats.events;
-    if (s >= n) {
+    const bool scheduled = s >= n;
+    if (scheduled) {
       if (resolve_scheduled(static_cast<Scheduled>(s - n), callbacks)) break;
-      continue;
-    }
-    resolve_particle(s);
-    if (++events_since_reorigin >= reorigin_every) {
-      if (collapsing()) {
-        status = RunStatus::Collapsed;
-        break;
+    } else {
+      resolve_particle(s);
+      if (++events_since_reorigin >= reorigin_every) {
+        if (collapsing()) {
+          status = RunStatus::Collapsed;
+          break;
+        }
+        reorigin();
       }
-      reorigin();
     }
-    if ((stats.events & 4095) == 0) {
+    // The stop flag and the clock are read every 4096 events, and after every
+    // scheduled event: those may come many times between two particle events
+    // (sampling far faster than collisions) and may each take long (a frame
+    // of many disks), so a stop is honoured within a fraction of a second.
+    if (scheduled || (stats.events & 4095) == 0) {
       if (callbacks.stop && callbacks.stop->load(std::memory_order_relaxed)) {
         status = RunStatus::Stopped;
         break;
       }
-      if (callbacks.progress && (stats.events & 65535) == 0) {
+      if (callbacks.progress && (scheduled || (stats.events & 65535) == 0)) {
         const auto wall = clock::now();
         if (wall - last_report > std::chrono::milliseconds(500)) {
           last_report = wall;

@@ -77,13 +77,16 @@ TEST(MovieCli, InterruptedRunLeavesAPlayableMovie) {
   const test::TempDir tmp("movie-cli-interrupted");
   const fs::path& dir = tmp.path();
   const std::string run = bin + " run " + scene + " -o " + dir.string() +
-                          " --quiet --set run.duration=1000 --set frames.interval=0.01 --set output.movie=clip.mp4";
+                          " --quiet --set run.duration=1000 --set frames.interval=0.01 --set output.movie=clip.mp4"
+                          " --set limits.frames=1e6";
   std::string out;
   const int code = shell("( " + run + " & pid=$!; sleep 2; kill -INT $pid; wait $pid )", &out);
   EXPECT_EQ(code, 130) << out;
   EXPECT_FALSE(fs::exists(dir / "run.h5"));
   EXPECT_TRUE(fs::exists(dir / "run.h5.partial"));
-  const auto facts = render::read_movie((dir / "clip.mp4").string(), false);
+  // The movie plays up to the stop, under its .partial name: never the final one.
+  EXPECT_FALSE(fs::exists(dir / "clip.mp4"));
+  const auto facts = render::read_movie((dir / "clip.partial.mp4").string(), false);
   EXPECT_GT(facts.frame_count, 3) << out;
   EXPECT_NE(out.find("holds the " + std::to_string(facts.frame_count) + " frames made"), std::string::npos) << out;
 }

@@ -84,15 +84,25 @@ TEST(Movie, AnimatedGif) {
   EXPECT_EQ(facts.frames.size(), 5u);
 }
 
-TEST(Movie, UnfinishedEncoderStillLeavesAPlayableFile) {
-  // As when a run is stopped: the encoder is destroyed without finish().
+TEST(Movie, UnfinishedEncoderLeavesAPlayablePartialFileNeverTheFinalName) {
+  // As when a run fails: the encoder is destroyed without finish(), here
+  // while an exception unwinds.
   const test::TempDir dir("movie");
   const auto path = dir / "stopped.mp4";
-  {
+  try {
     render::MovieEncoder movie(path, 160, 80);
     for (const auto& img : clip(7, 160, 80)) movie.add(img);
+    throw std::runtime_error("a failure while the movie is open");
+  } catch (const std::runtime_error&) {
   }
-  EXPECT_EQ(render::read_movie(path, false).frame_count, 7);
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_EQ(render::read_movie(dir / "stopped.partial.mp4", false).frame_count, 7);
+  // A stop: finish_partial() says where the playable movie is.
+  render::MovieEncoder movie(dir / "b.mp4", 160, 80);
+  for (const auto& img : clip(3, 160, 80)) movie.add(img);
+  EXPECT_EQ(movie.finish_partial(), dir / "b.partial.mp4");
+  EXPECT_FALSE(fs::exists(dir / "b.mp4"));
+  EXPECT_EQ(render::read_movie(dir / "b.partial.mp4", false).frame_count, 3);
 }
 
 TEST(Movie, BadOptionsAreClearErrors) {

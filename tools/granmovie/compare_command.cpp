@@ -19,12 +19,13 @@ struct CompareOptions {
 };
 
 int compare(const CompareOptions& o) {
+  // Sizes first, from the headers: images of different sizes are never decoded.
+  const auto a = render::read_png_size(o.expected), b = render::read_png_size(o.actual);
+  if (a != b)
+    throw UsageError("sizes differ: " + o.expected + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+                     ", " + o.actual + " is " + std::to_string(b.width) + "x" + std::to_string(b.height));
   const render::Image expected = render::read_png(o.expected), actual = render::read_png(o.actual);
   const auto c = render::compare_images(expected, actual, o.threshold);
-  if (!c.same_size)
-    throw UsageError("sizes differ: " + o.expected + " is " + std::to_string(expected.width) + "x" +
-                     std::to_string(expected.height) + ", " + o.actual + " is " + std::to_string(actual.width) + "x" +
-                     std::to_string(actual.height));
   std::printf("rms %.4f levels, max difference %d levels, %lld pixels off by more than %d levels (allowed %lld)\n",
               c.rms, c.max_difference, c.bad_pixels, o.threshold, o.max_bad);
   if (!o.diff.empty()) render::write_png(o.diff, render::difference_image(expected, actual, o.threshold));

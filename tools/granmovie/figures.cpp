@@ -60,6 +60,7 @@ void MovieSink::add(render::Renderer& renderer, const Frame& frame) {
 }
 
 std::filesystem::path MovieSink::finish() { return encoder_.finish(); }
+std::filesystem::path MovieSink::finish_partial() { return encoder_.finish_partial(); }
 
 std::filesystem::path numbered(const std::string& pattern, std::size_t k) {
   if (const auto at = pattern.find('%'); at != std::string::npos) {

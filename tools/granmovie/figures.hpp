@@ -35,6 +35,7 @@ class MovieSink {
   MovieSink(const std::filesystem::path& path, const scene::SceneFile& scene, const render::MovieOptions& options);
   void add(render::Renderer& renderer, const Frame& frame);
   std::filesystem::path finish();
+  std::filesystem::path finish_partial();  // a stopped run's movie: keeps the ".partial" name
   long long frames() const { return encoder_.frames(); }
 
  private:

@@ -44,7 +44,7 @@ int make_movie(const MovieOptions& o) {
     if (k % 16 == 0) line.show("frame " + std::to_string(k + 1) + " / " + std::to_string(times.size()));
   }
   line.clear();
-  const auto written = movie.finish();
+  const auto written = stop ? movie.finish_partial() : movie.finish();
   if (stop) {
     report("movie", "stopped after " + std::to_string(movie.frames()) + " frames; " + written.string() +
                         " plays up to there");

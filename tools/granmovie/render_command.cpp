@@ -2,6 +2,7 @@
 // Re-renders stored frames without simulating.
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/render/renderer.hpp"
 #include "run_files.hpp"
+#include "terminal.hpp"
 
 namespace granmovie::tools {
 namespace {
@@ -45,7 +47,12 @@ int render_frames(const RenderOptions& o) {
     which.push_back(static_cast<std::size_t>(k));
   }
   render::Renderer renderer;
+  const auto& stop = install_stop_handlers();
   for (std::size_t k : which) {
+    if (stop) {
+      report("render", "stopped after " + std::to_string(k) + " of " + std::to_string(which.size()) + " frames");
+      return 128 + stop_signal();
+    }
     const auto path = o.all ? numbered(o.output, k) : std::filesystem::path(o.output);
     write_snapshot(renderer, run.frame(k), run.scene().style, run.scene().title, path);
   }
@@ -60,7 +67,11 @@ Command add_render_command(CLI::App& app) {
   cmd->add_option("run", o->run, "Run file (HDF5)")->required()->check(CLI::ExistingFile);
   auto* frame = cmd->add_option("--frame", o->frame, "Frame index (default: the last)");
   auto* time = cmd->add_option("--time", o->time, "Simulated time (s): the nearest stored frame")
-                   ->check([](const std::string& v) { return std::isfinite(std::stod(v)) ? std::string() : "not a finite time"; });
+                   ->check([](const std::string& v) {
+                     char* end = nullptr;
+                     const double t = std::strtod(v.c_str(), &end);
+                     return end != v.c_str() && *end == '\0' && std::isfinite(t) ? std::string() : "expected a finite time (s)";
+                   });
   auto* all = cmd->add_flag("--all", o->all, "Every frame; OUT is a pattern such as snap_%04d.png");
   frame->excludes(time)->excludes(all);
   time->excludes(all);

@@ -29,7 +29,37 @@ struct RunOptions {
   std::vector<std::string> overrides;
   std::string quality = "paper";
   bool quiet = false;
+  bool force = false;
 };
+
+// The files a run of this scene writes in DIR. Another run's files there are
+// never mixed with this one's: without --force an existing one is refused,
+// with it every one is removed before the run starts.
+std::vector<std::filesystem::path> run_outputs(const scene::SceneFile& file, const std::filesystem::path& dir) {
+  const auto& out = file.output;
+  std::vector<std::filesystem::path> paths{dir / out.hdf5, dir / (out.hdf5 + ".partial")};
+  if (!out.movie.empty()) {
+    paths.push_back(dir / out.movie);
+    paths.push_back(render::movie_partial_path(dir / out.movie));
+  }
+  if (!out.snapshot.empty()) {
+    paths.push_back(dir / out.snapshot);
+    for (std::size_t k = 0; k < out.snapshot_times.size(); ++k) paths.push_back(dir / numbered(out.snapshot, k));
+  }
+  return paths;
+}
+
+void claim_output_folder(const scene::SceneFile& file, const std::filesystem::path& dir, bool force) {
+  for (const auto& path : run_outputs(file, dir)) {
+    std::error_code error;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(path, error))) continue;
+    if (!force)
+      throw UsageError(dir.string() + " already holds " + path.filename().string() +
+                       " from an earlier run: choose another -o folder, or give --force to replace that run's files");
+    std::filesystem::remove(path, error);
+    if (error) throw UsageError("cannot remove " + path.string() + ": " + error.message());
+  }
+}
 
 // Quality presets: points on the cost-against-error curves of the trade-off
 // report (tools/bench/tradeoffs, docs/performance.md). "paper" is the scene as written (the
@@ -99,6 +129,8 @@ int run(const RunOptions& options) {
   std::filesystem::create_directories(dir, error);
   if (error) throw UsageError("cannot create the output folder " + dir.string() + ": " + error.message());
 
+  claim_output_folder(file, dir, options.force);
+
   std::unique_ptr<sim::Simulation> simulation;
   try {
     simulation = std::make_unique<sim::Simulation>(scene);
@@ -145,7 +177,8 @@ int run(const RunOptions& options) {
   const auto written = writer.finish(simulation->profiles(), simulation->series(), simulation->stats(), complete);
   if (pictures) pictures->finish();
   std::filesystem::path movie_file;
-  if (movie) movie_file = movie->finish();  // a stopped run's movie plays up to its last frame
+  // A stopped or collapsed run's movie plays up to its last frame, under its ".partial" name.
+  if (movie) movie_file = complete ? movie->finish() : movie->finish_partial();
   if (status == sim::RunStatus::Collapsed) {
     const auto& c = simulation->collapse();
     std::ostringstream msg;
@@ -190,6 +223,8 @@ Command add_run_command(CLI::App& app) {
                   "frame interval x 2")
       ->check(CLI::IsMember({"draft", "standard", "paper"}));
   cmd->add_flag("-q,--quiet", options->quiet, "No progress and no summary");
+  cmd->add_flag("--force", options->force,
+                "Replace the files of an earlier run in the output folder (without it, they are refused)");
   return [options] { return run(*options); };
 }
 

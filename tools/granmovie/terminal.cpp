@@ -27,6 +27,7 @@ extern "C" void on_stop_signal(int signal) {
 const std::atomic<bool>& install_stop_handlers() {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGHUP, on_stop_signal);
   return stop_requested;
 }
 

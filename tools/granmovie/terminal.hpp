@@ -7,8 +7,9 @@
 
 namespace granmovie::tools {
 
-// SIGINT and SIGTERM set the returned flag instead of killing the process, so
-// a run can close its files; a second signal kills at once.
+// SIGINT, SIGTERM and SIGHUP (a closed terminal, a batch scheduler) set the
+// returned flag instead of killing the process, so a run can close its files;
+// a second signal kills at once.
 const std::atomic<bool>& install_stop_handlers();
 // The signal that set the flag (0 if none).
 int stop_signal();

@@ -28,10 +28,14 @@ class Handle {
     return *this;
   }
   ~Handle() { reset(); }
+  // A close that fails (a file whose last flush hit a full disk) leaves the
+  // identifier half closed; it is let go (see quiet_errors()).
   void reset() noexcept {
     if (id_ >= 0 && closer_) closer_(id_);
     id_ = H5I_INVALID_HID;
   }
+  // Forgets the identifier without closing it (a file left as its last flush wrote it).
+  void release() noexcept { id_ = H5I_INVALID_HID; }
   hid_t get() const { return id_; }
   operator hid_t() const { return id_; }
 
@@ -40,7 +44,11 @@ class Handle {
   Closer closer_ = nullptr;
 };
 
-// Silences HDF5's automatic error printing once per process; errors are reported by exceptions.
+// Once per process, before any other HDF5 call: silences HDF5's automatic
+// error printing (errors are reported by exceptions), and keeps HDF5 from
+// closing what is still open at exit. Every file is closed explicitly; the
+// only ones left are files whose close failed, and closing those again at exit
+// crashes HDF5 1.10 (a full disk made a run end in a segfault).
 void quiet_errors();
 // Throws IoError("<context>: <what>: <HDF5 message>") when status < 0.
 herr_t check(herr_t status, const std::string& context, const std::string& what);

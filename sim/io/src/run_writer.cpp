@@ -20,8 +20,16 @@ struct RunWriter::Impl {
   Handle frame_time, frame_position, frame_velocity;
   hsize_t frames = 0;
   bool finished = false;
+  bool broken = false;  // a write failed: the file stays as its last flush left it
 
   void close() noexcept {
+    if (broken) {
+      // Closing would flush metadata that refers to data never written (a
+      // full disk), leaving a file HDF5 cannot open; as it is on disk, the
+      // file holds every frame up to the last flush.
+      for (Handle* h : {&frame_time, &frame_position, &frame_velocity, &file}) h->release();
+      return;
+    }
     frame_time.reset();
     frame_position.reset();
     frame_velocity.reset();
@@ -47,6 +55,8 @@ struct RunWriter::Impl {
     check(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory, space, H5P_DEFAULT, data), context,
           std::string("write ") + name);
   }
+
+  void write(const Frame& frame);
 };
 
 RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& file,
@@ -55,8 +65,17 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
   const sim::Scene& scene = file.physics;
   quiet_errors();
   auto& s = *impl_;
+  // Through a symbolic link to its target (never replacing the link); never
+  // over a folder or a device (an HDF5 file needs a regular file).
+  std::error_code error;
   s.final_path = path;
-  s.partial_path = path;
+  if (std::filesystem::is_symlink(path, error)) {
+    const auto resolved = std::filesystem::weakly_canonical(path, error);
+    if (!error) s.final_path = resolved;
+  }
+  if (std::filesystem::exists(s.final_path, error) && !std::filesystem::is_regular_file(s.final_path, error))
+    throw IoError(path.string() + ": not a regular file (a run file needs one)");
+  s.partial_path = s.final_path;
   s.partial_path += ".partial";
   s.context = path.string();
   s.particles = species.size();
@@ -117,7 +136,19 @@ std::size_t RunWriter::frames() const { return impl_->frames; }
 
 void RunWriter::write_frame(const Frame& frame) {
   auto& s = *impl_;
+  if (s.broken) throw IoError(s.context + ": an earlier write failed");
   if (!s.frame_time.get() || s.file.get() < 0) throw IoError(s.context + ": the run file has no frames group");
+  try {
+    s.write(frame);
+  } catch (const IoError& e) {
+    s.broken = true;
+    throw IoError(std::string(e.what()) + " (is the disk full?); " + s.partial_path.string() + " keeps the " +
+                  std::to_string(s.frames) + " frames written before");
+  }
+}
+
+void RunWriter::Impl::write(const Frame& frame) {
+  auto& s = *this;
   if (frame.size() != s.particles) throw IoError(s.context + ": frame has the wrong number of particles");
   const hsize_t one[1] = {s.frames + 1};
   check(H5Dset_extent(s.frame_time, one), s.context, "extend frames/time");
@@ -137,6 +168,9 @@ void RunWriter::write_frame(const Frame& frame) {
     velocity = &zero;
   }
   s.append(s.frame_velocity, 3, velocity->data()->data(), "frames/velocity");
+  // Flushed frame by frame, so that after a failed write (a full disk) the
+  // file on disk is complete up to the last frame written.
+  check(H5Fflush(s.file, H5F_SCOPE_LOCAL), s.context, "flush");
   ++s.frames;
 }
 

@@ -6,8 +6,9 @@
 // for slides and web pages). yuv420p needs even sizes: an odd width or height
 // is padded by one column or row repeating the edge, and the padding is
 // reported by padded(). The file is written as "<stem>.partial<ext>" and
-// renamed by finish(), so a failed encode never leaves a complete-looking
-// movie. No libav type appears here.
+// renamed by finish() only: a failed or stopped encode (finish_partial(), or
+// the destructor) leaves a movie that plays up to its last frame under the
+// ".partial" name, never a complete-looking one. No libav type appears here.
 
 #include <filesystem>
 #include <memory>
@@ -37,20 +38,26 @@ inline constexpr int max_crf = 51;
 // Throws RenderError naming the problem (fps, crf, preset, container).
 void check_movie_options(const std::filesystem::path& path, const MovieOptions& options);
 
+// Where an unfinished movie is: "dir/clip.mp4" -> "dir/clip.partial.mp4".
+std::filesystem::path movie_partial_path(const std::filesystem::path& path);
+
 class MovieEncoder {
  public:
   MovieEncoder(const std::filesystem::path& path, int width, int height, const MovieOptions& options = {});
-  ~MovieEncoder();  // finishes the file if finish() was not called (errors swallowed)
+  ~MovieEncoder();  // closes an unfinished movie under its ".partial" name (errors swallowed)
   MovieEncoder(const MovieEncoder&) = delete;
   MovieEncoder& operator=(const MovieEncoder&) = delete;
 
   void add(const Image& image);  // same size as given at construction
   // Drains the encoder, writes the trailer, renames to the final name.
   std::filesystem::path finish();
+  // The same, keeping the ".partial" name (a stopped run). Returns that path.
+  std::filesystem::path finish_partial();
   long long frames() const;
   bool padded() const;
 
  private:
+  std::filesystem::path close(bool complete);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

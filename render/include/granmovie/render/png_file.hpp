@@ -25,9 +25,22 @@ struct PngOptions {
   std::vector<std::pair<std::string, std::string>> text;  // tEXt chunks, e.g. {"Title", ...}
 };
 
+// The largest PNG read or written: a side of max_png_side px, max_png_pixels
+// pixels in all (1 GiB of RGBA). A file that claims more is refused before
+// anything is allocated for it.
+inline constexpr int max_png_side = 32768;
+inline constexpr long long max_png_pixels = 1LL << 28;
+
+// Writes through a symbolic link, and in place into a device or pipe.
 void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options = {});
-// Reads any 8-bit PNG (grey, RGB, with or without alpha) into RGBA8.
+// Reads any 8-bit or 16-bit PNG (grey, RGB, palette, with or without alpha) into RGBA8.
 Image read_png(const std::filesystem::path& path);
+// The size a PNG's header gives, without decoding it.
+struct ImageSize {
+  int width = 0, height = 0;
+  friend bool operator==(const ImageSize&, const ImageSize&) = default;
+};
+ImageSize read_png_size(const std::filesystem::path& path);
 // The tEXt chunks of a PNG file.
 std::vector<std::pair<std::string, std::string>> read_png_text(const std::filesystem::path& path);
 
