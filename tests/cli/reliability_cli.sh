@@ -23,7 +23,7 @@ S="$src/assets/scenes/tests/small_mixture.toml"
 expect() {
   local code=$1 pattern=$2; shift 3
   local out status
-  out=$( (ulimit -v 2000000 -f 200000; timeout 30 "$@") 2>&1 >/dev/null); status=$?
+  out=$( (ulimit -v 2000000 -f 200000; timeout -k 5 30 "$@") 2>&1 >/dev/null); status=$?
   [ "$status" -eq "$code" ] || fail "exit $status (expected $code): $* -- $out"
   echo "$out" | grep -q -- "$pattern" || fail "message of '$*' lacks '$pattern': $out"
 }
@@ -39,7 +39,7 @@ expect 2 "species\[0\].mass: the mass of this species is 1e-300" -- "$bin" run "
 expect 2 "larger than 1 MB" -- "$bin" run /dev/zero -o "$work/z"
 expect 2 "a folder, not a scene file" -- "$bin" run "$work" -o "$work/z"
 # A huge box for few disks: memory follows N, not the box's area.
-( ulimit -v 1000000; timeout 30 "$bin" run "$S" -o "$work/box" --quiet --set box.width=400 --set box.height=400 \
+( ulimit -v 1000000; timeout -k 5 30 "$bin" run "$S" -o "$work/box" --quiet --set box.width=400 --set box.height=400 \
     --set reservoir.0.z=4 --set reservoir.1.z=14 --set run.duration=1 ) || fail "a 400 m box of 330 disks did not run in 1 GB"
 
 # --- messages ------------------------------------------------------------------
@@ -91,13 +91,13 @@ with open(sys.argv[1], "wb") as f:
 EOF
 "$bin" render "$work/r/run.h5" -o "$work/t.png" || fail "render"
 expect 2 "sizes differ" -- "$bin" compare "$work/huge.png" "$work/t.png"
-( ulimit -v 1000000; timeout 30 "$bin" compare "$work/huge.png" "$work/huge.png" >/dev/null 2>&1 ); code=$?
+( ulimit -v 1000000; timeout -k 5 30 "$bin" compare "$work/huge.png" "$work/huge.png" >/dev/null 2>&1 ); code=$?
 [ $code -eq 2 ] || fail "compare of a truncated 20000^2 PNG exited $code"
 
 # --- failures never look like success --------------------------------------------------
 # A full disk (a file size limit): exit 2, a readable partial run file, no final-named movie.
 mkdir "$work/full"
-( ulimit -f 20000; trap '' XFSZ; timeout 60 "$bin" run "$S" -o "$work/full" --quiet --set frames.interval=1e-5 \
+( ulimit -f 20000; trap '' XFSZ; timeout -k 5 60 "$bin" run "$S" -o "$work/full" --quiet --set frames.interval=1e-5 \
     --set limits.frames=1e6 ) 2>"$work/full.log"; code=$?
 [ $code -eq 2 ] || fail "a full disk exited $code: $(cat "$work/full.log")"
 grep -q "is the disk full" "$work/full.log" || fail "full disk message: $(cat "$work/full.log")"
@@ -105,7 +105,7 @@ frames=$($py -c "import h5py; print(h5py.File('$work/full/run.h5.partial')['fram
   fail "the partial file of a full disk is not readable"
 [ "$frames" -gt 100 ] || fail "the partial file of a full disk holds $frames frames"
 mkdir "$work/fullm"
-( ulimit -f 20000; trap '' XFSZ; timeout 60 "$bin" run "$S" -o "$work/fullm" --quiet --set frames.interval=1e-5 \
+( ulimit -f 20000; trap '' XFSZ; timeout -k 5 60 "$bin" run "$S" -o "$work/fullm" --quiet --set frames.interval=1e-5 \
     --set limits.frames=1e6 --set output.movie=m.mp4 ) 2>/dev/null
 [ ! -e "$work/fullm/m.mp4" ] && [ ! -e "$work/fullm/run.h5" ] || fail "a full disk left complete-looking files"
 # A collapse (exit 3) leaves partial files only.
