@@ -1,6 +1,7 @@
 add_executable(granmovie
   granmovie/main.cpp
   granmovie/run_command.cpp
+  granmovie/run_job.cpp
   granmovie/render_command.cpp
   granmovie/compare_command.cpp
   granmovie/figure_command.cpp

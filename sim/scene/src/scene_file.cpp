@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -620,6 +621,41 @@ SceneFile load_scene_file(const std::filesystem::path& path, const std::vector<s
   if (text.size() > max_bytes) throw SceneError(path.string() + ": larger than 1 MB, which no scene file is");
   if (in.bad()) throw SceneError(path.string() + ": cannot read the scene file");
   return parse_scene(text, path.string(), overrides);
+}
+
+std::optional<Quality> parse_quality(std::string_view name) {
+  if (name == "draft") return Quality::Draft;
+  if (name == "standard") return Quality::Standard;
+  if (name == "paper") return Quality::Paper;
+  return std::nullopt;
+}
+
+SceneFile load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides,
+                          Quality quality) {
+  SceneFile file = load_scene_file(path, overrides);
+  if (quality == Quality::Paper) return file;
+  const Scene& scene = file.physics;
+  const bool draft = quality == Quality::Draft;
+  auto given = [&](const std::string& key) {
+    return std::any_of(overrides.begin(), overrides.end(), [&](const std::string& o) { return o.rfind(key + "=", 0) == 0; });
+  };
+  std::vector<std::string> preset;
+  auto set = [&](const std::string& key, double value) {
+    if (given(key)) return;
+    char digits[32];
+    const auto end = std::to_chars(digits, digits + sizeof digits, value).ptr;  // shortest exact form
+    preset.push_back(key + "=" + std::string(digits, end));
+  };
+  // (The scene was loaded with the overrides: a given duration is final.)
+  const double duration = given("run.duration") ? scene.duration : scene.duration / (draft ? 16 : 4);
+  set("run.duration", duration);
+  const double frames = scene.frame_interval.value_or(0) * (draft ? 2 : 1);
+  if (scene.frame_interval && (draft || frames > duration)) set("frames.interval", std::min(frames, duration));
+  if (scene.profiles && scene.profiles->interval > duration) set("profiles.interval", duration);
+  if (scene.series_interval && *scene.series_interval > duration) set("series.interval", duration);
+  if (draft) set("run.warmup", scene.warmup / 2);
+  preset.insert(preset.end(), overrides.begin(), overrides.end());
+  return load_scene_file(path, preset);
 }
 
 }  // namespace granmovie::scene

@@ -16,6 +16,7 @@
 // `[0.1, 0.2]`, `"text"`) and, if it is not valid TOML, taken as a string.
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -53,6 +54,19 @@ struct SceneFile {
 
 // Reads and validates a scene file. Throws SceneError.
 SceneFile load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+
+// Quality presets: points on the cost-against-error curves of the trade-off
+// report (docs/performance.md). Paper is the scene as written (the paper
+// scenes' durations hold errors of rho_L near 3 % of its peak); the others
+// shorten the recording, errors growing as 1 / sqrt(duration):
+//   Standard  duration / 4                                  (errors x 2)
+//   Draft     duration / 16, warm-up / 2, frame interval x 2 (errors x 4)
+// Keys given in `overrides` win over the preset; sampling intervals are
+// capped at the shortened duration.
+enum class Quality { Draft, Standard, Paper };
+std::optional<Quality> parse_quality(std::string_view name);  // "draft", "standard", "paper"
+SceneFile load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides,
+                          Quality quality);
 
 // Parses scene text; `source` names it in messages. Throws SceneError.
 SceneFile parse_scene(std::string_view text, const std::string& source, const std::vector<std::string>& overrides = {});

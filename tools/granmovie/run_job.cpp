@@ -1,0 +1,173 @@
+// One run of a scene into its output folder: what `granmovie run` does, and
+// what each worker of a sweep does.
+
+#include "run_job.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "figures.hpp"
+#include "frame_pipeline.hpp"
+#include "granmovie/io/run_writer.hpp"
+#include "granmovie/render/movie_encoder.hpp"
+#include "granmovie/sim/initial_state.hpp"
+#include "granmovie/sim/simulation.hpp"
+#include "terminal.hpp"
+
+namespace granmovie::tools {
+namespace {
+
+
+// The files a run of this scene writes in DIR. Another run's files there are
+// never mixed with this one's: without --force an existing one is refused,
+// with it every one is removed before the run starts.
+std::vector<std::filesystem::path> run_outputs(const scene::SceneFile& file, const std::filesystem::path& dir) {
+  const auto& out = file.output;
+  std::vector<std::filesystem::path> paths{dir / out.hdf5, dir / (out.hdf5 + ".partial")};
+  if (!out.movie.empty()) {
+    paths.push_back(dir / out.movie);
+    paths.push_back(render::movie_partial_path(dir / out.movie));
+  }
+  if (!out.snapshot.empty()) {
+    paths.push_back(dir / out.snapshot);
+    for (std::size_t k = 0; k < out.snapshot_times.size(); ++k) paths.push_back(dir / numbered(out.snapshot, k));
+  }
+  return paths;
+}
+
+void claim_output_folder(const scene::SceneFile& file, const std::filesystem::path& dir, bool force) {
+  for (const auto& path : run_outputs(file, dir)) {
+    std::error_code error;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(path, error))) continue;
+    if (!force)
+      throw UsageError(dir.string() + " already holds " + path.filename().string() +
+                       " from an earlier run: choose another -o folder, or give --force to replace that run's files");
+    std::filesystem::remove(path, error);
+    if (error) throw UsageError("cannot remove " + path.string() + ": " + error.message());
+  }
+}
+
+std::string progress_text(const sim::Progress& p) {
+  const double rate = p.stats.wall_seconds > 0 ? static_cast<double>(p.stats.collisions) / p.stats.wall_seconds : 0;
+  const double speed = p.stats.wall_seconds > 0 ? p.time / p.stats.wall_seconds : 0;  // simulated s per wall s
+  const double left = speed > 0 ? (p.end_time - p.time) / speed : 0;
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, "t = %.4g / %.4g s  %scollisions/s  %s left", p.time, p.end_time,
+                human_count(rate).c_str(), human_seconds(left).c_str());
+  return buffer;
+}
+
+void print_summary(const sim::Simulation& simulation, const sim::RunStats& s, const std::filesystem::path& file) {
+  const double wall = s.wall_seconds > 0 ? s.wall_seconds : 1e-9;
+  std::ostringstream out;
+  out << "simulated " << simulation.time() << " s of " << simulation.size() << " disks in " << s.wall_seconds
+      << " s\n"
+      << "  collisions " << s.collisions << " (" << human_count(static_cast<double>(s.collisions) / wall) << "/s), events " << s.events
+      << " (" << human_count(static_cast<double>(s.events) / wall) << "/s)\n"
+      << "  cell crossings " << s.cell_crossings << ", reservoir crossings " << s.reservoir_crossings
+      << ", kicks near lines " << s.band_kicks << ", stale predictions " << s.stale_events << "\n"
+      << "  kinetic energy " << simulation.kinetic_energy() << ", overlaps corrected " << s.overlaps;
+  if (s.tc_elastic > 0) out << ", TC-elastic collisions " << s.tc_elastic;
+  out << "\n  wrote " << file.string() << '\n';
+  std::cout << out.str();
+}
+
+}  // namespace
+
+int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
+  const scene::SceneFile file = scene::load_scene_file(options.scene, options.overrides, options.quality);
+  const sim::Scene& scene = file.physics;
+  const auto& output = file.output;
+  const std::filesystem::path dir = options.out_dir;
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw UsageError("cannot create the output folder " + dir.string() + ": " + error.message());
+
+  claim_output_folder(file, dir, options.force);
+
+  std::unique_ptr<sim::Simulation> simulation;
+  try {
+    simulation = std::make_unique<sim::Simulation>(scene);
+  } catch (const sim::SimulationError& e) {
+    throw UsageError(options.scene.string() + ": initial state: " + e.what());
+  }
+  io::RunWriter writer(dir / output.hdf5, file, simulation->frame().species);
+
+  // Pictures: snapshots (the last frame, and the frames nearest to the
+  // requested times) and the movie, drawn on a second thread while the
+  // simulation goes on. The movie file is opened now, so a bad path fails early.
+  const bool snapshots = scene.frame_interval && !output.snapshot.empty();
+  std::unique_ptr<MovieSink> movie;
+  if (scene.frame_interval && !output.movie.empty())
+    movie = std::make_unique<MovieSink>(dir / output.movie, file, output.movie_options);
+  std::unique_ptr<render::Renderer> renderer;  // made on the worker thread, which owns its GL context
+  Frame last;
+  auto draw = [&](const Frame& f) {
+    if (!renderer) renderer = std::make_unique<render::Renderer>();
+    if (snapshots) {
+      for (std::size_t k = 0; k < output.snapshot_times.size(); ++k)
+        if (std::abs(f.time - output.snapshot_times[k]) <= 0.5 * *scene.frame_interval * (1 + 1e-9))
+          write_snapshot(*renderer, f, file.style, file.title, dir / numbered(output.snapshot, k));
+      last = f;
+    }
+    if (movie) movie->add(*renderer, f);
+  };
+  std::unique_ptr<FramePipeline> pictures;
+  if (snapshots || movie) pictures = std::make_unique<FramePipeline>(draw);
+
+  ProgressLine line(!options.quiet);
+  sim::RunCallbacks callbacks;
+  if (scene.frame_interval) callbacks.frame = [&](const Frame& f) {
+    writer.write_frame(f);
+    if (pictures) pictures->push(f);
+  };
+  callbacks.progress = [&](const sim::Progress& p) { line.show(progress_text(p)); };
+  callbacks.stop = &stop;
+
+  const sim::RunStatus status = simulation->run(callbacks);
+  line.clear();
+  const bool complete = status == sim::RunStatus::Completed;
+  const auto written = writer.finish(simulation->profiles(), simulation->series(), simulation->stats(), complete);
+  if (pictures) pictures->finish();
+  std::filesystem::path movie_file;
+  // A stopped or collapsed run's movie plays up to its last frame, under its ".partial" name.
+  if (movie) movie_file = complete ? movie->finish() : movie->finish_partial();
+  if (status == sim::RunStatus::Collapsed) {
+    const auto& c = simulation->collapse();
+    std::ostringstream msg;
+    msg << options.scene.string() << ": inelastic collapse at t = " << c.time << " s: " << c.collisions << " collisions "
+        << (c.window > 0 ? "in " + std::to_string(c.window) + " s of simulated time" : std::string("with the clock stalled"))
+        << " (mean free path " << c.free_path << " of the smallest radius): collisions per unit time diverge and the run "
+        << "cannot go on. Use the TC model: set [collisions] tc, the time after a collision during which "
+        << "a disk's next collisions are elastic, e.g. tc = " << 0.02 * c.initial_free_time
+        << " (2 % of the initial mean free time by Enskog, " << c.initial_free_time
+        << " s). The partial run is in " << written.string() << " (attribute complete = 0)";
+    report("run", msg.str());
+    return 3;
+  }
+  if (!complete) {
+    std::ostringstream msg;
+    msg << "stopped at t = " << simulation->time() << " s; the partial run is in " << written.string()
+        << " (attribute complete = 0)";
+    if (movie) msg << "; " << movie_file.string() << " holds the " << movie->frames() << " frames made";
+    report("run", msg.str());
+    return 128 + stop_signal();
+  }
+
+  if (snapshots && last.size() > 0)  // the workers are done
+    write_snapshot(*renderer, last, file.style, file.title, dir / output.snapshot);
+  if (!options.quiet) {
+    print_summary(*simulation, simulation->stats(), written);
+    if (movie) std::cout << "  wrote " << movie_file.string() << " (" << movie->frames() << " frames)\n";
+  }
+  return 0;
+}
+
+
+}  // namespace granmovie::tools

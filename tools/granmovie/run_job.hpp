@@ -1,0 +1,28 @@
+#pragma once
+// RunJob: one run of a scene into its output folder, as `granmovie run` makes
+// it and as each worker of a sweep makes it (in a process of its own, or in
+// an MPI rank).
+
+#include <atomic>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "granmovie/scene/scene_file.hpp"
+
+namespace granmovie::tools {
+
+struct RunJob {
+  std::filesystem::path scene;
+  std::filesystem::path out_dir = ".";
+  std::vector<std::string> overrides;  // --set table.key=value
+  scene::Quality quality = scene::Quality::Paper;
+  bool quiet = false;  // no progress line and no summary
+  bool force = false;  // replace an earlier run's files in out_dir
+};
+
+// Runs the job; returns the exit code (0 done, 3 inelastic collapse, 128 +
+// the signal when `stop` was set by one). Throws on bad input or I/O errors.
+int run_scene(const RunJob& job, const std::atomic<bool>& stop);
+
+}  // namespace granmovie::tools
