@@ -12,6 +12,10 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 option(GRANMOVIE_BUILD_TESTS "Build the GoogleTest suites" ON)
+# Sweeps across MPI ranks (granmovie sweep under mpirun or srun): on when an
+# MPI is found; without one the program builds and sweeps on one machine.
+set(GRANMOVIE_MPI AUTO CACHE STRING "Build sweeps over MPI: AUTO, ON or OFF")
+set_property(CACHE GRANMOVIE_MPI PROPERTY STRINGS AUTO ON OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
@@ -19,6 +23,11 @@ find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
+if(GRANMOVIE_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS C)
+elseif(GRANMOVIE_MPI STREQUAL "AUTO")
+  find_package(MPI COMPONENTS C)
+endif()
 
 include(cmake/granmovie_helpers.cmake)
 

@@ -18,6 +18,9 @@ set_tests_properties(cli.run PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.reliability PROPERTIES LABELS cli TIMEOUT 300)
 
+add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 600)
+
 granmovie_add_test(test_render
   SOURCES render/test_renderer.cpp render/test_compare.cpp render/test_movie.cpp render/test_instances.cpp
   LIBS granmovie::render granmovie::sim granmovie::scene granmovie::io)

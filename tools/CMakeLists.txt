@@ -8,11 +8,19 @@ add_executable(granmovie
   granmovie/movie_command.cpp
   granmovie/profiles_command.cpp
   granmovie/run_files.cpp
+  granmovie/sweep_command.cpp
+  granmovie/sweep_plan.cpp
+  granmovie/local_sweep.cpp
+  granmovie/mpi_sweep.cpp
   granmovie/figures.cpp
   granmovie/frame_pipeline.cpp
   granmovie/terminal.cpp)
 target_link_libraries(granmovie PRIVATE granmovie::sim granmovie::scene granmovie::io granmovie::render CLI11::CLI11 Threads::Threads
   granmovie::warnings)
 target_compile_definitions(granmovie PRIVATE GRANMOVIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(MPI_C_FOUND)
+  target_link_libraries(granmovie PRIVATE MPI::MPI_C)
+  target_compile_definitions(granmovie PRIVATE GRANMOVIE_HAVE_MPI)
+endif()
 
 add_subdirectory(bench)

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   commands["figure"] = add_figure_command(app);
   commands["movie"] = add_movie_command(app);
   commands["profiles"] = add_profiles_command(app);
+  commands["sweep"] = add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

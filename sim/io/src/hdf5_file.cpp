@@ -122,4 +122,11 @@ long long read_integer_attribute(hid_t object, const std::string& name, const st
   return value;
 }
 
+double read_double_attribute(hid_t object, const std::string& name, const std::string& context) {
+  Handle attr = attribute_handle(H5Aopen(object, name.c_str(), H5P_DEFAULT), context, "attribute " + name);
+  double value = 0;
+  check(H5Aread(attr, H5T_NATIVE_DOUBLE, &value), context, "read attribute " + name);
+  return value;
+}
+
 }  // namespace granmovie::io::detail

@@ -59,5 +59,6 @@ std::vector<T> read_dataset(hid_t parent, const std::string& name, const std::ve
 std::vector<std::string> read_strings(hid_t parent, const std::string& name, hsize_t count, const std::string& context);
 std::string read_string_attribute(hid_t object, const std::string& name, const std::string& context);
 long long read_integer_attribute(hid_t object, const std::string& name, const std::string& context);
+double read_double_attribute(hid_t object, const std::string& name, const std::string& context);
 
 }  // namespace granmovie::io::detail

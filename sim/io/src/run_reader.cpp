@@ -13,6 +13,7 @@ struct RunReader::Impl {
   std::string context;
   Handle file;
   scene::SceneFile scene;
+  std::string stored_scene;
   bool complete = false;
   hsize_t particles = 0, species_count = 0;
   std::vector<std::int32_t> species;
@@ -51,8 +52,8 @@ RunReader::RunReader(const std::filesystem::path& path, const std::vector<std::s
                   std::to_string(format_version) + ")");
   s.complete = H5Aexists(s.file, "complete") > 0 && read_integer_attribute(s.file, "complete", s.context) == 1;
   if (H5Aexists(s.file, "scene") <= 0) throw IoError(s.context + ": no stored scene (attribute scene)");
-  s.scene = scene::parse_scene(read_string_attribute(s.file, "scene", s.context), s.context + " (stored scene)",
-                               overrides);
+  s.stored_scene = read_string_attribute(s.file, "scene", s.context);
+  s.scene = scene::parse_scene(s.stored_scene, s.context + " (stored scene)", overrides);
   const sim::Scene& physics = s.scene.physics;
   // The scene fixes N and the species: every dataset is checked against them.
   s.particles = static_cast<hsize_t>(physics.particle_count());
@@ -84,6 +85,27 @@ const scene::SceneFile& RunReader::scene() const { return impl_->scene; }
 bool RunReader::complete() const { return impl_->complete; }
 std::size_t RunReader::particle_count() const { return impl_->species.size(); }
 const std::vector<double>& RunReader::frame_times() const { return impl_->frame_times; }
+const std::string& RunReader::stored_scene() const { return impl_->stored_scene; }
+
+sim::RunStats RunReader::stats() const {
+  const auto& s = *impl_;
+  sim::RunStats stats;
+  if (!exists(s.file, "stats")) return stats;
+  Handle g = group_handle(H5Gopen2(s.file, "stats", H5P_DEFAULT), s.context, "stats");
+  const auto counter = [&](const char* name, std::int64_t& value) {
+    if (H5Aexists(g, name) > 0) value = read_integer_attribute(g, name, s.context);
+  };
+  counter("collisions", stats.collisions);
+  counter("events", stats.events);
+  counter("cell_crossings", stats.cell_crossings);
+  counter("reservoir_crossings", stats.reservoir_crossings);
+  counter("band_kicks", stats.band_kicks);
+  counter("stale_events", stats.stale_events);
+  counter("overlaps", stats.overlaps);
+  counter("tc_elastic", stats.tc_elastic);
+  if (H5Aexists(g, "wall_seconds") > 0) stats.wall_seconds = read_double_attribute(g, "wall_seconds", s.context);
+  return stats;
+}
 
 Frame RunReader::frame(std::size_t index) const {
   const auto& s = *impl_;

@@ -16,6 +16,7 @@
 #include "granmovie/io/error.hpp"
 #include "granmovie/scene/scene_file.hpp"
 #include "granmovie/sim/observables.hpp"
+#include "granmovie/sim/run_stats.hpp"
 
 namespace granmovie::io {
 
@@ -34,6 +35,10 @@ class RunReader {
   Frame frame(std::size_t index) const;
   sim::Profiles profiles() const;  // bins = 0 when the run has none
   sim::Series series() const;      // empty when the run has none
+  // The counters of /stats (zero when the file has none: a run that failed).
+  sim::RunStats stats() const;
+  // The scene text as stored (with the run's --set overrides applied).
+  const std::string& stored_scene() const;
 
  private:
   struct Impl;

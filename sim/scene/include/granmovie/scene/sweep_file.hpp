@@ -1,0 +1,75 @@
+#pragma once
+// Sweep files: a base scene, axes of --set keys, seeds — the runs of an
+// ensemble or a parameter study (docs/sweeps.md). TOML, validated like scene
+// files: errors name the file, the line, the key and what was expected.
+//
+//   scene = "../paper/r0.99_T1.toml"     # relative to the sweep file
+//   seeds = 8                            # seeds 1..8 for each point, or a list: [1, 5, 9]
+//   quality = "paper"                    # optional, as in `run --quality`
+//   [axes]                               # keys are --set keys; values are lists
+//   "collisions.restitution" = [1.0, 0.99, 0.95, 0.9]
+//   "reservoir.0.temperature" = [1, 2, 3, 5, 9]
+//   [set]                                # optional: fixed overrides for every run
+//   "run.duration" = 10
+//
+// The points are the cartesian product of the axes, the first axis varying
+// slowest (in the file's order); the runs are the points times the seeds. An
+// axis named `scene` varies the base scene itself (paths, relative to the
+// sweep file). A run is its point's scene with the [set] overrides, then the
+// point's axis values, then `initial.seed`.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "granmovie/scene/scene_file.hpp"
+
+namespace granmovie::scene {
+
+struct SweepAxis {
+  std::string key;                  // a --set key, or "scene"
+  std::vector<std::string> values;  // as --set values (TOML text), or scene paths
+};
+
+struct SweepRun {
+  std::size_t index = 0;  // in [0, runs): point * seeds + seed index
+  std::size_t point = 0;
+  std::int64_t seed = 0;
+  std::string name;       // its folder under DIR/runs/, e.g. "p03-s5"
+  std::filesystem::path scene;
+  std::vector<std::string> overrides;  // [set], the point's axes, initial.seed
+};
+
+struct SweepFile {
+  std::string source;  // where the sweep came from (for messages)
+  std::string text;    // the TOML text
+  std::filesystem::path scene;  // the base scene (relative to the sweep file's folder, resolved)
+  std::vector<std::int64_t> seeds;
+  Quality quality = Quality::Paper;
+  std::vector<SweepAxis> axes;
+  std::vector<std::string> set;  // key=value, in the file's order
+
+  std::size_t points() const;
+  std::size_t runs() const { return points() * seeds.size(); }
+  // The point's axis values as --set words ("key=value"; a scene axis as "scene=PATH").
+  std::vector<std::string> point_overrides(std::size_t point) const;
+  std::filesystem::path point_scene(std::size_t point) const;
+  SweepRun run(std::size_t index) const;
+};
+
+// The most runs a sweep file may ask for.
+inline constexpr std::size_t max_sweep_runs = 1'000'000;
+
+// Reads and validates a sweep file (its syntax and keys; the points' scenes are
+// checked by check_sweep_scenes). Throws SceneError.
+SweepFile load_sweep_file(const std::filesystem::path& path);
+// Parses sweep text; scene paths are relative to `folder`.
+SweepFile parse_sweep(std::string_view text, const std::string& source, const std::filesystem::path& folder);
+
+// Loads every point's scene (with its first seed) before anything runs;
+// throws SceneError naming the point and what is wrong with it. Returns one
+// validated scene per point.
+std::vector<SceneFile> check_sweep_scenes(const SweepFile& sweep);
+
+}  // namespace granmovie::scene

@@ -1,0 +1,209 @@
+#include "granmovie/scene/sweep_file.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "toml_reader.hpp"
+
+namespace granmovie::scene {
+namespace {
+
+// A --set key: dot-separated parts, none empty, no '=' and no blanks.
+bool is_key(std::string_view key) {
+  if (key.empty() || key.front() == '.' || key.back() == '.' || key.find("..") != std::string_view::npos) return false;
+  return std::none_of(key.begin(), key.end(), [](char c) { return c == '=' || c == ' ' || c == '\t' || c == '\n'; });
+}
+
+// Keys that the sweep sets itself.
+bool is_reserved(std::string_view key) { return key == "initial.seed"; }
+
+std::filesystem::path scene_path(const std::filesystem::path& folder, const std::string& value) {
+  const std::filesystem::path p(value);
+  return p.is_absolute() ? p : folder / p;
+}
+
+}  // namespace
+
+SweepFile parse_sweep(std::string_view text, const std::string& source, const std::filesystem::path& folder) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << source << ':' << e.source().begin.line << ": " << e.description();
+    throw SceneError(msg.str());
+  }
+  SweepFile sweep;
+  sweep.source = source;
+  sweep.text = std::string(text);
+  TableReader top(root, "", source);
+
+  const auto scene = top.string("scene", "the path of the base scene (relative to the sweep file)");
+  const toml::table* axes = top.table("axes");
+  const bool scene_axis = axes && axes->contains("scene");
+  if (!scene && !scene_axis)
+    top.fail_at(nullptr, "scene", "missing; expected the path of the base scene (relative to the sweep file)");
+  if (scene && scene_axis) top.fail_at(top.node("scene"), "scene", "given twice: here and as an axis [axes] scene");
+  if (scene) sweep.scene = scene_path(folder, *scene);
+
+  const std::string seeds_expected = "a number of seeds (1 to 100000) or a list of distinct non-negative seeds";
+  const toml::node& seeds = top.require("seeds", seeds_expected);
+  if (const auto* count = seeds.as_integer()) {
+    if (count->get() < 1 || count->get() > 100000) top.fail_at(&seeds, "seeds", "expected " + seeds_expected);
+    for (std::int64_t s = 1; s <= count->get(); ++s) sweep.seeds.push_back(s);
+  } else if (const auto* list = seeds.as_array(); list && !list->empty()) {
+    std::set<std::int64_t> seen;
+    for (const toml::node& e : *list) {
+      const auto* s = e.as_integer();
+      if (!s || s->get() < 0 || !seen.insert(s->get()).second) top.fail_at(&e, "seeds", "expected " + seeds_expected);
+      sweep.seeds.push_back(s->get());
+    }
+  } else {
+    top.fail_at(&seeds, "seeds", "expected " + seeds_expected + ", got " + type_name(seeds));
+  }
+
+  if (const auto quality = top.string("quality", "\"draft\", \"standard\" or \"paper\"")) {
+    const auto q = parse_quality(*quality);
+    if (!q) top.fail_at(top.node("quality"), "quality", "expected \"draft\", \"standard\" or \"paper\", got \"" + *quality + "\"");
+    sweep.quality = *q;
+  }
+
+  if (axes) {
+    // In the file's order (toml++ keeps keys sorted): the first axis varies slowest.
+    std::vector<std::pair<std::string, const toml::node*>> ordered;
+    for (auto&& [key, value] : *axes) ordered.emplace_back(std::string(key.str()), &value);
+    std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
+      return a.second->source().begin < b.second->source().begin;
+    });
+    for (const auto& [key, node] : ordered) {
+      const std::string name = "axes." + key;
+      if (!is_key(key)) fail(node->source(), source, name, "expected a --set key (table.key), got \"" + key + "\"");
+      if (is_reserved(key)) fail(node->source(), source, name, "the seeds come from the top-level key seeds, not from an axis");
+      const toml::array* values = node->as_array();
+      if (!values) fail(node->source(), source, name, "expected a list of values, got " + type_name(*node));
+      if (values->empty()) fail(node->source(), source, name, "expected a list of at least one value, got an empty list");
+      SweepAxis axis{key, {}};
+      for (const toml::node& v : *values) {
+        if (key == "scene") {
+          const auto* path = v.as_string();
+          if (!path) fail(v.source(), source, name, "expected scene paths (strings), got " + type_name(v));
+          axis.values.push_back(scene_path(folder, path->get()).string());
+        } else {
+          if (v.is_table()) fail(v.source(), source, name, "expected values, got a table");
+          axis.values.push_back(toml_value_text(v));
+        }
+      }
+      sweep.axes.push_back(std::move(axis));
+    }
+  }
+  if (const toml::table* set = top.table("set")) {
+    std::vector<std::pair<std::string, const toml::node*>> ordered;
+    for (auto&& [key, value] : *set) ordered.emplace_back(std::string(key.str()), &value);
+    std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
+      return a.second->source().begin < b.second->source().begin;
+    });
+    for (const auto& [key, node] : ordered) {
+      const std::string name = "set." + key;
+      if (!is_key(key)) fail(node->source(), source, name, "expected a --set key (table.key), got \"" + key + "\"");
+      if (is_reserved(key)) fail(node->source(), source, name, "the seeds come from the top-level key seeds");
+      if (key == "scene") fail(node->source(), source, name, "the base scene is the top-level key scene");
+      if (axes && axes->contains(key)) fail(node->source(), source, name, "also an axis: give it in one place");
+      if (node->is_table()) fail(node->source(), source, name, "expected a value, got a table");
+      sweep.set.push_back(key + "=" + toml_value_text(*node));
+    }
+  }
+  top.finish({"scene", "seeds", "quality", "axes", "set"});
+
+  double runs = static_cast<double>(sweep.seeds.size());
+  for (const auto& axis : sweep.axes) runs *= static_cast<double>(axis.values.size());
+  if (runs > static_cast<double>(max_sweep_runs))
+    top.fail_at(axes ? top.node("axes") : top.node("seeds"), axes ? "axes" : "seeds",
+                "the axes and seeds make " + format_number(runs) + " runs, more than " +
+                    std::to_string(max_sweep_runs) + " (split the sweep)");
+  return sweep;
+}
+
+SweepFile load_sweep_file(const std::filesystem::path& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw SceneError(path.string() + ": a folder, not a sweep file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path.string() + ": cannot open the sweep file");
+  constexpr std::size_t max_bytes = 1 << 20;
+  std::string text(max_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > max_bytes) throw SceneError(path.string() + ": larger than 1 MB, which no sweep file is");
+  return parse_sweep(text, path.string(), path.parent_path());
+}
+
+std::size_t SweepFile::points() const {
+  std::size_t p = 1;
+  for (const auto& axis : axes) p *= axis.values.size();
+  return p;
+}
+
+std::vector<std::string> SweepFile::point_overrides(std::size_t point) const {
+  // Mixed radix, the last axis fastest.
+  std::vector<std::string> out(axes.size());
+  for (std::size_t a = axes.size(); a-- > 0;) {
+    const auto& axis = axes[a];
+    out[a] = axis.key + "=" + axis.values[point % axis.values.size()];
+    point /= axis.values.size();
+  }
+  return out;
+}
+
+std::filesystem::path SweepFile::point_scene(std::size_t point) const {
+  for (const auto& word : point_overrides(point))
+    if (word.rfind("scene=", 0) == 0) return word.substr(6);
+  return scene;
+}
+
+SweepRun SweepFile::run(std::size_t index) const {
+  SweepRun r;
+  r.index = index;
+  r.point = index / seeds.size();
+  r.seed = seeds[index % seeds.size()];
+  const std::size_t digits = std::to_string(std::max<std::size_t>(points(), 2) - 1).size();
+  std::string point = std::to_string(r.point);
+  point.insert(0, digits - point.size(), '0');
+  r.name = "p" + point + "-s" + std::to_string(r.seed);
+  r.scene = point_scene(r.point);
+  r.overrides = set;
+  for (const auto& word : point_overrides(r.point))
+    if (word.rfind("scene=", 0) != 0) r.overrides.push_back(word);
+  r.overrides.push_back("initial.seed=" + std::to_string(r.seed));
+  return r;
+}
+
+std::vector<SceneFile> check_sweep_scenes(const SweepFile& sweep) {
+  std::vector<SceneFile> scenes;
+  std::size_t bins = 0, species = 0;
+  for (std::size_t p = 0; p < sweep.points(); ++p) {
+    const SweepRun run = sweep.run(p * sweep.seeds.size());
+    std::string words;
+    for (const auto& w : sweep.point_overrides(p)) words += (words.empty() ? "" : " ") + w;
+    const std::string point = sweep.source + ": point " + std::to_string(p) + (words.empty() ? "" : " (" + words + ")");
+    try {
+      scenes.push_back(load_scene_file(run.scene, run.overrides, sweep.quality));
+    } catch (const SceneError& e) {
+      throw SceneError(point + ": " + e.what());
+    }
+    // One merged table needs one shape: the same species and bins at every point.
+    const sim::Scene& s = scenes.back().physics;
+    const std::size_t b = s.profiles ? static_cast<std::size_t>(s.profiles->bins) : 0;
+    if (p == 0) {
+      bins = b;
+      species = s.species.size();
+    } else if (b != bins || s.species.size() != species) {
+      throw SceneError(point + ": its scene has " + std::to_string(s.species.size()) + " species and " +
+                       std::to_string(b) + " profile bins, point 0 " + std::to_string(species) + " and " +
+                       std::to_string(bins) + ": the points of a sweep share one shape of profiles");
+    }
+  }
+  return scenes;
+}
+
+}  // namespace granmovie::scene

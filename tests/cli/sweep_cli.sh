@@ -1,0 +1,141 @@
+#!/usr/bin/env bash
+# granmovie sweep end to end: the same sweep.h5 with -j 1, -j 2 and under
+# mpirun; its means and errors against the run files; a stopped sweep resumed;
+# shards and --merge; bad sweep files refused before anything runs.
+# Usage: sweep_cli.sh BUILD_BIN_DIR SOURCE_DIR
+set -u
+bin="$1/granmovie"; src="$2"
+work=$(mktemp -d "${TMPDIR:-/tmp}/granmovie-sweep-XXXXXX")
+[ "${GRANMOVIE_KEEP_TEMP:-0}" = 1 ] || trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+py=/usr/bin/python3
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+
+cp "$src/assets/scenes/tests/small_mixture.toml" "$work/base.toml"
+cat > "$work/sweep.toml" <<'EOF'
+scene = "base.toml"
+seeds = 3
+[axes]
+"collisions.restitution" = [1.0, 0.9]
+[set]
+"run.duration" = 0.1
+"series.interval" = 0.01
+EOF
+
+# same_datasets A B: every dataset of two sweep files equal, bit for bit.
+same_datasets() {
+  $py - "$1" "$2" <<'EOF'
+import sys, h5py, numpy as np
+def datasets(path):
+    out = {}
+    with h5py.File(path, "r") as f:
+        f.visititems(lambda name, obj: out.__setitem__(name, obj[()]) if isinstance(obj, h5py.Dataset) else None)
+        assert f.attrs["complete"] == 1, path + " is not complete"
+    return out
+a, b = datasets(sys.argv[1]), datasets(sys.argv[2])
+assert sorted(a) == sorted(b), (sorted(a), sorted(b))
+for name in a:
+    if a[name].dtype.kind in "fiu":
+        assert a[name].tobytes() == b[name].tobytes(), name
+    else:
+        assert (a[name] == b[name]).all(), name
+EOF
+}
+
+timeout -k 5 120 "$bin" sweep "$work/sweep.toml" -o "$work/j1" -j 1 --quiet || fail "sweep -j 1 exited $?"
+timeout -k 5 120 "$bin" sweep "$work/sweep.toml" -o "$work/j2" -j 2 --quiet || fail "sweep -j 2 exited $?"
+same_datasets "$work/j1/sweep.h5" "$work/j2/sweep.h5" || fail "-j 1 and -j 2 differ"
+if command -v mpirun >/dev/null; then
+  timeout -k 5 120 mpirun -np 3 "$bin" sweep "$work/sweep.toml" -o "$work/mpi" --quiet || fail "mpirun -np 3 exited $?"
+  same_datasets "$work/j1/sweep.h5" "$work/mpi/sweep.h5" || fail "-j 1 and mpirun -np 3 differ"
+  msg=$(timeout -k 5 60 mpirun -np 1 "$bin" sweep "$work/sweep.toml" -o "$work/np1" 2>&1); code=$?
+  [ $code -ne 0 ] || fail "mpirun -np 1 exited 0"
+  echo "$msg" | grep -q "under mpirun with a single process" || fail "message: $msg"
+  [ ! -e "$work/np1/sweep.h5" ] || fail "mpirun -np 1 wrote a sweep.h5"
+else
+  echo "mpirun missing: install openmpi-bin (tools/install-deps does)"; exit 1
+fi
+
+# The merge against the run files: mean over seeds, std (ddof 1) / sqrt(K).
+$py - "$work/j1" <<'EOF' || fail "merged profiles differ from the run files"
+import sys, os, h5py, numpy as np
+d = sys.argv[1]
+with h5py.File(os.path.join(d, "sweep.h5"), "r") as s:
+    assert s["points/overrides"][0] == b"collisions.restitution=1.0", s["points/overrides"][()]
+    assert s["points/seeds"][()].tolist() == [[1, 2, 3], [1, 2, 3]]
+    for p in range(2):
+        runs = [h5py.File(os.path.join(d, "runs", f"p{p}-s{k}", "run.h5"), "r") for k in (1, 2, 3)]
+        for name in ("density", "temperature"):
+            values = np.array([r["profiles/" + name][()] for r in runs])
+            assert np.allclose(s["profiles/" + name][p], values.mean(axis=0), rtol=1e-12, atol=0, equal_nan=True), name
+            error = values.std(axis=0, ddof=1) / np.sqrt(3)
+            assert np.allclose(s["profiles/" + name + "_error"][p], error, rtol=1e-9, atol=1e-15, equal_nan=True), name
+        pressure = np.array([r["series/pressure"][()].mean() for r in runs])
+        assert np.isclose(s["scalars/pressure"][p], pressure.mean(), rtol=1e-12)
+        assert s["points/collisions"][p].tolist() == [int(r["stats"].attrs["collisions"]) for r in runs]
+EOF
+
+# Stopped midway by SIGTERM, then run again: the complete runs are kept, untouched,
+# and the result is the sweep never stopped.
+cat > "$work/long.toml" <<'EOF'
+scene = "base.toml"
+seeds = 3
+[axes]
+"collisions.restitution" = [1.0, 0.9]
+[set]
+"run.duration" = 1.0
+"series.interval" = 0.01
+EOF
+timeout -k 5 300 "$bin" sweep "$work/long.toml" -o "$work/ref" -j 2 --quiet || fail "reference sweep exited $?"
+timeout -k 5 300 "$bin" sweep "$work/long.toml" -o "$work/stopped" -j 2 --quiet &
+pid=$!
+for _ in $(seq 200); do [ -e "$work/stopped/runs/p0-s2/run.h5" ] && break; sleep 0.05; done
+kill -TERM $pid; wait $pid; code=$?
+[ $code -eq 143 ] || fail "a stopped sweep exited $code"
+[ ! -e "$work/stopped/sweep.h5" ] || fail "a stopped sweep wrote sweep.h5"
+complete=$(ls "$work"/stopped/runs/*/run.h5 2>/dev/null | wc -l)
+[ "$complete" -ge 1 ] && [ "$complete" -lt 6 ] || fail "after the stop, $complete runs are complete (expected some, not all)"
+stat -c '%n %i %Y' "$work"/stopped/runs/*/run.h5 > "$work/before.txt"
+timeout -k 5 300 "$bin" sweep "$work/long.toml" -o "$work/stopped" -j 2 --quiet ||
+  { code=$?; tail -n 5 "$work"/stopped/runs/*/log.txt; fail "the resumed sweep exited $code"; }
+stat -c '%n %i %Y' $(cut -d' ' -f1 "$work/before.txt") | cmp -s - "$work/before.txt" || fail "the resume touched complete runs"
+same_datasets "$work/ref/sweep.h5" "$work/stopped/sweep.h5" || fail "the resumed sweep differs from the one never stopped"
+
+# Shards make their own runs only; --merge makes none and merges what exists.
+for k in 0 1 2; do
+  timeout -k 5 120 "$bin" sweep "$work/sweep.toml" -o "$work/shards" --shard $k/3 -j 1 --quiet || fail "shard $k exited $?"
+done
+[ ! -e "$work/shards/sweep.h5" ] || fail "a shard wrote sweep.h5"
+timeout -k 5 60 "$bin" sweep "$work/sweep.toml" -o "$work/shards" --merge --quiet || fail "--merge exited $?"
+same_datasets "$work/j1/sweep.h5" "$work/shards/sweep.h5" || fail "three shards and a merge differ from one sweep"
+
+# Bad input: exit 2, a message naming the problem, nothing written.
+bad() {  # bad NAME PATTERN TOML...
+  local name=$1 pattern=$2; shift 2
+  printf '%s\n' "$@" > "$work/$name.toml"
+  local msg code
+  msg=$(timeout -k 5 60 "$bin" sweep "$work/$name.toml" -o "$work/$name" 2>&1); code=$?
+  [ $code -eq 2 ] || fail "$name exited $code: $msg"
+  echo "$msg" | grep -q -- "$pattern" || fail "$name: message lacks '$pattern': $msg"
+  [ ! -e "$work/$name/sweep.h5" ] && [ -z "$(ls -A "$work/$name/runs" 2>/dev/null)" ] || fail "$name wrote files"
+}
+bad unknown_key "point 0 (collisions.restitucion=0.5): .*collisions.restitucion: unknown key" \
+  'scene = "base.toml"' 'seeds = 2' '[axes]' '"collisions.restitucion" = [0.5]'
+bad empty_axis "axes.collisions.restitution: expected a list of at least one value" \
+  'scene = "base.toml"' 'seeds = 2' '[axes]' '"collisions.restitution" = []'
+bad bad_point "point 1 (collisions.restitution=2): .*expected a number in \[0, 1\], got 2" \
+  'scene = "base.toml"' 'seeds = 2' '[axes]' '"collisions.restitution" = [0.9, 2]'
+bad no_scene "none.toml: cannot open the scene file" 'scene = "none.toml"' 'seeds = 2'
+bad seed_axis "the seeds come from the top-level key seeds" \
+  'scene = "base.toml"' 'seeds = 2' '[axes]' '"initial.seed" = [1, 2]'
+bad bad_seeds "seeds: expected a number of seeds" 'scene = "base.toml"' 'seeds = [1, 1]'
+bad unknown_top "colour: unknown key" 'scene = "base.toml"' 'seeds = 2' 'colour = 3'
+bad bins "the points of a sweep share one shape of profiles" \
+  'scene = "base.toml"' 'seeds = 1' '[axes]' '"profiles.bins" = [10, 20]'
+mkdir -p "$work/ro" && chmod 500 "$work/ro"
+if [ "$(id -u)" -ne 0 ]; then
+  msg=$("$bin" sweep "$work/sweep.toml" -o "$work/ro/x" 2>&1); [ $? -eq 2 ] || fail "an unwritable folder: $msg"
+fi
+msg=$("$bin" sweep "$work/sweep.toml" -o /proc/granmovie 2>&1); [ $? -eq 2 ] || fail "an unwritable folder: $msg"
+echo "$msg" | grep -q "cannot create the output folder" || fail "message: $msg"
+echo "sweep CLI ok"

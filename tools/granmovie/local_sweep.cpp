@@ -1,0 +1,139 @@
+// A sweep on this machine: N runs at once, each in a process of its own (a
+// fork making the same RunJob as `granmovie run`), writing its own run
+// folder and log. A process per run keeps runs apart: HDF5 is not
+// thread-safe, and a run that fails or crashes takes nothing else with it.
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <thread>
+
+#include "commands.hpp"
+#include "granmovie/io/run_reader.hpp"
+#include "sweep_runner.hpp"
+
+namespace granmovie::tools {
+namespace {
+
+// Starts run r in a child process (a fork of this one: no program to load,
+// about 1 ms), its output in FOLDER/log.txt.
+pid_t start_run(const SweepPlan& plan, std::size_t r) {
+  const RunJob job = plan.job(r);
+  std::error_code error;
+  std::filesystem::create_directories(job.out_dir, error);
+  if (error) throw UsageError("cannot create " + job.out_dir.string() + ": " + error.message());
+  std::cout.flush();
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw UsageError(std::string("cannot start a run: ") + std::strerror(errno));
+  if (pid > 0) return pid;
+  // The child. Its own process group: a Ctrl-C reaches the sweep only, which
+  // passes it on once (a second one would end a run at once).
+  setpgid(0, 0);
+  const int log = open((job.out_dir / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (log >= 0) {
+    dup2(log, STDOUT_FILENO);
+    dup2(log, STDERR_FILENO);
+    close(log);
+  }
+  int code = 2;
+  try {
+    code = run_scene(job, install_stop_handlers());
+  } catch (const std::bad_alloc&) {
+    report("run", "out of memory");
+  } catch (const std::exception& e) {
+    report("run", e.what());
+  }
+  std::cout.flush();
+  std::fflush(nullptr);
+  _exit(code);
+}
+
+}  // namespace
+
+RunResult result_of(const PlannedRun& run, int code) {
+  RunResult result;
+  result.code = code;
+  for (const auto& path : {run.file, std::filesystem::path(run.file.string() + ".partial")}) {
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) continue;
+    try {
+      const auto stats = io::RunReader(path).stats();
+      result.collisions = stats.collisions;
+      result.wall_seconds = stats.wall_seconds;
+    } catch (const std::exception&) {
+    }
+    break;
+  }
+  return result;
+}
+
+SweepProgress::SweepProgress(const SweepPlan& plan, const std::vector<std::size_t>& todo, bool show)
+    : plan_(plan), total_(todo.size()), start_(std::chrono::steady_clock::now()), line_(show) {
+  for (std::size_t r : todo) cost_ += plan.runs[r].cost;
+}
+
+void SweepProgress::done(std::size_t run, const RunResult& result) {
+  ++finished_;
+  cost_done_ += plan_.runs[run].cost;
+  collisions_ += result.collisions;
+  show();
+}
+
+void SweepProgress::show() {
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = wall > 0 ? static_cast<double>(collisions_) / wall : 0;
+  const double left = cost_done_ > 0 ? wall * (cost_ - cost_done_) / cost_done_ : 0;
+  char text[160];
+  std::snprintf(text, sizeof text, "runs %zu / %zu  %scollisions/s  %s left", finished_, total_,
+                human_count(rate).c_str(), cost_done_ > 0 ? human_seconds(left).c_str() : "?");
+  line_.show(text);
+}
+
+SweepResults run_sweep_locally(const SweepPlan& plan, const std::vector<std::size_t>& todo, int jobs, bool progress,
+                               const std::atomic<bool>& stop) {
+  SweepResults results;
+  results.runs.resize(plan.runs.size());
+  results.workers = jobs;
+  const auto start = std::chrono::steady_clock::now();
+  SweepProgress line(plan, todo, progress);
+  std::map<pid_t, std::size_t> running;
+  std::size_t next = 0;
+  bool forwarded = false;
+  while ((!stop && next < todo.size()) || !running.empty()) {
+    while (!stop && next < todo.size() && running.size() < static_cast<std::size_t>(jobs)) {
+      const std::size_t r = todo[next++];
+      running[start_run(plan, r)] = r;
+    }
+    if (stop && !forwarded) {
+      // A signal for the sweep is one for its runs: each closes its files.
+      for (const auto& [pid, r] : running) kill(pid, stop_signal());
+      forwarded = true;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid > 0 && running.count(pid)) {
+      const std::size_t r = running[pid];
+      running.erase(pid);
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      results.runs[r] = result_of(plan.runs[r], code);
+      line.done(r, results.runs[r]);
+      continue;
+    }
+    if (pid < 0 && errno != EINTR && errno != ECHILD) throw UsageError(std::string("waitpid: ") + std::strerror(errno));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    line.show();
+  }
+  line.clear();
+  results.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return results;
+}
+
+}  // namespace granmovie::tools

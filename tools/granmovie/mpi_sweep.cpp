@@ -1,0 +1,160 @@
+// A sweep across the ranks of an MPI job (mpirun, or srun under Slurm). MPI
+// is the transport and the launcher; nothing else talks between machines.
+//
+// Rank 0 is the manager: it hands out the runs, longest first, one at a
+// time to whichever rank asks (so ranks that draw short runs take more of
+// them), and collects each run's exit code. Every other rank asks for a run,
+// makes it in its own process (the same RunJob as `granmovie run`, its
+// output in the run's log.txt), reports, and asks again, until told to stop.
+// Run files are written by the rank that makes them, straight into the
+// shared DIR/runs/; rank 0 merges them into sweep.h5 at the end.
+//
+// Messages: a request (tag 1) carries the last result {run, exit code}, or
+// {-1, 0} for the first; the answer (tag 2) is a run index, or -1 to stop.
+// The manager polls with MPI_Iprobe, so it still sees a stop signal while
+// every rank is busy; launchers pass SIGINT and SIGTERM to every rank, whose
+// runs then stop by themselves.
+
+#include "sweep_runner.hpp"
+
+#include <cstdlib>
+
+#include "commands.hpp"
+
+#ifdef GRANMOVIE_HAVE_MPI
+#include <fcntl.h>
+// The C API only (mpi.h would otherwise pull in the deprecated C++ bindings).
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+#endif
+
+namespace granmovie::tools {
+
+bool launched_by_mpi() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "MPI_LOCALNRANKS"})
+    if (std::getenv(name)) return true;
+  return false;
+}
+
+#ifndef GRANMOVIE_HAVE_MPI
+
+bool built_with_mpi() { return false; }
+MpiSession::MpiSession() {
+  throw UsageError("this granmovie was built without MPI (install libopenmpi-dev and rebuild), so it cannot sweep "
+                   "under mpirun or srun; run the sweep without them, with -j N");
+}
+MpiSession::~MpiSession() = default;
+void MpiSession::abort(int code) { std::exit(code); }
+SweepResults run_sweep_over_mpi(const MpiSession&, const SweepPlan&, const std::vector<std::size_t>&, bool,
+                                const std::atomic<bool>&) {
+  return {};
+}
+
+#else
+
+namespace {
+
+constexpr int request_tag = 1, answer_tag = 2;
+
+// Runs r in this process, its messages into its log.txt.
+int make_run(const SweepPlan& plan, std::size_t r, const std::atomic<bool>& stop) {
+  const RunJob job = plan.job(r);
+  std::error_code error;
+  std::filesystem::create_directories(job.out_dir, error);
+  const int log = open((job.out_dir / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int saved = dup(STDERR_FILENO);
+  std::fflush(stderr);
+  if (log >= 0) dup2(log, STDERR_FILENO);
+  int code = 2;
+  try {
+    code = run_scene(job, stop);
+  } catch (const std::exception& e) {
+    report("run", e.what());
+  }
+  std::fflush(stderr);
+  if (saved >= 0) {
+    dup2(saved, STDERR_FILENO);
+    close(saved);
+  }
+  if (log >= 0) close(log);
+  return code;
+}
+
+}  // namespace
+
+bool built_with_mpi() { return true; }
+
+MpiSession::MpiSession() {
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SINGLE, &provided);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+void MpiSession::abort(int code) {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
+}
+
+SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, const std::vector<std::size_t>& todo,
+                                bool progress, const std::atomic<bool>& stop) {
+  SweepResults results;
+  if (mpi.rank() != 0) {
+    long long last[2] = {-1, 0};
+    while (true) {
+      MPI_Send(last, 2, MPI_LONG_LONG, 0, request_tag, MPI_COMM_WORLD);
+      long long run = -1;
+      MPI_Recv(&run, 1, MPI_LONG_LONG, 0, answer_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (run < 0) return results;
+      last[0] = run;
+      last[1] = make_run(plan, static_cast<std::size_t>(run), stop);
+    }
+  }
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  results.runs.resize(plan.runs.size());
+  results.workers = mpi.size() - 1;
+  SweepProgress line(plan, todo, progress);
+  std::size_t next = 0;
+  int working = mpi.size() - 1;  // ranks not yet told to stop
+  while (working > 0) {
+    int waiting = 0;
+    MPI_Status status;
+    MPI_Iprobe(MPI_ANY_SOURCE, request_tag, MPI_COMM_WORLD, &waiting, &status);
+    if (!waiting) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      line.show();
+      continue;
+    }
+    const auto received = clock::now();
+    long long last[2] = {-1, 0};
+    MPI_Recv(last, 2, MPI_LONG_LONG, status.MPI_SOURCE, request_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (last[0] >= 0) {
+      const auto r = static_cast<std::size_t>(last[0]);
+      results.runs[r] = result_of(plan.runs[r], static_cast<int>(last[1]));
+      line.done(r, results.runs[r]);
+    }
+    long long answer = -1;
+    if (!stop && next < todo.size()) answer = static_cast<long long>(todo[next++]);
+    MPI_Send(&answer, 1, MPI_LONG_LONG, status.MPI_SOURCE, answer_tag, MPI_COMM_WORLD);
+    if (answer < 0) --working;
+    else ++results.dispatched;
+    results.dispatch_seconds += std::chrono::duration<double>(clock::now() - received).count();
+  }
+  line.clear();
+  results.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+  return results;
+}
+
+#endif
+
+}  // namespace granmovie::tools

@@ -1,0 +1,156 @@
+// granmovie sweep SWEEP.toml -o DIR [-j N] [--shard K/N] [--merge] [--quiet]
+// The runs of a sweep file (docs/sweeps.md) into DIR/runs/, and their merge
+// into DIR/sweep.h5. On one machine N runs at once; under mpirun or srun,
+// across the ranks (sweep_runner.hpp). Started again with the same command,
+// it keeps the complete runs and makes the others.
+
+#include <algorithm>
+#include <charconv>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "commands.hpp"
+#include "granmovie/io/sweep_merge.hpp"
+#include "sweep_runner.hpp"
+#include "terminal.hpp"
+
+namespace granmovie::tools {
+namespace {
+
+struct SweepOptions {
+  std::string sweep, out_dir;
+  int jobs = 0;  // 0: the number of cores
+  std::string shard;
+  bool merge_only = false, quiet = false;
+};
+
+// "K/N" with 0 <= K < N.
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  std::size_t k = 0, n = 0;
+  const char* end = text.data() + text.size();
+  if (slash == std::string::npos || std::from_chars(text.data(), text.data() + slash, k).ptr != text.data() + slash ||
+      std::from_chars(text.data() + slash + 1, end, n).ptr != end || n == 0 || k >= n)
+    throw UsageError("--shard " + text + ": expected K/N with 0 <= K < N (run every N-th run, from the K-th)");
+  return {k, n};
+}
+
+int exit_code_of(const SweepPlan& plan, const SweepResults& results, const std::vector<std::size_t>& todo, bool quiet) {
+  std::vector<std::size_t> failed, collapsed, stopped;
+  for (std::size_t r : todo) {
+    const int code = results.runs[r].code;
+    if (code == 0 || code < 0) continue;
+    (code == 3 ? collapsed : code >= 128 ? stopped : failed).push_back(r);
+  }
+  auto list = [&](const std::vector<std::size_t>& runs) {
+    std::string text;
+    for (std::size_t k = 0; k < runs.size() && k < 5; ++k)
+      text += (k ? ", " : "") + (plan.runs[runs[k]].folder / "log.txt").string();
+    if (runs.size() > 5) text += ", ...";
+    return text;
+  };
+  if (!failed.empty()) report("sweep", std::to_string(failed.size()) + " runs failed; see " + list(failed));
+  if (!collapsed.empty())
+    report("sweep", std::to_string(collapsed.size()) + " runs collapsed inelastically (set [collisions] tc); see " +
+                        list(collapsed));
+  if (!stopped.empty() || stop_signal()) {
+    report("sweep", "stopped; run the same command again to make the " + std::to_string(stopped.size()) +
+                        " unfinished runs and those not started (the complete ones are kept)");
+    return 128 + (stop_signal() ? stop_signal() : SIGTERM);
+  }
+  if (!failed.empty()) return 2;
+  if (!collapsed.empty()) return 3;
+  (void)quiet;
+  return 0;
+}
+
+std::string summary(const SweepPlan& plan, const std::vector<std::size_t>& todo, const SweepResults& results,
+                    const io::SweepMerge* merge) {
+  std::int64_t collisions = 0;
+  for (std::size_t r : todo) collisions += results.runs[r].collisions;
+  std::ostringstream out;
+  out << "sweep: " << plan.runs.size() << " runs (" << plan.runs.size() - todo.size() << " complete before), made "
+      << todo.size() << " on " << results.workers << " workers in " << human_seconds(results.wall_seconds) << ", "
+      << human_count(results.wall_seconds > 0 ? static_cast<double>(collisions) / results.wall_seconds : 0)
+      << "collisions/s";
+  if (results.dispatched > 0)
+    out << ", " << 1e3 * results.dispatch_seconds / static_cast<double>(results.dispatched) << " ms per run dispatched";
+  if (merge)
+    out << "\n  wrote " << merge->written.string() << " (" << merge->complete << " of " << merge->runs << " runs"
+        << (merge->complete == merge->runs ? "" : ", complete = 0") << ")";
+  return out.str();
+}
+
+int sweep(const SweepOptions& o) {
+  const bool mpi = launched_by_mpi();
+  std::unique_ptr<MpiSession> session;
+  if (mpi) {
+    session = std::make_unique<MpiSession>();
+    if (session->size() < 2)
+      throw UsageError("under mpirun with a single process: rank 0 hands out the runs and the other ranks make them, "
+                       "so give at least 2 processes (mpirun -np 3 ...), or run the sweep without mpirun, with -j N");
+  }
+  const bool manager = !session || session->rank() == 0;
+  const auto [shard, shards] = o.shard.empty() ? std::pair<std::size_t, std::size_t>{0, 1} : parse_shard(o.shard);
+  const std::filesystem::path dir = o.out_dir;
+  SweepPlan plan;
+  std::vector<std::size_t> todo;
+  try {
+    if (manager) {
+      std::error_code error;
+      std::filesystem::create_directories(dir / "runs", error);
+      if (error) throw UsageError("cannot create the output folder " + (dir / "runs").string() + ": " + error.message());
+    }
+    plan = make_sweep_plan(o.sweep, dir);
+    todo = o.merge_only ? std::vector<std::size_t>{} : runs_to_make(plan, shard, shards);
+  } catch (const std::exception& e) {
+    if (!session) throw;
+    if (manager) report("sweep", e.what());
+    session->abort(2);  // every rank sees the same error; end them all
+  }
+
+  const auto& stop = install_stop_handlers();
+  const bool progress = manager && !o.quiet;
+  int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(todo.size(), 1)));
+  const SweepResults results =
+      session ? run_sweep_over_mpi(*session, plan, todo, progress, stop) : run_sweep_locally(plan, todo, jobs, progress, stop);
+  if (!manager) return stop ? 128 + stop_signal() : 0;
+
+  const int code = exit_code_of(plan, results, todo, o.quiet);
+  // A shard makes only its runs; the merge (--merge, or a sweep without
+  // shards) reads every run there is. A stopped sweep writes no merge.
+  std::unique_ptr<io::SweepMerge> merge;
+  if (code < 128 && (shards == 1 || o.merge_only))
+    merge = std::make_unique<io::SweepMerge>(
+        io::merge_sweep(plan.sweep, plan.point_scenes, plan.run_files(), dir / "sweep.h5", results.workers,
+                        results.wall_seconds));
+  if (!o.quiet) {
+    std::cout << summary(plan, todo, results, merge.get()) << '\n';
+    if (shards > 1 && !o.merge_only)
+      std::cout << "  shard " << shard << "/" << shards << " done; merge with: granmovie sweep " << o.sweep << " -o "
+                << o.out_dir << " --merge\n";
+  }
+  return code;
+}
+
+}  // namespace
+
+Command add_sweep_command(CLI::App& app) {
+  auto o = std::make_shared<SweepOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "Run the points x seeds of a sweep file and merge their profiles (also under mpirun or srun)");
+  cmd->add_option("sweep", o->sweep, "Sweep file (TOML)")->required();
+  cmd->add_option("-o,--output", o->out_dir, "Output folder: runs/ and sweep.h5 (created if missing)")->required();
+  cmd->add_option("-j,--jobs", o->jobs, "Runs at once on this machine (default: the number of cores; not under MPI)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--shard", o->shard, "Only every N-th run, from the K-th (K/N, 0 <= K < N), for job arrays");
+  cmd->add_flag("--merge", o->merge_only, "Make no runs: write sweep.h5 from the complete runs there are");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress and no summary");
+  return [o] { return sweep(*o); };
+}
+
+}  // namespace granmovie::tools

@@ -1,0 +1,83 @@
+#pragma once
+// Making the runs of a sweep: on this machine, N runs at once, each a
+// `granmovie run` process of its own; or across the ranks of an MPI job,
+// where rank 0 hands out runs (longest first) as ranks finish and the other
+// ranks make them. Both report the same results, and the progress line.
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sweep_plan.hpp"
+#include "terminal.hpp"
+
+namespace granmovie::tools {
+
+struct RunResult {
+  int code = -1;                // the run's exit code; -1: not made this time
+  std::int64_t collisions = 0;  // from its run file
+  double wall_seconds = 0;
+};
+
+struct SweepResults {
+  std::vector<RunResult> runs;  // one per run of the plan
+  int workers = 0;
+  double wall_seconds = 0;
+  double dispatch_seconds = 0;  // MPI: the manager's time handing out runs, in all
+  std::size_t dispatched = 0;
+};
+
+// Collisions and wall time of a run from its run file (complete or partial).
+RunResult result_of(const PlannedRun& run, int code);
+
+// "runs 12 / 40, 1.23 M collisions/s, 3 min left" for the runs being made.
+class SweepProgress {
+ public:
+  SweepProgress(const SweepPlan& plan, const std::vector<std::size_t>& todo, bool show);
+  void done(std::size_t run, const RunResult& result);
+  void show();
+  void clear() { line_.clear(); }
+
+ private:
+  const SweepPlan& plan_;
+  std::size_t total_ = 0, finished_ = 0;
+  double cost_ = 0, cost_done_ = 0;
+  std::int64_t collisions_ = 0;
+  std::chrono::steady_clock::time_point start_;
+  ProgressLine line_;
+};
+
+SweepResults run_sweep_locally(const SweepPlan& plan, const std::vector<std::size_t>& todo, int jobs, bool progress,
+                               const std::atomic<bool>& stop);
+
+// True when this process was started by mpirun or srun (an MPI launcher's
+// environment), whether or not this build has MPI.
+bool launched_by_mpi();
+// Whether this build has MPI.
+bool built_with_mpi();
+
+// The MPI session of a sweep (MPI_Init on construction, MPI_Finalize on
+// destruction); throws UsageError when this build has no MPI.
+class MpiSession {
+ public:
+  MpiSession();
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  // Ends every rank at once (a failure on rank 0 while the others wait).
+  [[noreturn]] void abort(int code);
+
+ private:
+  int rank_ = 0, size_ = 1;
+};
+
+// Rank 0: hands out `todo` and collects the results. Other ranks: make the
+// runs they are given, then return (their results are empty).
+SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, const std::vector<std::size_t>& todo,
+                                bool progress, const std::atomic<bool>& stop);
+
+}  // namespace granmovie::tools
