@@ -4,6 +4,7 @@
 // thread-safe, and a run that fails or crashes takes nothing else with it.
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -31,12 +32,16 @@ pid_t start_run(const SweepPlan& plan, std::size_t r) {
   if (error) throw UsageError("cannot create " + job.out_dir.string() + ": " + error.message());
   std::cout.flush();
   std::fflush(nullptr);
+  const pid_t sweep = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw UsageError(std::string("cannot start a run: ") + std::strerror(errno));
   if (pid > 0) return pid;
   // The child. Its own process group: a Ctrl-C reaches the sweep only, which
-  // passes it on once (a second one would end a run at once).
+  // passes it on once (a second one would end a run at once). Should the
+  // sweep end abruptly, the run is stopped as by SIGTERM, never left behind.
   setpgid(0, 0);
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != sweep) _exit(143);  // the sweep ended before prctl
   const int log = open((job.out_dir / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (log >= 0) {
     dup2(log, STDOUT_FILENO);

@@ -3,7 +3,15 @@
 
 #include "run_job.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -40,6 +48,31 @@ std::vector<std::filesystem::path> run_outputs(const scene::SceneFile& file, con
   }
   return paths;
 }
+
+// One run at a time in a folder: an exclusive lock on DIR/.granmovie-lock for
+// the run's lifetime (released by the kernel however the process ends). A
+// second run into the folder is refused, or, for a sweep's retry of a run
+// whose last attempt is still closing its files, waits for it.
+class FolderLock {
+ public:
+  FolderLock(const std::filesystem::path& dir, bool wait) {
+    const auto path = dir / ".granmovie-lock";
+    fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw UsageError("cannot create " + path.string() + ": " + std::strerror(errno));
+    for (int tries = 0; flock(fd_, LOCK_EX | LOCK_NB) != 0; ++tries) {
+      if (errno != EWOULDBLOCK) throw UsageError("cannot lock " + path.string() + ": " + std::strerror(errno));
+      if (!wait || tries >= 600)
+        throw UsageError(dir.string() + " is being written by another granmovie run: wait for it, or use another -o folder");
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  ~FolderLock() { close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 void claim_output_folder(const scene::SceneFile& file, const std::filesystem::path& dir, bool force) {
   for (const auto& path : run_outputs(file, dir)) {
@@ -89,6 +122,7 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   std::filesystem::create_directories(dir, error);
   if (error) throw UsageError("cannot create the output folder " + dir.string() + ": " + error.message());
 
+  const FolderLock lock(dir, options.wait_for_folder);
   claim_output_folder(file, dir, options.force);
 
   std::unique_ptr<sim::Simulation> simulation;

@@ -19,6 +19,9 @@ struct RunJob {
   scene::Quality quality = scene::Quality::Paper;
   bool quiet = false;  // no progress line and no summary
   bool force = false;  // replace an earlier run's files in out_dir
+  // Another run writing out_dir: wait for it to end (a sweep retrying a run
+  // whose stopped attempt is closing its files) rather than refuse.
+  bool wait_for_folder = false;
 };
 
 // Runs the job; returns the exit code (0 done, 3 inelastic collapse, 128 +

@@ -14,6 +14,7 @@ RunJob SweepPlan::job(std::size_t r) const {
   job.quality = sweep.quality;
   job.quiet = true;
   job.force = true;  // what an unfinished attempt left is replaced
+  job.wait_for_folder = true;
   return job;
 }
 
