@@ -3,6 +3,7 @@ add_subdirectory(frame)
 # granmovie::sim — the event-driven core. Links Eigen only.
 add_library(granmovie_sim
   src/cell_grid.cpp
+  src/checkpoint.cpp
   src/collapse_detector.cpp
   src/event_queue.cpp
   src/initial_state.cpp

@@ -4,6 +4,7 @@
 set(in_temp_dir ${CMAKE_CURRENT_SOURCE_DIR}/support/in_temp_dir.sh)
 granmovie_add_test(test_sim
   SOURCES sim/test_collision.cpp sim/test_event_queue.cpp sim/test_thermostat.cpp sim/test_simulation.cpp
+          sim/test_checkpoint.cpp
   LIBS granmovie::sim)
 granmovie_add_test(test_sim_validation
   SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp

@@ -33,6 +33,7 @@ class CollapseDetector {
 
   const CollapseReport& report() const { return report_; }
   std::int64_t window_start() const { return collisions_at_start_; }
+  double initial_free_time() const { return initial_free_time_; }
 
  private:
   double smallest_radius_ = 0, initial_free_time_ = 0;

@@ -277,19 +277,29 @@ void EventLoop::sample_profiles() {
 // Returns true at the end (or at a requested stop).
 bool EventLoop::resolve_scheduled(Scheduled kind, const RunCallbacks& callbacks) {
   switch (kind) {
-    case Scheduled::Frame:
+    case Scheduled::Frame: {
+      // The event is over before its callback runs, so that a callback sees
+      // (and may save) the state between two events.
       ++stats.frames;
-      if (callbacks.frame) callbacks.frame(make_frame());
-      break;
+      const Frame frame = callbacks.frame ? make_frame() : Frame{};
+      clock_events.done(kind);
+      reschedule(kind);
+      if (callbacks.frame) callbacks.frame(frame);
+      return false;
+    }
     case Scheduled::Profile: sample_profiles(); break;
     case Scheduled::Series: {
       const bool record = clock_events.index(kind) > 0;
-      series.sample(record, now, origin, record ? p.species_temperature(scene.species.size()) : std::vector<double>{}, stats.collisions,
-                    box.area(), p.total_kinetic_energy());
+      series.sample(record, now, origin, record ? p.species_temperature(scene.species.size()) : std::vector<double>{},
+                    stats.collisions, box.area(), p.total_kinetic_energy());
       if (record) ++stats.series_samples;
       break;
     }
-    case Scheduled::End: return true;
+    case Scheduled::End:
+      // A pause of run_until() before the scene's end is not an event of the
+      // run: a run paused and resumed counts what one never paused does.
+      if (clock_events.next(Scheduled::End) < scene.end_time()) --stats.events;
+      return true;
     case Scheduled::Count: break;
   }
   clock_events.done(kind);

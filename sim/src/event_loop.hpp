@@ -25,6 +25,7 @@
 // scan of the 3x3 (or, after a crossing, the 3 new) neighbouring cells.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -43,6 +44,13 @@
 namespace granmovie::sim {
 
 struct EventLoop {
+  // For checkpoints (checkpoint.cpp): the whole state as bytes, and the event
+  // loop those bytes describe, which goes on exactly as the saved one would.
+  std::vector<std::byte> save() const;
+  // On a loop made with the Restored tag: the state of `save` (throws
+  // SimulationError for bytes that do not describe a state of this scene).
+  void restore(const std::vector<std::byte>& state);
+
   Scene scene;
   PeriodicBox box;
   std::size_t n = 0;
@@ -119,6 +127,11 @@ struct EventLoop {
 
   // The particle event of slot s, due now.
   void resolve_particle(std::size_t s);
+
+  struct Restored {};
+  EventLoop(const Scene& s, Restored);  // the scene's parts only; restore() fills in the rest
+  // The queue anew from the predictions and the schedule (after a restore).
+  void rebuild_queue();
 
   void schedule(std::size_t i) { queue.update(i, std::min(p.pred[i].collision_time, p.pred[i].crossing_time)); }
 };

@@ -22,7 +22,16 @@ Simulation::Simulation(const Scene& scene, std::vector<Eigen::Vector2d> position
                        std::vector<std::int32_t> species)
     : impl_(std::make_unique<Impl>(scene, std::move(position), std::move(velocity), std::move(species))) {}
 
+Simulation::Simulation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Simulation::~Simulation() = default;
+
+std::vector<std::byte> Simulation::save_state() const { return impl_->save(); }
+
+std::unique_ptr<Simulation> Simulation::restore(const Scene& scene, const std::vector<std::byte>& state) {
+  auto impl = std::make_unique<Impl>(scene, EventLoop::Restored{});
+  impl->restore(state);
+  return std::unique_ptr<Simulation>(new Simulation(std::move(impl)));
+}
 
 RunStatus Simulation::run(const RunCallbacks& callbacks) { return impl_->run(impl_->scene.end_time(), callbacks); }
 RunStatus Simulation::run_until(double time, const RunCallbacks& callbacks) { return impl_->run(time, callbacks); }

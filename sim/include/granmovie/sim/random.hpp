@@ -7,7 +7,10 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <cstdlib>
 #include <random>
+#include <sstream>
+#include <string>
 
 namespace granmovie::sim {
 
@@ -31,6 +34,29 @@ class Rng {
     spare_ = radius * std::sin(angle);
     has_spare_ = true;
     return radius * std::cos(angle);
+  }
+
+ // The whole state as text (the standard's own format for the engine, exact),
+  // and back: for checkpoints.
+  std::string state() const {
+    std::ostringstream out;
+    out << engine_ << ' ' << has_spare_ << ' ' << std::hexfloat << spare_;
+    return out.str();
+  }
+  // Returns false for text that is not a state.
+  bool restore(const std::string& text) {
+    std::istringstream in(text);
+    std::mt19937_64 engine;
+    bool has_spare = false;
+    std::string spare;
+    if (!(in >> engine >> has_spare >> spare)) return false;
+    char* end = nullptr;
+    const double value = std::strtod(spare.c_str(), &end);
+    if (end != spare.c_str() + spare.size()) return false;
+    engine_ = engine;
+    has_spare_ = has_spare;
+    spare_ = value;
+    return true;
   }
 
  private:

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -85,8 +86,16 @@ class Simulation {
   Profiles profiles() const;  // empty (bins = 0) without [profiles]
   const Series& series() const;
 
+  // Checkpoints: the whole state as bytes (between two events: call it from a
+  // callback of run(), or after run() returned), and a simulation of the same
+  // scene from them, which goes on exactly, to the bit, as this one would.
+  // Throws SimulationError for bytes that are not a state of this scene.
+  std::vector<std::byte> save_state() const;
+  static std::unique_ptr<Simulation> restore(const Scene& scene, const std::vector<std::byte>& state);
+
  private:
   struct Impl;
+  explicit Simulation(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

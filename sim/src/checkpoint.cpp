@@ -1,0 +1,223 @@
+// The state of an event loop as bytes, and back: what a checkpoint holds.
+//
+// Saved: everything that is not derived from the scene — the particle arrays
+// (positions, velocities and local clocks, predictions, counters, last
+// contacts, TC clocks), the members of every cell in their order (a scan's
+// order decides ties), each particle's band, the random generator, the clock
+// and its origin, the counters, the collapse window, the schedule and both
+// accumulators. Not saved, because they follow from the rest exactly: the
+// event queue (its order is a function of the slot times alone: the earliest
+// time, the lowest slot among equals), the slot times (the earlier of each
+// particle's predictions; the schedule's times), the cell grid's geometry and
+// the lines. A restored loop therefore makes the same events in the same
+// order, to the bit, as the one that was saved.
+
+#include <algorithm>
+
+#include "event_loop.hpp"
+#include "granmovie/sim/error.hpp"
+#include "state_archive.hpp"
+
+namespace granmovie::sim {
+namespace {
+
+constexpr std::uint32_t state_version = 1;
+
+// Kinematics as plain values (Eigen's vectors are not trivially copyable).
+struct KinematicsRecord {
+  double rx, rz, vx, vz, t, radius;
+  std::int32_t cx, cz, slot;
+  std::uint32_t counter;
+};
+
+std::vector<KinematicsRecord> records_of(const std::vector<Kinematics>& kin) {
+  std::vector<KinematicsRecord> out;
+  out.reserve(kin.size());
+  for (const auto& k : kin) out.push_back({k.r.x(), k.r.y(), k.v.x(), k.v.y(), k.t, k.radius, k.cx, k.cz, k.slot, k.counter});
+  return out;
+}
+
+[[noreturn]] void damaged(const std::string& what) {
+  throw SimulationError("checkpoint: the simulation state does not fit the scene: " + what);
+}
+
+}  // namespace
+
+std::vector<std::byte> EventLoop::save() const {
+  StateWriter out;
+  out.put(state_version);
+  out.put(static_cast<std::uint64_t>(n));
+  out.put(records_of(p.kin));
+  out.put(p.pred);
+  out.put(p.mass);
+  out.put(p.species);
+  out.put(p.last_collision);
+  out.put(p.last_contact);
+  // The cells compactly: their counts, then their members in order.
+  std::vector<std::int32_t> counts, members;
+  counts.reserve(cells.cell_count());
+  members.reserve(n);
+  for (std::size_t c = 0; c < cells.cell_count(); ++c) {
+    const auto m = cells.members(static_cast<std::int32_t>(c));
+    counts.push_back(static_cast<std::int32_t>(m.size()));
+    members.insert(members.end(), m.begin(), m.end());
+  }
+  out.put(counts);
+  out.put(members);
+  out.put(lines.bands());
+  out.put(rng.state());
+  out.put(now);
+  out.put(origin);
+  out.put(events_since_reorigin);
+  out.put(stats);
+  out.put(collapse.window_start());
+  out.put(collapse.initial_free_time());
+  out.put(clock_events.indices());
+  const auto profile_state = profile.state();
+  out.put(profile_state.samples);
+  out.put(profile_state.count);
+  out.put(profile_state.energy);
+  out.put(profile_state.block_samples);
+  const auto series_state = series.state();
+  out.put(series_state.energy);
+  out.put(series_state.energy_integral);
+  out.put(series_state.energy_time);
+  out.put(series_state.virial);
+  out.put(series_state.start);
+  out.put(series_state.series.time);
+  out.put(series_state.series.temperature);
+  out.put(series_state.series.collisions);
+  out.put(series_state.series.pressure);
+  return out.take();
+}
+
+EventLoop::EventLoop(const Scene& s, Restored)
+    : scene(s), box{s.width, s.height}, n(static_cast<std::size_t>(s.particle_count())),
+      queue(n + scheduled_kinds), rng(0), clock_events(scene) {}
+
+void EventLoop::restore(const std::vector<std::byte>& state) {
+  EventLoop& e = *this;
+  StateReader in(state);
+  if (in.get<std::uint32_t>() != state_version) damaged("it was written by another version of the engine");
+  if (in.get<std::uint64_t>() != e.n) damaged("another number of disks");
+  Particles& parts = e.p;
+  std::vector<KinematicsRecord> kin;
+  in.get(kin);
+  in.get(parts.pred);
+  in.get(parts.mass);
+  in.get(parts.species);
+  in.get(parts.last_collision);
+  in.get(parts.last_contact);
+  const std::size_t count = e.n;
+  if (kin.size() != count || parts.pred.size() != count || parts.mass.size() != count ||
+      parts.species.size() != count || parts.last_collision.size() != count || parts.last_contact.size() != count)
+    damaged("particle arrays of the wrong length");
+  parts.kin.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const KinematicsRecord& k = kin[i];
+    parts.kin[i] = {Eigen::Vector2d(k.rx, k.rz), Eigen::Vector2d(k.vx, k.vz), k.t, k.radius, k.cx, k.cz, k.slot, k.counter};
+    if (parts.species[i] < 0 || static_cast<std::size_t>(parts.species[i]) >= scene.species.size())
+      damaged("a species index");
+    if (k.cx < 0 || k.cz < 0) damaged("a cell");
+    const Prediction& q = parts.pred[i];
+    if (q.partner >= static_cast<std::int64_t>(count) || q.partner < -1) damaged("a collision partner");
+  }
+
+  e.cells = CellGrid(e.box, 2.0 * scene.largest_radius(), count, scene.smallest_radius());
+  std::vector<std::int32_t> counts, members;
+  in.get(counts);
+  in.get(members);
+  if (counts.size() != e.cells.cell_count() || members.size() != count) damaged("the cells");
+  int capacity = e.cells.capacity();
+  std::size_t total = 0;
+  for (const std::int32_t c : counts) {
+    if (c < 0 || static_cast<std::size_t>(c) > count) damaged("the cells");
+    total += static_cast<std::size_t>(c);
+    capacity = std::max(capacity, static_cast<int>(c));
+  }
+  if (total != count) damaged("the cells");
+  const std::size_t stride = static_cast<std::size_t>(capacity) + 1;
+  std::vector<std::int32_t> records(e.cells.cell_count() * stride, 0);
+  std::size_t at = 0;
+  for (std::size_t c = 0; c < counts.size(); ++c) {
+    records[c * stride] = counts[c];
+    for (std::int32_t k = 0; k < counts[c]; ++k) {
+      const std::int32_t i = members[at++];
+      if (i < 0 || static_cast<std::size_t>(i) >= count) damaged("a cell member");
+      const Kinematics& place = parts.kin[static_cast<std::size_t>(i)];
+      if (place.cx >= e.cells.nx() || place.cz >= e.cells.nz() ||
+          e.cells.index(place.cx, place.cz) != static_cast<std::int32_t>(c) || place.slot != k)
+        damaged("a cell member's place");
+      records[c * stride + 1 + static_cast<std::size_t>(k)] = i;
+    }
+  }
+  if (at != count) damaged("the cells");
+  e.cells.restore(capacity, std::move(records));
+
+  std::vector<double> z(count);
+  for (std::size_t i = 0; i < count; ++i) z[i] = parts.kin[i].r.y();
+  e.lines = ReservoirLines(scene, z);
+  std::vector<std::int32_t> bands;
+  in.get(bands);
+  if (bands.size() != e.lines.bands().size()) damaged("the bands");
+  e.lines.restore_bands(std::move(bands));
+  for (const Prediction& q : parts.pred) {
+    const bool line = q.crossing == Crossing::LineUp || q.crossing == Crossing::LineDown;
+    if (q.crossing > Crossing::LineUp || (line && e.lines.empty())) damaged("a predicted crossing");
+  }
+
+  std::string generator;
+  in.get(generator);
+  if (!e.rng.restore(generator)) damaged("the random generator");
+  in.get(e.now);
+  in.get(e.origin);
+  in.get(e.events_since_reorigin);
+  in.get(e.stats);
+  const auto window_start = in.get<std::int64_t>();
+  const auto initial_free_time = in.get<double>();
+  e.collapse = CollapseDetector(scene.smallest_radius(), initial_free_time);
+  e.collapse.restart(window_start);
+  std::array<std::int64_t, scheduled_kinds> indices{};
+  in.get(indices);
+  e.clock_events.restore(indices);
+
+  const auto species_count = static_cast<int>(scene.species.size());
+  ProfileAccumulator::State profile_state;
+  in.get(profile_state.samples);
+  in.get(profile_state.count);
+  in.get(profile_state.energy);
+  in.get(profile_state.block_samples);
+  if (scene.profiles) {
+    e.profile = ProfileAccumulator(*scene.profiles, species_count, scene.duration, e.box.height);
+    try {
+      e.profile.restore(std::move(profile_state));
+    } catch (const SimulationError&) {
+      damaged("the profiles");
+    }
+  }
+  SeriesRecorder::State series_state;
+  in.get(series_state.energy);
+  in.get(series_state.energy_integral);
+  in.get(series_state.energy_time);
+  in.get(series_state.virial);
+  in.get(series_state.start);
+  in.get(series_state.series.time);
+  in.get(series_state.series.temperature);
+  in.get(series_state.series.collisions);
+  in.get(series_state.series.pressure);
+  series_state.series.species = species_count;
+  e.series = SeriesRecorder(species_count, scene.series_interval.has_value(), 0.0);
+  e.series.restore(std::move(series_state));
+  if (!in.done()) damaged("bytes left over");
+
+  e.reorigin_every = 8 * static_cast<std::int64_t>(count) + 4096;
+  e.rebuild_queue();
+}
+
+void EventLoop::rebuild_queue() {
+  for (std::size_t i = 0; i < n; ++i) schedule(i);
+  for (std::size_t k = 0; k < scheduled_kinds; ++k) reschedule(static_cast<Scheduled>(k));
+  queue.rebuild();
+}
+
+}  // namespace granmovie::sim
