@@ -32,6 +32,9 @@ set_tests_properties(cli.render PROPERTIES LABELS cli TIMEOUT 300)
 granmovie_add_test(test_movie_cli SOURCES cli/test_movie_cli.cpp LIBS granmovie::render LABELS cli)
 target_compile_definitions(test_movie_cli PRIVATE GRANMOVIE_BIN="$<TARGET_FILE:granmovie>")
 add_dependencies(test_movie_cli granmovie)
+granmovie_add_test(test_checkpoint_cli SOURCES cli/test_checkpoint_cli.cpp LIBS granmovie::render granmovie::io LABELS cli)
+target_compile_definitions(test_checkpoint_cli PRIVATE GRANMOVIE_BIN="$<TARGET_FILE:granmovie>")
+add_dependencies(test_checkpoint_cli granmovie)
 
 # The paper's claims on shortened fixed-seed runs (draft quality, about 20 s on
 # 2 cores), and the full paper-quality reproduction (label "long").

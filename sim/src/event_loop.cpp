@@ -356,7 +356,7 @@ RunStatus EventLoop::run(double until, const RunCallbacks& callbacks) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const double wall_before = stats.wall_seconds;
-  auto last_report = start;
+  auto last_report = start, last_checkpoint = start;
   clock_events.stop_at(until);
   reschedule(Scheduled::End);
   RunStatus status = RunStatus::Completed;
@@ -387,6 +387,14 @@ RunStatus EventLoop::run(double until, const RunCallbacks& callbacks) {
       if (callbacks.stop && callbacks.stop->load(std::memory_order_relaxed)) {
         status = RunStatus::Stopped;
         break;
+      }
+      if (callbacks.checkpoint && callbacks.checkpoint_interval > 0) {
+        const auto wall = clock::now();
+        if (std::chrono::duration<double>(wall - last_checkpoint).count() >= callbacks.checkpoint_interval) {
+          stats.wall_seconds = wall_before + std::chrono::duration<double>(wall - start).count();
+          callbacks.checkpoint();
+          last_checkpoint = clock::now();
+        }
       }
       if (callbacks.progress && (scheduled || (stats.events & 65535) == 0)) {
         const auto wall = clock::now();

@@ -11,6 +11,7 @@
 
 #include "granmovie/render/movie_reader.hpp"
 #include "granmovie/render/png_file.hpp"
+#include "shell.hpp"
 #include "temp_dir.hpp"
 
 using namespace granmovie;
@@ -21,19 +22,7 @@ namespace {
 const std::string bin = GRANMOVIE_BIN;
 const std::string scene = "assets/scenes/tests/small_mixture.toml";
 
-// Runs a shell command; returns its exit code and fills `output` with stderr+stdout.
-int shell(const std::string& command, std::string* output = nullptr) {
-  const test::TempDir scratch("movie-cli-log");
-  const auto log = scratch / "output.log";
-  const int status = std::system((command + " > " + log.string() + " 2>&1").c_str());
-  if (output) {
-    std::ifstream in(log);
-    std::ostringstream text;
-    text << in.rdbuf();
-    *output = text.str();
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::shell;
 
 }  // namespace
 

@@ -137,5 +137,5 @@ TEST(RunFile, BadFilesAreClearErrors) {
     EXPECT_NE(std::string(e.what()).find("text.h5: not an HDF5 file"), std::string::npos);
   }
   const auto scene = scene::parse_scene(scene_text, "io.toml");
-  EXPECT_THROW(io::RunWriter(dir / "no" / "such" / "dir" / "run.h5", scene, {}), io::IoError);
+  EXPECT_THROW(io::RunWriter(dir / "no" / "such" / "dir" / "run.h5", scene, std::vector<std::int32_t>{}), io::IoError);
 }

@@ -22,6 +22,8 @@ Command add_run_command(CLI::App& app) {
                   "frame interval x 2")
       ->check(CLI::IsMember({"draft", "standard", "paper"}));
   cmd->add_flag("-q,--quiet", options->quiet, "No progress and no summary");
+  cmd->add_flag("--resume", options->resume,
+                "Go on from the checkpoint in the output folder (none: start afresh; a complete run: nothing to do)");
   cmd->add_flag("--force", options->force,
                 "Replace the files of an earlier run in the output folder (without it, they are refused)");
   return [options, quality] {

@@ -17,12 +17,17 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
 #include "figures.hpp"
 #include "frame_pipeline.hpp"
+#include "granmovie/io/checkpoint_file.hpp"
+#include "granmovie/io/run_reader.hpp"
 #include "granmovie/io/run_writer.hpp"
+#include "granmovie/io/sweep_merge.hpp"
+#include "granmovie/sim/error.hpp"
 #include "granmovie/render/movie_encoder.hpp"
 #include "granmovie/sim/initial_state.hpp"
 #include "granmovie/sim/simulation.hpp"
@@ -37,7 +42,8 @@ namespace {
 // with it every one is removed before the run starts.
 std::vector<std::filesystem::path> run_outputs(const scene::SceneFile& file, const std::filesystem::path& dir) {
   const auto& out = file.output;
-  std::vector<std::filesystem::path> paths{dir / out.hdf5, dir / (out.hdf5 + ".partial")};
+  std::vector<std::filesystem::path> paths{dir / out.hdf5, dir / (out.hdf5 + ".partial"), dir / (out.hdf5 + ".checkpoint"),
+                                          dir / (out.hdf5 + ".checkpoint.new")};
   if (!out.movie.empty()) {
     paths.push_back(dir / out.movie);
     paths.push_back(render::movie_partial_path(dir / out.movie));
@@ -111,6 +117,33 @@ void print_summary(const sim::Simulation& simulation, const sim::RunStats& s, co
   std::cout << out.str();
 }
 
+std::filesystem::path checkpoint_path(const std::filesystem::path& run_file) {
+  return run_file.string() + ".checkpoint";
+}
+
+// The checkpoint of this run, or a refusal naming why it is not.
+io::Checkpoint checked_checkpoint(const std::filesystem::path& path, const scene::SceneFile& file) {
+  io::Checkpoint c;
+  try {
+    c = io::read_checkpoint(path);
+  } catch (const io::IoError& e) {
+    throw UsageError(std::string(e.what()) + "; start the run over with --force");
+  }
+  if (c.program_version != io::program_version())
+    throw UsageError(path.string() + " was written by granmovie " + c.program_version + ", this is " +
+                     io::program_version() + ": a run goes on only with the program that began it; start over with --force");
+  if (c.scene != file.text)
+    throw UsageError(path.string() + " is of another scene (the scene or its --set changed since it was written, or "
+                     "it comes from another run's folder); resume with the run's own command, or start over with --force");
+  return c;
+}
+
+struct CheckpointCost {
+  int count = 0;
+  double seconds = 0;
+  std::size_t bytes = 0;
+};
+
 }  // namespace
 
 int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
@@ -123,15 +156,25 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   if (error) throw UsageError("cannot create the output folder " + dir.string() + ": " + error.message());
 
   const FolderLock lock(dir, options.wait_for_folder);
-  claim_output_folder(file, dir, options.force);
+  const std::filesystem::path run_file = dir / output.hdf5, checkpoint_file = checkpoint_path(run_file);
+  std::optional<io::Checkpoint> checkpoint;
+  if (options.resume) {
+    if (io::run_state(run_file, file.text) == io::RunState::Complete) {
+      if (!options.quiet) std::cout << "granmovie run: " << run_file.string() << " is complete already; nothing to do\n";
+      return 0;
+    }
+    if (std::filesystem::exists(checkpoint_file, error)) checkpoint = checked_checkpoint(checkpoint_file, file);
+  }
+  // Starting afresh (no checkpoint to go on from): an earlier run's files
+  // are refused, or with --force (and --resume) replaced.
+  if (!checkpoint) claim_output_folder(file, dir, options.force || options.resume);
 
   std::unique_ptr<sim::Simulation> simulation;
   try {
-    simulation = std::make_unique<sim::Simulation>(scene);
+    simulation = checkpoint ? sim::Simulation::restore(scene, checkpoint->state) : std::make_unique<sim::Simulation>(scene);
   } catch (const sim::SimulationError& e) {
-    throw UsageError(options.scene.string() + ": initial state: " + e.what());
+    throw UsageError((checkpoint ? checkpoint_file.string() + ": " : options.scene.string() + ": initial state: ") + e.what());
   }
-  io::RunWriter writer(dir / output.hdf5, file, simulation->frame().species);
 
   // Pictures: snapshots (the last frame, and the frames nearest to the
   // requested times) and the movie, drawn on a second thread while the
@@ -154,20 +197,53 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   };
   std::unique_ptr<FramePipeline> pictures;
   if (snapshots || movie) pictures = std::make_unique<FramePipeline>(draw);
+  // Going on from a checkpoint: the movie is made again from the frames
+  // stored before it (the checkpoint's frames; any after it are made again).
+  if (checkpoint && pictures) {
+    const io::RunReader stored(std::filesystem::path(run_file.string() + ".partial"));
+    for (std::uint64_t k = 0; k < checkpoint->frames; ++k) pictures->push(stored.frame(k));
+  }
+  std::unique_ptr<io::RunWriter> writer =
+      checkpoint ? std::make_unique<io::RunWriter>(run_file, file, io::RunWriter::Resume{checkpoint->frames, checkpoint->resumes + 1})
+                 : std::make_unique<io::RunWriter>(run_file, file, simulation->frame().species);
+
+  // Checkpoints: every checkpoint_interval seconds of wall time, and when stopped.
+  CheckpointCost cost;
+  const auto save = [&] {
+    const auto start = std::chrono::steady_clock::now();
+    writer->sync();
+    io::Checkpoint c;
+    c.scene = file.text;
+    c.frames = writer->frames();
+    c.resumes = checkpoint ? checkpoint->resumes + 1 : 0;
+    c.wall_seconds = simulation->stats().wall_seconds;
+    c.state = simulation->save_state();
+    cost.bytes = c.state.size();
+    io::write_checkpoint(checkpoint_file, c);
+    cost.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++cost.count;
+  };
 
   ProgressLine line(!options.quiet);
   sim::RunCallbacks callbacks;
   if (scene.frame_interval) callbacks.frame = [&](const Frame& f) {
-    writer.write_frame(f);
+    writer->write_frame(f);
     if (pictures) pictures->push(f);
   };
   callbacks.progress = [&](const sim::Progress& p) { line.show(progress_text(p)); };
   callbacks.stop = &stop;
+  callbacks.checkpoint = save;
+  callbacks.checkpoint_interval = output.checkpoint_interval;
 
   const sim::RunStatus status = simulation->run(callbacks);
   line.clear();
   const bool complete = status == sim::RunStatus::Completed;
-  const auto written = writer.finish(simulation->profiles(), simulation->series(), simulation->stats(), complete);
+  if (status == sim::RunStatus::Stopped) save();
+  const auto written = writer->finish(simulation->profiles(), simulation->series(), simulation->stats(), complete);
+  if (status != sim::RunStatus::Stopped) {  // nothing to go on from
+    std::filesystem::remove(checkpoint_file, error);
+    std::filesystem::remove(checkpoint_file.string() + ".new", error);  // left by a kill while writing one
+  }
   if (pictures) pictures->finish();
   std::filesystem::path movie_file;
   // A stopped or collapsed run's movie plays up to its last frame, under its ".partial" name.
@@ -190,6 +266,7 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
     msg << "stopped at t = " << simulation->time() << " s; the partial run is in " << written.string()
         << " (attribute complete = 0)";
     if (movie) msg << "; " << movie_file.string() << " holds the " << movie->frames() << " frames made";
+    msg << "; the same command with --resume goes on from " << checkpoint_file.string();
     report("run", msg.str());
     return 128 + stop_signal();
   }
@@ -199,9 +276,12 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   if (!options.quiet) {
     print_summary(*simulation, simulation->stats(), written);
     if (movie) std::cout << "  wrote " << movie_file.string() << " (" << movie->frames() << " frames)\n";
+    if (cost.count > 0)
+      std::cout << "  checkpoints " << cost.count << " (" << static_cast<double>(cost.bytes) / 1e6 << " MB, "
+                << 1e3 * cost.seconds / cost.count << " ms each)\n";
+    if (checkpoint) std::cout << "  resumed " << checkpoint->resumes + 1 << " times\n";
   }
   return 0;
 }
-
 
 }  // namespace granmovie::tools

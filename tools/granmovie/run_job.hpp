@@ -19,6 +19,8 @@ struct RunJob {
   scene::Quality quality = scene::Quality::Paper;
   bool quiet = false;  // no progress line and no summary
   bool force = false;  // replace an earlier run's files in out_dir
+  // Go on from out_dir's checkpoint (none: start afresh; a complete run: nothing to do).
+  bool resume = false;
   // Another run writing out_dir: wait for it to end (a sweep retrying a run
   // whose stopped attempt is closing its files) rather than refuse.
   bool wait_for_folder = false;

@@ -13,7 +13,8 @@ RunJob SweepPlan::job(std::size_t r) const {
   job.overrides = runs[r].run.overrides;
   job.quality = sweep.quality;
   job.quiet = true;
-  job.force = true;  // what an unfinished attempt left is replaced
+  job.force = true;   // what an unfinished attempt left is replaced,
+  job.resume = true;  // or continued from its checkpoint
   job.wait_for_folder = true;
   return job;
 }

@@ -1,6 +1,10 @@
 #include "granmovie/io/run_writer.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <system_error>
 
@@ -57,6 +61,22 @@ struct RunWriter::Impl {
   }
 
   void write(const Frame& frame);
+
+  // Through a symbolic link to its target (never replacing the link); never
+  // over a folder or a device (an HDF5 file needs a regular file).
+  void set_paths(const std::filesystem::path& path) {
+    std::error_code error;
+    final_path = path;
+    if (std::filesystem::is_symlink(path, error)) {
+      const auto resolved = std::filesystem::weakly_canonical(path, error);
+      if (!error) final_path = resolved;
+    }
+    if (std::filesystem::exists(final_path, error) && !std::filesystem::is_regular_file(final_path, error))
+      throw IoError(path.string() + ": not a regular file (a run file needs one)");
+    partial_path = final_path;
+    partial_path += ".partial";
+    context = path.string();
+  }
 };
 
 RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& file,
@@ -65,19 +85,7 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
   const sim::Scene& scene = file.physics;
   quiet_errors();
   auto& s = *impl_;
-  // Through a symbolic link to its target (never replacing the link); never
-  // over a folder or a device (an HDF5 file needs a regular file).
-  std::error_code error;
-  s.final_path = path;
-  if (std::filesystem::is_symlink(path, error)) {
-    const auto resolved = std::filesystem::weakly_canonical(path, error);
-    if (!error) s.final_path = resolved;
-  }
-  if (std::filesystem::exists(s.final_path, error) && !std::filesystem::is_regular_file(s.final_path, error))
-    throw IoError(path.string() + ": not a regular file (a run file needs one)");
-  s.partial_path = s.final_path;
-  s.partial_path += ".partial";
-  s.context = path.string();
+  s.set_paths(path);
   s.particles = species.size();
   s.file = file_handle(H5Fcreate(s.partial_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), s.context,
                        "cannot create " + s.partial_path.string());
@@ -125,7 +133,55 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
   check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), s.context, "flush");
 }
 
+RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& file, const Resume& resume)
+    : impl_(std::make_unique<Impl>()) {
+  quiet_errors();
+  auto& s = *impl_;
+  s.set_paths(path);
+  s.particles = static_cast<std::size_t>(file.physics.particle_count());
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(s.partial_path, error))
+    throw IoError(s.partial_path.string() + ": missing, so the run cannot be resumed from its checkpoint");
+  s.file = file_handle(H5Fopen(s.partial_path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), s.context,
+                       "cannot open " + s.partial_path.string() + " to resume");
+  if (H5Aexists(s.file, "scene") <= 0 || read_string_attribute(s.file, "scene", s.context) != file.text)
+    throw IoError(s.partial_path.string() + ": holds another scene than the checkpoint's");
+  // What the stop wrote at the end is written again at the end.
+  for (const char* group : {"profiles", "series", "stats"})
+    if (exists(s.file, group)) check(H5Ldelete(s.file, group, H5P_DEFAULT), s.context, std::string("remove ") + group);
+  if (H5Aexists(s.file, "complete") > 0) check(H5Adelete(s.file, "complete"), s.context, "complete");
+  write_attribute(s.file, "complete", 0LL, s.context);
+  if (H5Aexists(s.file, "resumes") > 0) check(H5Adelete(s.file, "resumes"), s.context, "resumes");
+  write_attribute(s.file, "resumes", static_cast<long long>(resume.resumes), s.context);
+  if (file.physics.frame_interval) {
+    // Frames written after the checkpoint are made again: cut back to it.
+    s.frame_time = dataset_handle(H5Dopen2(s.file, "frames/time", H5P_DEFAULT), s.context, "open frames/time");
+    s.frame_position = dataset_handle(H5Dopen2(s.file, "frames/position", H5P_DEFAULT), s.context, "open frames/position");
+    s.frame_velocity = dataset_handle(H5Dopen2(s.file, "frames/velocity", H5P_DEFAULT), s.context, "open frames/velocity");
+    const auto stored = dataset_dims(s.file, "frames/time", s.context);
+    if (stored.size() != 1 || stored[0] < resume.frames)
+      throw IoError(s.partial_path.string() + ": holds " + std::to_string(stored.empty() ? 0 : stored[0]) +
+                    " frames, fewer than the checkpoint's " + std::to_string(resume.frames));
+    s.frames = resume.frames;
+    const hsize_t one[1] = {s.frames}, three[3] = {s.frames, s.particles, 2};
+    check(H5Dset_extent(s.frame_time, one), s.context, "cut frames/time");
+    check(H5Dset_extent(s.frame_position, three), s.context, "cut frames/position");
+    check(H5Dset_extent(s.frame_velocity, three), s.context, "cut frames/velocity");
+  }
+  check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), s.context, "flush");
+}
+
 RunWriter::~RunWriter() { close(); }
+
+void RunWriter::sync() {
+  auto& s = *impl_;
+  if (s.broken || s.file.get() < 0) return;
+  check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), s.context, "flush");
+  void* handle = nullptr;
+  check(H5Fget_vfd_handle(s.file, H5P_DEFAULT, &handle), s.context, "file handle");
+  if (handle && fsync(*static_cast<int*>(handle)) != 0)
+    throw IoError(s.context + ": cannot flush to disk: " + std::strerror(errno));
+}
 
 void RunWriter::close() noexcept {
   if (impl_) impl_->close();

@@ -196,6 +196,8 @@ void read_output(TableReader& top, const Scene& scene, OutputSpec& out, const st
       r.fail_at(r.node("overlay"), "overlay", std::string("expected ") + render::overlay_names + ", got \"" + *overlay + "\"");
     out.overlay = *parsed;
   }
+  out.checkpoint_interval = r.number_or("checkpoint_interval", out.checkpoint_interval,
+                                        "a non-negative wall time (s; 0: checkpoints only when stopped)", non_negative);
   // Every file is written in the output folder: a plain name, never a path.
   for (const auto& [key, name] : {std::pair{"hdf5", out.hdf5}, std::pair{"movie", out.movie}, std::pair{"snapshot", out.snapshot}}) {
     if (std::string(key) == "hdf5" && name.empty()) r.fail_at(r.node(key), key, "expected a file name, got an empty string");
@@ -209,7 +211,7 @@ void read_output(TableReader& top, const Scene& scene, OutputSpec& out, const st
     if (std::find(containers.begin(), containers.end(), ext) == containers.end())
       r.fail_at(r.node("movie"), "movie", "expected a name ending in " + joined(containers) + ", got \"" + out.movie + "\"");
   }
-  r.finish({"hdf5", "snapshot", "snapshot_times", "movie", "fps", "crf", "preset", "overlay"});
+  r.finish({"hdf5", "snapshot", "snapshot_times", "movie", "fps", "crf", "preset", "overlay", "checkpoint_interval"});
 }
 
 // Disks must fit: with the minimum-image convention a pair interacts through

@@ -33,6 +33,10 @@ struct RunCallbacks {
   std::function<void(const Frame&)> frame;
   std::function<void(const Progress&)> progress;  // about twice a second of wall time
   const std::atomic<bool>* stop = nullptr;        // set to stop the run early
+  // Called between two events every checkpoint_interval seconds of wall time
+  // (0: never), where save_state() may be called.
+  std::function<void()> checkpoint;
+  double checkpoint_interval = 0;  // s, wall time
 };
 
 // Collapsed: inelastic collapse (see CollapseReport); the run stops there.

@@ -29,6 +29,14 @@ class RunWriter {
  public:
   // species: per particle, as the simulation holds them. Throws IoError.
   RunWriter(const std::filesystem::path& path, const scene::SceneFile& scene, const std::vector<std::int32_t>& species);
+  // Reopens the ".partial" file of a stopped run to go on from a checkpoint:
+  // checks it holds the same scene, cuts the frames back to those the
+  // checkpoint had, and removes what the stop wrote at the end.
+  struct Resume {
+    std::uint64_t frames = 0;
+    std::int64_t resumes = 0;  // recorded as the root attribute "resumes"
+  };
+  RunWriter(const std::filesystem::path& path, const scene::SceneFile& scene, const Resume& resume);
   ~RunWriter();  // closes the file if finish() did not (errors swallowed)
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
@@ -41,6 +49,8 @@ class RunWriter {
   // Closes the file as it is (after an error), keeping its ".partial" name. Never throws.
   void close() noexcept;
 
+  // Everything written so far on the disk (for a checkpoint).
+  void sync();
   const std::filesystem::path& partial_path() const;
   std::size_t frames() const;
 

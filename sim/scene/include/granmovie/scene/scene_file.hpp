@@ -41,6 +41,7 @@ struct OutputSpec {
   std::string movie;                   // empty = none; .mp4/.mkv/.mov (H.264) or .gif
   render::MovieOptions movie_options;  // fps, crf, preset
   render::Overlay overlay = render::Overlay::Time;  // text on movie frames
+  double checkpoint_interval = 300;    // s of wall time between checkpoints; 0 = only when stopped
 };
 
 struct SceneFile {
