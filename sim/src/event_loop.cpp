@@ -263,6 +263,7 @@ Frame EventLoop::make_frame() const {
   }
   f.species = p.species;
   for (const auto& s : scene.species) f.species_radius.push_back(s.radius);
+  for (std::size_t k = 0; k < scene.species.size(); ++k) f.species_mass.push_back(scene.species_mass(k));
   for (const auto& r : scene.reservoirs) f.reservoir_z.push_back(r.z);
   return f;
 }

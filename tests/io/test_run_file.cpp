@@ -79,6 +79,9 @@ TEST(RunFile, RoundTripFollowsTheLayout) {
   const Frame f = run.frame(5);
   EXPECT_EQ(f.size(), 220u);
   EXPECT_EQ(f.species_radius[1], 5e-4);
+  // Masses from the stored scene, as the simulation's frames carry them.
+  ASSERT_EQ(f.species_mass.size(), 2u);
+  EXPECT_DOUBLE_EQ(f.species_mass[1], run.scene().physics.species_mass(1));
   EXPECT_EQ(f.reservoir_z.size(), 2u);
   for (const auto& r : f.position) {
     EXPECT_GE(r[0], 0);

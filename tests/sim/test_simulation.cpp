@@ -51,6 +51,8 @@ TEST(Simulation, FramesAtExactTimesAndProfilesNormalised) {
   std::vector<double> times;
   simulation.run(test::on_frame([&](const Frame& f) {
     times.push_back(f.time);
+    ASSERT_EQ(f.species_mass.size(), 2u);  // the scene's masses, for kinetic energies drawn from frames
+    EXPECT_DOUBLE_EQ(f.species_mass[1], scene.species_mass(1));
     for (const auto& r : f.position) {
       ASSERT_GE(r[0], 0);
       ASSERT_LT(r[0], scene.width);

@@ -119,6 +119,7 @@ Frame RunReader::frame(std::size_t index) const {
   f.box = {physics.width, physics.height};
   f.species = s.species;
   for (const auto& sp : physics.species) f.species_radius.push_back(sp.radius);
+  for (std::size_t k = 0; k < physics.species.size(); ++k) f.species_mass.push_back(physics.species_mass(k));
   for (const auto& r : physics.reservoirs) f.reservoir_z.push_back(r.z);
   auto read_slab = [&](const char* name, std::vector<std::array<double, 2>>& out) {
     Handle set = dataset_handle(H5Dopen2(s.file, name, H5P_DEFAULT), s.context, name);

@@ -16,6 +16,9 @@ struct Frame {
   std::vector<std::array<double, 2>> velocity;      // m/s; empty, or one per disk
   std::vector<std::int32_t> species;                // per disk: an index into species_radius
   std::vector<double> species_radius;               // m, per species
+  // Mass units, per species (the scene's masses): what kinetic energies and
+  // temperatures drawn from a frame need. Empty in frames that carry none.
+  std::vector<double> species_mass;
   std::vector<double> reservoir_z;                  // m, heights of the heat-reservoir lines
 
   std::size_t size() const { return position.size(); }
