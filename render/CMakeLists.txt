@@ -8,7 +8,13 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavuti
 
 # granmovie::render — Frame values to images, PNG files, comparisons, text.
 add_library(granmovie_render
+  src/colormap_tables.cpp
   src/disk_instances.cpp
+  src/disk_values.cpp
+  src/frame_history.cpp
+  src/look.cpp
+  src/page.cpp
+  src/profiles.cpp
   src/gl.cpp
   src/grid_pass.cpp
   src/image.cpp

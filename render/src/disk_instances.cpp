@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "granmovie/render/error.hpp"
+#include "history_state.hpp"
 
 namespace granmovie::render::detail {
 namespace {
@@ -14,7 +16,84 @@ Instance band(double x0, double y0, double x1, double y1, Rgb c) {
           {c.r, c.g, c.b, 255}, 1.0f};
 }
 
+// The shifts k (in box sizes, 0 first when it is one of them) for which an
+// extent [p + k period - reach, p + k period + reach] (px) meets [0, size).
+// Fills `out` and returns how many.
+int shifts(double p, double period, double reach, double size, int (&out)[18]) {
+  const double lo = std::floor((-reach - p) / period) + 1, hi = std::ceil((size + reach - p) / period) - 1;
+  int count = 0;
+  if (lo <= 0 && hi >= 0) out[count++] = 0;
+  for (double k = lo; k <= hi && count < 18; ++k)
+    if (k != 0) out[count++] = static_cast<int>(k);
+  return count;
+}
+
+// The value below which `fraction` of the finite values lie (at most 65,536
+// of them, taken evenly through the frame: the first frame of 10^6 disks is
+// not held up by a full selection).
+double percentile(const std::vector<double>& values, double fraction, std::vector<double>& scratch) {
+  scratch.clear();
+  const std::size_t stride = std::max<std::size_t>(1, values.size() / 65536);
+  for (std::size_t i = 0; i < values.size(); i += stride)
+    if (std::isfinite(values[i])) scratch.push_back(values[i]);
+  if (scratch.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto k = static_cast<std::size_t>(std::min<double>(static_cast<double>(scratch.size() - 1),
+                                                           std::floor(fraction * static_cast<double>(scratch.size()))));
+  std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end());
+  return scratch[k];
+}
+
+// The range of a frame's values when the style gives none: from 0 to the
+// 99th percentile, so that a few fast disks do not darken all the others
+// (on a log scale from the 1st percentile of the positive values). Cluster
+// sizes: from 1 to the number of disks, since the first frame of a movie (a
+// gas, often) says nothing of the clusters to come.
+std::array<double, 2> automatic_range(const std::vector<double>& values, const RenderStyle& style,
+                                      std::vector<double>& scratch) {
+  const bool sizes = style.color_by == ColorBy::Cluster;
+  double lo = sizes ? 1.0 : 0.0;
+  double hi = sizes ? static_cast<double>(values.size()) : percentile(values, 0.99, scratch);
+  if (style.color_scale() == ColorScale::Log && !sizes) {
+    std::vector<double> positive;
+    for (double v : values)
+      if (v > 0) positive.push_back(v);
+    lo = percentile(positive, 0.01, scratch);
+    if (!(lo > 0)) lo = 1e-300;
+  }
+  if (!(hi > lo)) hi = style.color_scale() == ColorScale::Log ? lo * 10 : lo + 1;  // all values alike
+  return {lo, hi};
+}
+
 }  // namespace
+
+double color_position(double value, std::array<double, 2> range, ColorScale scale) {
+  if (scale == ColorScale::Log) {
+    if (!(value > 0)) return std::isnan(value) ? value : 0.0;
+    return (std::log(value) - std::log(range[0])) / (std::log(range[1]) - std::log(range[0]));
+  }
+  return (value - range[0]) / (range[1] - range[0]);
+}
+
+View view_of(const Frame& f, const RenderStyle& style) {
+  const double w = f.box[0], h = f.box[1];
+  if (!style.region) {
+    const int nx = std::max(1, style.tile[0]), nz = std::max(1, style.tile[1]);
+    return {0, 0, nx * w, nz * h};
+  }
+  const auto& r = *style.region;
+  const auto side = [](double a, double b, double period, const char* axis) {
+    if (!(a >= -period && a <= period && b >= -period && b <= period))
+      throw RenderError(std::string("renderer: the region's ") + axis + " bounds must lie within [-" +
+                        std::to_string(period) + ", " + std::to_string(period) + "] m (the box and its images beside it)");
+    const double extent = b > a ? b - a : b + period - a;
+    if (!(extent > 0) || extent > period)
+      throw RenderError(std::string("renderer: the region's ") + axis + " extent must be in (0, " +
+                        std::to_string(period) + "] m (empty, or larger than the box)");
+    return extent;
+  };
+  const double width = side(r[0], r[2], w, "x"), height = side(r[1], r[3], h, "z");
+  return {r[0], r[1], width, height};
+}
 
 void check_frame(const Frame& frame) {
   if (!(frame.box[0] > 0 && frame.box[1] > 0 && std::isfinite(frame.box[0]) && std::isfinite(frame.box[1])))
@@ -31,33 +110,94 @@ void check_frame(const Frame& frame) {
                         std::to_string(species) + " species)");
 }
 
-void DiskInstances::build(const Frame& frame, const RenderStyle& style, float max_point_size) {
+void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, HistoryState* history) {
+  species_colors_.clear();
+  for (std::size_t k = 0; k < frame.species_radius.size(); ++k) {
+    const Rgb c = style.color_of(k);
+    species_colors_.push_back({c.r, c.g, c.b, 255});
+  }
+  by_disk_ = style.by_property();
+  if (!by_disk_) return;
+  double smallest = std::numeric_limits<double>::infinity(), largest = 0;
+  for (double a : frame.species_radius) {
+    smallest = std::min(smallest, a);
+    largest = std::max(largest, a);
+  }
+  const std::size_t n = frame.size();
+  colors_.resize(n);
+  switch (style.color_by) {
+    case ColorBy::Species: break;
+    case ColorBy::Speed: speeds(frame, values); break;
+    case ColorBy::KineticEnergy: kinetic_energies(frame, values); break;
+    case ColorBy::LocalAreaFraction:
+      local_area_fractions(frame, style.neighbourhood.value_or(4.0 * largest), values);
+      break;
+    case ColorBy::Cluster: {
+      find_clusters(frame, style.cluster_gap.value_or(0.1 * smallest), clusters_);
+      if (style.by_label()) {
+        // Labels carried from the history's last frame (none: numbered afresh).
+        std::vector<std::int64_t>& labels = history ? history->labels : labels_;
+        std::int64_t fresh = 0;
+        std::int64_t& next = history ? history->next_label : fresh;
+        if (!history) labels.clear();
+        match_labels(clusters_, labels, next);
+        values.assign(n, std::numeric_limits<double>::quiet_NaN());
+        for (std::size_t i = 0; i < n; ++i) {
+          const Rgb c = labels[i] < 0 ? unclustered_color : label_color(labels[i]);
+          colors_[i] = {c.r, c.g, c.b, 255};
+          if (labels[i] >= 0) values[i] = static_cast<double>(labels[i]);
+        }
+        return;
+      }
+      values.resize(n);
+      for (std::size_t i = 0; i < n; ++i) values[i] = clusters_.size[static_cast<std::size_t>(clusters_.group[i])];
+      break;
+    }
+  }
+  if (history && history->range) range = *history->range;
+  else range = style.range ? *style.range : automatic_range(values, style, scratch_);
+  if (history && !history->range) history->range = range;
+  // A 256-entry lookup of the colormap: one multiply per disk.
+  std::array<std::array<std::uint8_t, 4>, 256> lut;
+  for (int k = 0; k < 256; ++k) {
+    const Rgb c = colormap_color(style.colormap, (k + 0.5) / 256.0);
+    lut[static_cast<std::size_t>(k)] = {c.r, c.g, c.b, 255};
+  }
+  const ColorScale scale = style.color_scale();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = color_position(values[i], range, scale);
+    const double clamped = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);
+    colors_[i] = lut[static_cast<std::size_t>(std::min(255.0, std::floor(256.0 * clamped)))];
+  }
+}
+
+void DiskInstances::build(const Frame& frame, const RenderStyle& style, float max_point_size, HistoryState* history) {
   check_frame(frame);
+  pick_colors(frame, style, history);
   instances.clear();
   instances.reserve(frame.size() + frame.size() / 8 + 16);
   const double w = style.width, h = style.height;
-  const double sx = w / frame.box[0], sy = h / frame.box[1];
+  const View view = view_of(frame, style);
+  const double sx = w / view.width, sy = h / view.height;
   // One radius scale for both axes (the geometric mean): disks stay round
-  // when the image aspect matches the box, as it should.
+  // when the image aspect matches the view, as it should.
   const double sr = std::sqrt(sx * sy);
-  std::vector<std::array<std::uint8_t, 4>> colors;
-  for (std::size_t k = 0; k < frame.species_radius.size(); ++k) {
-    const Rgb c = style.color_of(k);
-    colors.push_back({c.r, c.g, c.b, 255});
-  }
+  // The box's size in px (the period of the copies) and the view's origin.
+  const double px_w = frame.box[0] * sx, px_h = frame.box[1] * sy;
+  int xs[18], zs[18];
   for (std::size_t i = 0; i < frame.size(); ++i) {
-    const double x = frame.position[i][0] * sx, y = h - frame.position[i][1] * sy;
-    if (!std::isfinite(x) || !std::isfinite(y)) continue;  // nothing to draw (a damaged file)
+    const double x = (frame.position[i][0] - view.x0) * sx, z = (frame.position[i][1] - view.z0) * sy;
+    if (!std::isfinite(x) || !std::isfinite(z)) continue;  // nothing to draw (a damaged file)
     const double r = frame.radius(i) * sr;
-    const auto& c = colors[static_cast<std::size_t>(frame.species[i])];
+    const auto c = color_of(frame, i);
     const double reach = r + 1.0;  // the anti-aliased edge reaches one pixel further
-    // Periodic copies on every side the disk (or its edge) touches.
-    const int x_shifts[2] = {0, x - reach < 0 ? 1 : (x + reach > w ? -1 : 0)};
-    const int y_shifts[2] = {0, y - reach < 0 ? 1 : (y + reach > h ? -1 : 0)};
+    // Periodic copies on every side the disk (or its edge) touches, and in
+    // every image of the box the view holds.
+    const int nx = shifts(x, px_w, reach, w, xs), nz = shifts(z, px_h, reach, h, zs);
     const bool sprite = 2.0 * reach <= max_point_size;
-    for (int a = 0; a < (x_shifts[1] ? 2 : 1); ++a)
-      for (int b = 0; b < (y_shifts[1] ? 2 : 1); ++b) {
-        const double cx = x + x_shifts[a] * w, cy = y + y_shifts[b] * h;
+    for (int a = 0; a < nx; ++a)
+      for (int b = 0; b < nz; ++b) {
+        const double cx = x + xs[a] * px_w, cy = h - (z + zs[b] * px_h);
         // GL drops a point whose centre lies outside the image: such copies are quads.
         const bool inside = cx >= 0 && cx < w && cy >= 0 && cy < h;
         (sprite && inside ? instances : large_)
@@ -73,20 +213,28 @@ void DiskInstances::build(const Frame& frame, const RenderStyle& style, float ma
   large_.clear();
   if (style.reservoir_width > 0) {
     const double half = 0.5 * style.reservoir_width;
-    for (double z : frame.reservoir_z) {
-      const double y = h - z * sy;
-      for (double shift : {0.0, h, -h})
-        if (y + shift + half + 1 > 0 && y + shift - half - 1 < h)
-          instances.push_back(band(-1, y + shift - half, w + 1, y + shift + half, style.reservoir_color));
+    for (double z_line : frame.reservoir_z) {
+      const double z = (z_line - view.z0) * sy;
+      const int count = shifts(z, px_h, half + 1, h, zs);
+      for (int b = 0; b < count; ++b) {
+        const double y = h - (z + zs[b] * px_h);
+        instances.push_back(band(-1, y - half, w + 1, y + half, style.reservoir_color));
+      }
     }
   }
   if (style.outline && style.outline_width > 0) {
+    // The box's edges in the view; at the image's border, inside it.
     const double t = style.outline_width;
     const Rgb c = *style.outline;
-    instances.push_back(band(0, 0, w, t, c));
-    instances.push_back(band(0, h - t, w, h, c));
-    instances.push_back(band(0, 0, t, h, c));
-    instances.push_back(band(w - t, 0, w, h, c));
+    const auto edges = [&](double origin, double period, double size, auto emit) {
+      for (double k = std::ceil((origin - t) / period); k * period - origin <= size + t; ++k) {
+        const double at = k * period - origin;  // px
+        const double lo = std::clamp(at - 0.5 * t, 0.0, std::max(0.0, size - t));
+        emit(lo, lo + t);
+      }
+    };
+    edges(view.z0 * sy, px_h, h, [&](double lo, double hi) { instances.push_back(band(0, h - hi, w, h - lo, c)); });
+    edges(view.x0 * sx, px_w, w, [&](double lo, double hi) { instances.push_back(band(lo, 0, hi, h, c)); });
   }
 }
 

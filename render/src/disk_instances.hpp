@@ -1,17 +1,26 @@
 #pragma once
 // DiskInstances: a Frame turned into what the GPU draws, on the CPU (no GL
 // here, so it is tested alone): one instance per disk and per periodic copy
-// of it, and per band (reservoir line, box outline), in pixel coordinates with
-// y counted from the image's top (y = h - z * scale), so that GL's row 0 is
-// the image's top row and glReadPixels fills the image in order.
+// of it in the view (the box, a region of it, or tiled images of it), and
+// per band (reservoir line, box outline), in pixel coordinates of the box
+// area with y counted from its top (y = h - (z - z0) * scale), so that GL's
+// row 0 is the image's top row and glReadPixels fills the image in order.
+//
+// Each disk's colour is picked here, and only here (pick_colors): its
+// species' colour, or the colormap's at its value of the property the style
+// colours by; both disk passes draw what this gives them.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
+#include "disk_values.hpp"
 #include "granmovie/frame.hpp"
 #include "granmovie/render/renderer.hpp"
 
 namespace granmovie::render::detail {
+
+struct HistoryState;
 
 // A disk (kind 0: centre a, b and radius c, px) or an axis-aligned band
 // (kind 1: [a, c] x [b, d], px), with its colour. 24 bytes.
@@ -21,20 +30,49 @@ struct Instance {
   float kind;
 };
 
+// The part of the periodic plane drawn, in m: [x0, x0 + width) x [z0, z0 + height).
+struct View {
+  double x0 = 0, z0 = 0, width = 0, height = 0;
+};
+// The box; the region (x1 < x0 wraps: the width is x1 + box width - x0); or
+// tile[0] x tile[1] images of the box. Throws RenderError for a region that
+// is empty, larger than the box or outside [-box, box].
+View view_of(const Frame& frame, const RenderStyle& style);
+
+// The value a colour-by-property mode maps to colour t in [0, 1].
+double color_position(double value, std::array<double, 2> range, ColorScale scale);
+
 struct DiskInstances {
   // [0, point_count): disks small enough for a point sprite and centred in
   // the image; then larger disks and off-image copies (quads), then bands.
   std::vector<Instance> instances;
   std::size_t point_count = 0;
+  // Colour by a property: each disk's value (its quantity's unit; NaN where
+  // it has none) and the range that mapped values to colours.
+  std::vector<double> values;
+  std::array<double, 2> range{0, 1};
 
   // Throws RenderError for a frame that cannot be drawn (no box, species
-  // indices or radii that do not fit). max_point_size: GL's largest point (px).
-  void build(const Frame& frame, const RenderStyle& style, float max_point_size);
+  // indices or radii that do not fit). max_point_size: GL's largest point
+  // (px). With a history: its colour range and cluster labels are used and
+  // kept (the frame is taken in by the caller, HistoryState::done).
+  void build(const Frame& frame, const RenderStyle& style, float max_point_size, HistoryState* history = nullptr);
+  // Only each disk's colour (into colors_), as build picks it.
+  void pick_colors(const Frame& frame, const RenderStyle& style, HistoryState* history);
   // The farthest any point-sprite disk reaches (radius + the 1 px edge), px.
   float max_sprite_reach() const;
+  // The colour build gave disk i (RGBA).
+  std::array<std::uint8_t, 4> color_of(const Frame& frame, std::size_t i) const {
+    return by_disk_ ? colors_[i] : species_colors_[static_cast<std::size_t>(frame.species[i])];
+  }
 
  private:
   std::vector<Instance> large_;  // scratch, kept between frames
+  bool by_disk_ = false;
+  std::vector<std::array<std::uint8_t, 4>> species_colors_, colors_;
+  Clusters clusters_;
+  std::vector<std::int64_t> labels_;  // without a history
+  std::vector<double> scratch_;
 };
 
 // Throws RenderError unless the frame can be drawn.

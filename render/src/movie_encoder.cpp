@@ -38,6 +38,12 @@ const std::vector<std::string>& movie_presets() {
   return presets;
 }
 
+const std::vector<std::string>& movie_tunes() {
+  static const std::vector<std::string> tunes{"none", "film", "animation", "grain", "stillimage",
+                                              "psnr", "ssim", "fastdecode", "zerolatency"};
+  return tunes;
+}
+
 std::filesystem::path movie_partial_path(const std::filesystem::path& path) {
   return path.parent_path() / (path.stem().string() + ".partial" + path.extension().string());
 }
@@ -59,6 +65,12 @@ void check_movie_options(const std::filesystem::path& path, const MovieOptions& 
     std::string list;
     for (const auto& name : p) list += (list.empty() ? "" : ", ") + name;
     throw RenderError("unknown preset \"" + o.preset + "\" (expected one of " + list + ")");
+  }
+  const auto& t = movie_tunes();
+  if (std::find(t.begin(), t.end(), o.tune) == t.end()) {
+    std::string list;
+    for (const auto& name : t) list += (list.empty() ? "" : ", ") + name;
+    throw RenderError("unknown tune \"" + o.tune + "\" (expected one of " + list + ")");
   }
 }
 
@@ -145,6 +157,7 @@ MovieEncoder::MovieEncoder(const std::filesystem::path& path, int width, int hei
   if (!gif) {
     av_dict_set(&settings, "preset", options.preset.c_str(), 0);
     av_dict_set(&settings, "crf", std::to_string(options.crf).c_str(), 0);
+    if (options.tune != "none") av_dict_set(&settings, "tune", options.tune.c_str(), 0);
   }
   code = avcodec_open2(s.codec, encoder, &settings);
   av_dict_free(&settings);

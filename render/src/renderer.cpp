@@ -9,8 +9,11 @@
 
 #include "disk_instances.hpp"
 #include "gl.hpp"
+#include "granmovie/render/frame_history.hpp"
 #include "grid_pass.hpp"
+#include "history_state.hpp"
 #include "osmesa_context.hpp"
+#include "page.hpp"
 #include "shaders.hpp"
 
 namespace granmovie::render {
@@ -34,6 +37,7 @@ struct Renderer::Impl {
   float max_point_size = 0;
   detail::GridPass grid;
   detail::DiskInstances disks;
+  detail::PageDecorator page;
 
   Impl() {
     context.bind(1, 1);  // only to make the context current; drawing goes to our framebuffer
@@ -99,11 +103,12 @@ struct Renderer::Impl {
     return double(disks.point_count) * grid_pixels_per_disk >= pixels && reach <= grid_max_reach;
   }
 
-  void render(const Frame& frame, const RenderStyle& style, Image& image) {
+  void render(const Frame& frame, const RenderStyle& style, Image& image, detail::HistoryState* history) {
     if (style.width < 1 || style.height < 1 || style.width > max_image_side || style.height > max_image_side)
       throw RenderError("renderer: image size " + std::to_string(style.width) + "x" + std::to_string(style.height) +
                         " is outside 1 to " + std::to_string(max_image_side) + " px");
-    disks.build(frame, style, max_point_size);
+    const detail::PageLayout layout = detail::page_layout(style, page.fonts());
+    disks.build(frame, style, max_point_size, history);
     context.bind(1, 1);  // another renderer on this thread may have made its own context current
     bind_target(style.width, style.height);
     glViewport(0, 0, style.width, style.height);
@@ -142,13 +147,20 @@ struct Renderer::Impl {
       glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances.size() - points),
                                         static_cast<GLuint>(points));
     }
-    image.width = style.width;
-    image.height = style.height;
-    image.rgba.resize(static_cast<std::size_t>(style.width) * static_cast<std::size_t>(style.height) * 4);
+    image.width = layout.width;
+    image.height = layout.height;
+    image.rgba.resize(static_cast<std::size_t>(layout.width) * static_cast<std::size_t>(layout.height) * 4);
+    // The box area straight into its place on the page, rows of the page's width.
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, style.width, style.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    glPixelStorei(GL_PACK_ROW_LENGTH, layout.width == style.width ? 0 : layout.width);
+    const std::size_t offset = (static_cast<std::size_t>(layout.box.y) * static_cast<std::size_t>(layout.width) +
+                                static_cast<std::size_t>(layout.box.x)) * 4;
+    glReadPixels(0, 0, style.width, style.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data() + offset);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
     if (const GLenum error = glGetError(); error != GL_NO_ERROR)
       throw RenderError("renderer: OpenGL error " + std::to_string(error));
+    page.draw(image, layout, style, frame, disks, history);
+    if (history) history->done(frame);
   }
 };
 
@@ -156,9 +168,20 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
 Renderer::~Renderer() = default;
 Image Renderer::render(const Frame& frame, const RenderStyle& style) {
   Image image;
-  impl_->render(frame, style, image);
+  impl_->render(frame, style, image, nullptr);
   return image;
 }
-void Renderer::render(const Frame& frame, const RenderStyle& style, Image& image) { impl_->render(frame, style, image); }
+void Renderer::render(const Frame& frame, const RenderStyle& style, Image& image) {
+  impl_->render(frame, style, image, nullptr);
+}
+void Renderer::render(const Frame& frame, const RenderStyle& style, Image& image, FrameHistory* history) {
+  impl_->render(frame, style, image, history ? &history->state() : nullptr);
+}
+
+PageSize page_size(const RenderStyle& style) {
+  detail::Fonts fonts;
+  const detail::PageLayout layout = detail::page_layout(style, fonts);
+  return {layout.width, layout.height};
+}
 
 }  // namespace granmovie::render

@@ -6,19 +6,74 @@
 #include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
+#include <unordered_map>
+#include <vector>
 
 namespace granmovie::render {
+namespace {
+
+// The code points of UTF-8 text; a byte that does not start a valid UTF-8
+// sequence is taken as Latin-1 (text written before UTF-8 was read).
+std::vector<char32_t> code_points(const std::string& text) {
+  std::vector<char32_t> out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const int extra = c >= 0xC2 && c <= 0xDF ? 1 : c >= 0xE0 && c <= 0xEF ? 2 : c >= 0xF0 && c <= 0xF4 ? 3 : 0;
+    bool valid = extra > 0;
+    char32_t cp = extra == 3 ? c & 0x07u : extra == 2 ? c & 0x0Fu : c & 0x1Fu;
+    for (int k = 1; valid && k <= extra; ++k) {
+      if (i + static_cast<std::size_t>(k) >= text.size()) {
+        valid = false;
+        break;
+      }
+      const auto next = static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]);
+      if ((next & 0xC0) != 0x80) valid = false;
+      cp = (cp << 6) | (next & 0x3Fu);
+    }
+    if (valid) {
+      out.push_back(cp);
+      i += static_cast<std::size_t>(extra) + 1;
+    } else {
+      out.push_back(c);
+      ++i;
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 struct Font::Impl {
   FT_Library library = nullptr;
   FT_Face face = nullptr;
+  // Rendered glyphs, kept: a movie sets the same few characters in every
+  // frame, and FreeType's rasteriser costs tens of microseconds a glyph.
+  struct Glyph {
+    int left = 0, top = 0, width = 0, rows = 0, advance = 0;  // px
+    std::vector<std::uint8_t> alpha;                          // rows x width coverage
+  };
+  mutable std::unordered_map<char32_t, Glyph> glyphs;
   ~Impl() {
     if (face) FT_Done_Face(face);
     if (library) FT_Done_FreeType(library);
   }
-  FT_GlyphSlot load(unsigned char c) const {
+  const Glyph& load(char32_t c) const {
+    if (const auto found = glyphs.find(c); found != glyphs.end()) return found->second;
     if (FT_Load_Char(face, c, FT_LOAD_RENDER)) throw RenderError("FreeType: cannot render a glyph");
-    return face->glyph;
+    const FT_GlyphSlot g = face->glyph;
+    const FT_Bitmap& bm = g->bitmap;
+    Glyph glyph;
+    glyph.left = g->bitmap_left;
+    glyph.top = g->bitmap_top;
+    glyph.width = static_cast<int>(bm.width);
+    glyph.rows = static_cast<int>(bm.rows);
+    glyph.advance = static_cast<int>(g->advance.x >> 6);
+    glyph.alpha.resize(static_cast<std::size_t>(glyph.width) * static_cast<std::size_t>(glyph.rows));
+    for (unsigned row = 0; row < bm.rows; ++row)
+      for (unsigned col = 0; col < bm.width; ++col)
+        glyph.alpha[row * bm.width + col] = bm.buffer[row * static_cast<unsigned>(bm.pitch) + col];
+    return glyphs.emplace(c, std::move(glyph)).first->second;
   }
 };
 
@@ -33,30 +88,33 @@ Font::Font(const std::filesystem::path& file, int pixel_size) : impl_(std::make_
 Font::~Font() = default;
 
 int Font::line_height() const { return static_cast<int>(impl_->face->size->metrics.height >> 6); }
+int Font::ascender() const { return static_cast<int>(impl_->face->size->metrics.ascender >> 6); }
 
 int Font::text_width(const std::string& text) const {
   long width = 0;
-  for (unsigned char c : text) width += impl_->load(c)->advance.x >> 6;
+  for (char32_t c : code_points(text)) width += impl_->load(c).advance;
   return static_cast<int>(width);
 }
 
 void Font::draw(Image& image, int x, int y, const std::string& text, Rgb color) const {
-  const int ascender = static_cast<int>(impl_->face->size->metrics.ascender >> 6);
+  const int ascender = this->ascender();
   int pen = x;
-  for (unsigned char c : text) {
-    const FT_GlyphSlot g = impl_->load(c);
-    const FT_Bitmap& bm = g->bitmap;
-    for (unsigned row = 0; row < bm.rows; ++row)
-      for (unsigned col = 0; col < bm.width; ++col) {
-        const int px = pen + g->bitmap_left + static_cast<int>(col);
-        const int py = y + ascender - g->bitmap_top + static_cast<int>(row);
-        if (px < 0 || py < 0 || px >= image.width || py >= image.height) continue;
-        const int alpha = bm.buffer[row * static_cast<unsigned>(bm.pitch) + col];
+  const std::uint8_t rgb[3] = {color.r, color.g, color.b};
+  for (char32_t c : code_points(text)) {
+    const Impl::Glyph& g = impl_->load(c);
+    for (int row = 0; row < g.rows; ++row) {
+      const int py = y + ascender - g.top + row;
+      if (py < 0 || py >= image.height) continue;
+      for (int col = 0; col < g.width; ++col) {
+        const int px = pen + g.left + col;
+        if (px < 0 || px >= image.width) continue;
+        const int alpha = g.alpha[static_cast<std::size_t>(row) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(col)];
+        if (alpha == 0) continue;
         std::uint8_t* p = image.pixel(px, py);
-        const std::uint8_t rgb[3] = {color.r, color.g, color.b};
         for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>((rgb[k] * alpha + p[k] * (255 - alpha) + 127) / 255);
       }
-    pen += static_cast<int>(g->advance.x >> 6);
+    }
+    pen += g.advance;
   }
 }
 

@@ -21,8 +21,10 @@ render::PngOptions png_options(const std::string& title, double time, int compre
 }
 
 void write_snapshot(render::Renderer& renderer, const Frame& frame, const render::RenderStyle& style,
-                    const std::string& title, const std::filesystem::path& path) {
-  render::write_png(path, renderer.render(frame, style), png_options(title, frame.time));
+                    const std::string& title, const std::filesystem::path& path, render::FrameHistory* history) {
+  render::Image image;
+  renderer.render(frame, style, image, history);
+  render::write_png(path, image, png_options(title, frame.time));
 }
 
 render::Image labelled_grid(const std::vector<render::Image>& panels, const std::vector<std::string>& labels,
@@ -43,19 +45,20 @@ render::Image labelled_grid(const std::vector<render::Image>& panels, const std:
   return out;
 }
 
+render::RenderStyle movie_style(const scene::SceneFile& scene) {
+  render::RenderStyle style = scene.style;
+  style.overlay = scene.output.overlay;
+  style.title = scene.title;
+  return style;
+}
+
 MovieSink::MovieSink(const std::filesystem::path& path, const scene::SceneFile& scene,
                      const render::MovieOptions& options)
-    : style_(scene.style),
-      overlay_(scene.output.overlay),
-      title_(scene.title),
-      font_(overlay_ == render::Overlay::None
-                ? nullptr
-                : std::make_unique<render::Font>(render::default_font_path(), std::max(12, style_.height / 32))),
-      encoder_(path, style_.width, style_.height, options) {}
+    : style_(movie_style(scene)),
+      encoder_(path, render::page_size(style_).width, render::page_size(style_).height, options) {}
 
 void MovieSink::add(render::Renderer& renderer, const Frame& frame) {
-  renderer.render(frame, style_, image_);
-  if (font_) render::draw_overlay(image_, *font_, render::overlay_text(overlay_, frame.time, title_));
+  renderer.render(frame, style_, image_, &history_);
   encoder_.add(image_);
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "granmovie/frame.hpp"
+#include "granmovie/render/frame_history.hpp"
 #include "granmovie/render/image.hpp"
 #include "granmovie/render/movie_encoder.hpp"
 #include "granmovie/render/overlay.hpp"
@@ -20,15 +21,20 @@ namespace granmovie::tools {
 
 // tEXt chunks of a figure: its title, the simulated time (s), the program.
 render::PngOptions png_options(const std::string& title, double time, int compression = 1);
-// Renders a frame and writes it as PNG.
+// Renders a frame and writes it as PNG; with a history, as a frame of that
+// sequence (the movie's colour range, labels and running means).
 void write_snapshot(render::Renderer& renderer, const Frame& frame, const render::RenderStyle& style,
-                    const std::string& title, const std::filesystem::path& path);
+                    const std::string& title, const std::filesystem::path& path, render::FrameHistory* history = nullptr);
 // Panels in a grid (columns given), each with its label set above it.
 render::Image labelled_grid(const std::vector<render::Image>& panels, const std::vector<std::string>& labels,
                             int columns);
 
-// Frames rendered in a scene's style, overlaid with the simulated time and/or
-// title, and encoded.
+// The look of a scene's movie frames: its style with the simulated time
+// and/or title of [output] overlay (snapshots have none).
+render::RenderStyle movie_style(const scene::SceneFile& scene);
+
+// Frames rendered in a scene's movie style (movie_style) and encoded, as one
+// sequence: a colour means the same in every frame (render::FrameHistory).
 class MovieSink {
  public:
   // Opens the movie file at once (so a bad path fails before the run starts).
@@ -37,12 +43,13 @@ class MovieSink {
   std::filesystem::path finish();
   std::filesystem::path finish_partial();  // a stopped run's movie: keeps the ".partial" name
   long long frames() const { return encoder_.frames(); }
+  // The movie's history, which a run's snapshots share so that they look
+  // like the movie's frames.
+  render::FrameHistory& history() { return history_; }
 
  private:
   render::RenderStyle style_;
-  render::Overlay overlay_;
-  std::string title_;
-  std::unique_ptr<render::Font> font_;
+  render::FrameHistory history_;
   render::MovieEncoder encoder_;
   render::Image image_;  // the frame being drawn, reused from frame to frame
 };

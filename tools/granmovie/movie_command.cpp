@@ -1,4 +1,4 @@
-// granmovie movie RUN.h5 -o OUT.mp4 [--fps F] [--crf C] [--preset P] [--overlay O] [--set render.key=value]...
+// granmovie movie RUN.h5 -o OUT.mp4 [--fps F] [--crf C] [--preset P] [--tune T] [--overlay O] [--set render.key=value]...
 // Re-renders the stored frames of a run into a movie.
 
 #include <iostream>
@@ -17,7 +17,7 @@ struct MovieOptions {
   std::string run, output;
   std::optional<double> fps;
   std::optional<int> crf;
-  std::optional<std::string> preset, overlay;
+  std::optional<std::string> preset, tune, overlay;
   std::vector<std::string> overrides;
 };
 
@@ -33,6 +33,7 @@ int make_movie(const MovieOptions& o) {
   if (o.fps) options.fps = *o.fps;
   if (o.crf) options.crf = *o.crf;
   if (o.preset) options.preset = *o.preset;
+  if (o.tune) options.tune = *o.tune;
   render::check_movie_options(o.output, options);
   render::Renderer renderer;
   MovieSink movie(o.output, run.scene(), options);
@@ -63,8 +64,10 @@ Command add_movie_command(CLI::App& app) {
   cmd->add_option("--fps", o->fps, "Frames per second (default: the scene's output.fps)");
   cmd->add_option("--crf", o->crf, "H.264 quality, 0 (lossless) to 51 (default 18)");
   cmd->add_option("--preset", o->preset, "libx264 preset, ultrafast ... placebo (default ultrafast)");
+  cmd->add_option("--tune", o->tune, "libx264 tune: none, animation, stillimage, film, ... (default: the scene's output.tune)");
   cmd->add_option("--overlay", o->overlay, "Text on the frames: none, time, title, both (default time)");
-  cmd->add_option("--set", o->overrides, "Override a key of the look: render.*, species.NAME.color, title, output.overlay");
+  cmd->add_option("--set", o->overrides, "Override a key of the look: render.*, species.NAME.color, title, output.overlay, "
+                  "output.overlay_position, output.overlay_opacity, output.layout");
   return [o] { return make_movie(*o); };
 }
 

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "figures.hpp"
 #include "granmovie/io/run_reader.hpp"
+#include "granmovie/render/frame_history.hpp"
 #include "granmovie/render/renderer.hpp"
 #include "run_files.hpp"
 #include "terminal.hpp"
@@ -48,13 +49,27 @@ int render_frames(const RenderOptions& o) {
   }
   render::Renderer renderer;
   const auto& stop = install_stop_handlers();
+  // A frame looks as it does in the run's movie: the frames before it are
+  // taken into the history first, as far as the style needs them (the
+  // first, for an automatic colour range; all, for cluster labels and the
+  // profiles' running mean).
+  const auto& style = run.scene().style;
+  render::FrameHistory history;
+  const auto need = render::history_need(style);
+  const std::size_t before = need == render::HistoryNeed::EveryFrame ? which.front()
+                             : need == render::HistoryNeed::FirstFrame ? std::min<std::size_t>(1, which.front())
+                                                                       : 0;
+  for (std::size_t k = 0; k < before; ++k) {
+    if (stop) return 128 + stop_signal();
+    history.observe(run.frame(k), style);
+  }
   for (std::size_t k : which) {
     if (stop) {
       report("render", "stopped after " + std::to_string(k) + " of " + std::to_string(which.size()) + " frames");
       return 128 + stop_signal();
     }
     const auto path = o.all ? numbered(o.output, k) : std::filesystem::path(o.output);
-    write_snapshot(renderer, run.frame(k), run.scene().style, run.scene().title, path);
+    write_snapshot(renderer, run.frame(k), style, run.scene().title, path, &history);
   }
   return 0;
 }

@@ -10,10 +10,12 @@ void check_look_overrides(const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) {
     const std::string key = o.substr(0, o.find('='));
     const bool look = key.rfind("render.", 0) == 0 || key == "title" || key == "output.overlay" ||
+                      key == "output.overlay_position" || key == "output.overlay_opacity" || key == "output.layout" ||
                       (key.rfind("species.", 0) == 0 && key.size() > 6 && key.substr(key.size() - 6) == ".color");
     if (!look)
       throw UsageError("--set " + o + ": only the look can change here (render.*, species.NAME.color, title, "
-                       "output.overlay); the physics is what the run stored");
+                       "output.overlay, output.overlay_position, output.overlay_opacity, output.layout); the physics is what "
+                       "the run stored");
   }
 }
 

@@ -184,16 +184,22 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   if (scene.frame_interval && !output.movie.empty())
     movie = std::make_unique<MovieSink>(dir / output.movie, file, output.movie_options);
   std::unique_ptr<render::Renderer> renderer;  // made on the worker thread, which owns its GL context
+  // The snapshots are frames of the run's sequence: with a movie, of the
+  // movie's own (the same colour range, labels and running means).
+  render::FrameHistory snapshot_history;
+  render::FrameHistory& history = movie ? movie->history() : snapshot_history;
   Frame last;
   auto draw = [&](const Frame& f) {
     if (!renderer) renderer = std::make_unique<render::Renderer>();
     if (snapshots) {
       for (std::size_t k = 0; k < output.snapshot_times.size(); ++k)
         if (std::abs(f.time - output.snapshot_times[k]) <= 0.5 * *scene.frame_interval * (1 + 1e-9))
-          write_snapshot(*renderer, f, file.style, file.title, dir / numbered(output.snapshot, k));
+          write_snapshot(*renderer, f, file.style, file.title, dir / numbered(output.snapshot, k), &history);
       last = f;
     }
     if (movie) movie->add(*renderer, f);
+    // Without a movie the snapshots' history still sees every frame.
+    else if (render::history_need(file.style) != render::HistoryNeed::None) history.observe(f, file.style);
   };
   std::unique_ptr<FramePipeline> pictures;
   if (snapshots || movie) pictures = std::make_unique<FramePipeline>(draw);
@@ -272,7 +278,7 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   }
 
   if (snapshots && last.size() > 0)  // the workers are done
-    write_snapshot(*renderer, last, file.style, file.title, dir / output.snapshot);
+    write_snapshot(*renderer, last, file.style, file.title, dir / output.snapshot, &history);
   if (!options.quiet) {
     print_summary(*simulation, simulation->stats(), written);
     if (movie) std::cout << "  wrote " << movie_file.string() << " (" << movie->frames() << " frames)\n";

@@ -27,15 +27,19 @@ struct MovieOptions {
   double fps = 30;
   int crf = 18;                     // H.264 constant rate factor, 0 (lossless) .. 51
   std::string preset = "ultrafast"; // libx264 preset
+  std::string tune = "none";        // libx264 tune, or "none"
 };
 
 // What a movie may be: the libx264 presets, fastest first; the containers
 // (lower-case file extensions); frame rate and CRF ranges.
 const std::vector<std::string>& movie_presets();
+// "none" and libx264's tunes: "film", "animation", "grain", "stillimage",
+// "psnr", "ssim", "fastdecode", "zerolatency".
+const std::vector<std::string>& movie_tunes();
 const std::vector<std::string>& movie_containers();
 inline constexpr double max_fps = 240;
 inline constexpr int max_crf = 51;
-// Throws RenderError naming the problem (fps, crf, preset, container).
+// Throws RenderError naming the problem (fps, crf, preset, tune, container).
 void check_movie_options(const std::filesystem::path& path, const MovieOptions& options);
 
 // Where an unfinished movie is: "dir/clip.mp4" -> "dir/clip.partial.mp4".

@@ -2,7 +2,7 @@
 // Renderer: draws a Frame off screen with OSMesa (llvmpipe, OpenGL core
 // profile) into an Image.
 //
-// Geometry (docs/run-file.md, "Image geometry"): the box fills the image, x left to right, z
+// Geometry (docs/figures-and-movies.md, "Image geometry"): the box fills the image, x left to right, z
 // bottom to top; a disk at (x, z) of radius a covers the pixels whose centres
 // lie within a * scale of its centre, with an anti-aliased edge one pixel wide
 // (coverage = clamp(a*scale - d + 1/2, 0, 1) at distance d; below a radius of
@@ -19,13 +19,17 @@
 // wherever one disk covers a pixel; where two do (touching disks), sprites
 // composite in drawing order and the grid pass adds the coverages.
 
+#include <array>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "granmovie/frame.hpp"
 #include "granmovie/render/error.hpp"
 #include "granmovie/render/image.hpp"
+#include "granmovie/render/look.hpp"
+#include "granmovie/render/overlay.hpp"
 #include "granmovie/render/rgb.hpp"
 
 namespace granmovie::render {
@@ -51,6 +55,49 @@ struct RenderStyle {
   bool antialias = true;             // false: a pixel is covered or not (disks only)
   DiskPass disk_pass = DiskPass::Automatic;
 
+  // Colour by a property (look.hpp): the colormap's colour at each disk's
+  // value, between range[0] and range[1] (in the quantity's unit); without
+  // a range, from 0 to the first frame's 99th percentile (cluster sizes:
+  // from 1 to the number of disks), then fixed for a FrameHistory's frames.
+  ColorBy color_by = ColorBy::Species;
+  Colormap colormap = Colormap::Viridis;
+  std::optional<std::array<double, 2>> range;  // lo < hi; lo > 0 on a log scale
+  std::optional<ColorScale> scale;             // default: log for cluster sizes, else linear
+  std::optional<bool> colorbar;                // default: on when colouring by a property (not by label)
+  std::optional<double> neighbourhood;         // m, > 0; local area fraction within it; default 4 x the largest radius
+  std::optional<double> cluster_gap;           // m, > 0; contact: distance < a_i + a_j + gap; default the smallest radius / 10
+  ClusterColors cluster_colors = ClusterColors::Size;
+
+  // The part of the periodic plane drawn (docs/figures-and-movies.md, "Image
+  // geometry"): the box, or the region {x0, z0, x1, z1} (m; x1 < x0 or a
+  // negative x0 crosses the edge), or tile[0] x tile[1] periodic images of
+  // the box side by side. The view fills the width x height px box area.
+  std::optional<std::array<double, 4>> region;
+  std::array<int, 2> tile{1, 1};
+
+  // Beside the box: the profiles panel (density, and temperature, of each
+  // species against Z = z / a_L, this frame's and the running mean over a
+  // FrameHistory's frames) in profile_bins bins over the box height.
+  Layout layout = Layout::Frame;
+  Panel panel = Panel::Density;
+  int profile_bins = 40;
+  std::vector<std::string> species_name;  // the panel's legend; "species K" beyond the list
+
+  // The simulated time and title (movie frames): none by default; in a
+  // margin above the box, or over a corner of it on a white plate of
+  // `overlay_opacity` (0 transparent .. 1 opaque).
+  Overlay overlay = Overlay::None;
+  std::string title;
+  OverlayPosition overlay_position = OverlayPosition::Margin;
+  double overlay_opacity = 1.0;
+
+  bool by_property() const { return color_by != ColorBy::Species; }
+  bool by_label() const { return color_by == ColorBy::Cluster && cluster_colors == ClusterColors::Label; }
+  ColorScale color_scale() const {
+    return scale.value_or(color_by == ColorBy::Cluster ? ColorScale::Log : ColorScale::Linear);
+  }
+  bool shows_colorbar() const { return colorbar.value_or(by_property() && !by_label()); }
+
   Rgb color_of(std::size_t species) const {
     return species < species_color.size() ? species_color[species] : default_species_color(species);
   }
@@ -59,6 +106,17 @@ struct RenderStyle {
     return species == 0 ? Rgb{0, 0, 0} : Rgb{200, 200, 200};
   }
 };
+
+// The size of the images a style makes: the box area (width x height) and
+// the margins beside it (colour bar, profiles panel, the time and title).
+// Known before any frame is drawn, so that a movie can be opened first.
+struct PageSize {
+  int width = 0, height = 0;
+  friend bool operator==(const PageSize&, const PageSize&) = default;
+};
+PageSize page_size(const RenderStyle& style);
+
+class FrameHistory;
 
 // One renderer per thread: it makes its OSMesa context current on the
 // calling thread at every render.
@@ -74,6 +132,10 @@ class Renderer {
   // (A fresh 4 MB image per frame can cost more than the drawing: when the
   // allocator returns it to the system, each frame page-faults it back in.)
   void render(const Frame& frame, const RenderStyle& style, Image& image);
+  // One frame of a sequence (a movie, `render --all`): the colour range
+  // fixed at the first, clusters keeping their labels, the profiles' running
+  // mean (frame_history.hpp). Without a history each frame stands alone.
+  void render(const Frame& frame, const RenderStyle& style, Image& image, FrameHistory* history);
 
  private:
   struct Impl;

@@ -17,8 +17,9 @@ class Font {
   Font(const Font&) = delete;
   Font& operator=(const Font&) = delete;
 
-  int text_width(const std::string& text) const;  // px, ASCII/Latin-1 text
+  int text_width(const std::string& text) const;  // px; UTF-8 text (a byte that is not UTF-8: Latin-1)
   int line_height() const;
+  int ascender() const;  // px from a line's top to its baseline
   // Draws text with its top-left corner at (x, y), anti-aliased over the image.
   void draw(Image& image, int x, int y, const std::string& text, Rgb color) const;
 

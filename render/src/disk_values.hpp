@@ -1,0 +1,41 @@
+#pragma once
+// The quantities disks are coloured by, computed from a Frame on the CPU
+// (no GL; tested alone): speed, kinetic energy, the local area fraction
+// around each disk, and clusters of disks in contact. Neighbours are found
+// in a periodic grid of cells no smaller than the reach asked for, so each
+// costs O(N) (9 cells per disk) at any density.
+
+#include <cstdint>
+#include <vector>
+
+#include "granmovie/frame.hpp"
+
+namespace granmovie::render::detail {
+
+// |v| per disk (m/s). Throws RenderError when the frame has no velocities.
+void speeds(const Frame& frame, std::vector<double>& out);
+// m |v|^2 / 2 per disk (mass-unit (m/s)^2). Throws RenderError when the
+// frame has no velocities or no masses.
+void kinetic_energies(const Frame& frame, std::vector<double>& out);
+// Per disk i: the area of the disks whose centres lie within `radius` (m) of
+// its centre, itself included, over the circle's area pi radius^2
+// (periodic). `radius` must be below half the box's smaller side.
+void local_area_fractions(const Frame& frame, double radius, std::vector<double>& out);
+
+// Groups of disks connected by contacts, a contact being a centre distance
+// below a_i + a_j + gap (periodic), found by union-find.
+struct Clusters {
+  std::vector<std::int32_t> group;  // per disk: its group, 0 .. groups - 1, numbered by first disk
+  std::vector<std::int32_t> size;   // per group: its number of disks
+};
+void find_clusters(const Frame& frame, double gap, Clusters& out);
+
+// Labels that stay with clusters from frame to frame: each group of two or
+// more disks takes the label of the previous frame's cluster it shares most
+// disks with (the largest overlaps served first; a label goes to one group
+// only), or a new label (next_label, counted up). Disks alone get -1.
+// `labels` holds the previous frame's label per disk on entry (empty: none)
+// and this frame's on return.
+void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, std::int64_t& next_label);
+
+}  // namespace granmovie::render::detail
