@@ -2,6 +2,9 @@
 
 extern "C" {
 #include <libavcodec/avcodec.h>
+#include <libavfilter/avfilter.h>
+#include <libavfilter/buffersink.h>
+#include <libavfilter/buffersrc.h>
 #include <libavformat/avformat.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
@@ -9,6 +12,7 @@ extern "C" {
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "output_target.hpp"
@@ -84,6 +88,13 @@ struct MovieEncoder::Impl {
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
   SwsContext* scaler = nullptr;
+  // GIF: each frame's own palette, made by libavfilter's palettegen and
+  // applied by paletteuse (buffer -> split -> palettegen/paletteuse -> sink).
+  AVFilterGraph* graph = nullptr;
+  AVFilterContext* source = nullptr;
+  AVFilterContext* sink = nullptr;
+  AVFrame* rgba = nullptr;      // the image handed to the graph
+  AVFrame* filtered = nullptr;  // a paletted frame from the graph
   std::vector<std::uint8_t> padded_rgba;
   long long count = 0;
   bool header_written = false, finished = false;
@@ -93,6 +104,9 @@ struct MovieEncoder::Impl {
   }
 
   ~Impl() {
+    avfilter_graph_free(&graph);
+    av_frame_free(&rgba);
+    av_frame_free(&filtered);
     sws_freeContext(scaler);
     av_packet_free(&packet);
     av_frame_free(&frame);
@@ -115,6 +129,56 @@ struct MovieEncoder::Impl {
       packet->stream_index = stream->index;
       code = av_interleaved_write_frame(format, packet);  // takes the packet's reference
       if (code < 0) fail("writing the movie (disk full?)", code);
+    }
+  }
+
+  // The palette graph for a GIF of w x h RGBA frames.
+  void make_palette_graph(const std::string& dither) {
+    graph = avfilter_graph_alloc();
+    rgba = av_frame_alloc();
+    filtered = av_frame_alloc();
+    if (!graph || !rgba || !filtered) throw RenderError(final_path.string() + ": out of memory");
+    char args[200];
+    std::snprintf(args, sizeof args, "video_size=%dx%d:pix_fmt=%d:time_base=%d/%d:pixel_aspect=1/1", coded_width,
+                  coded_height, static_cast<int>(AV_PIX_FMT_RGBA), codec->time_base.num, codec->time_base.den);
+    int code = avfilter_graph_create_filter(&source, avfilter_get_by_name("buffer"), "in", args, nullptr, graph);
+    if (code < 0) fail("making the GIF palette filter (buffer)", code);
+    code = avfilter_graph_create_filter(&sink, avfilter_get_by_name("buffersink"), "out", nullptr, nullptr, graph);
+    if (code < 0) fail("making the GIF palette filter (buffersink)", code);
+    const AVPixelFormat formats[] = {AV_PIX_FMT_PAL8, AV_PIX_FMT_NONE};
+    code = static_cast<int>(av_opt_set_int_list(sink, "pix_fmts", formats, AV_PIX_FMT_NONE, AV_OPT_SEARCH_CHILDREN));
+    if (code < 0) fail("making the GIF palette filter (pixel format)", code);
+    AVFilterInOut* outputs = avfilter_inout_alloc();
+    AVFilterInOut* inputs = avfilter_inout_alloc();
+    if (!outputs || !inputs) {
+      avfilter_inout_free(&outputs);
+      avfilter_inout_free(&inputs);
+      throw RenderError(final_path.string() + ": out of memory");
+    }
+    outputs->name = av_strdup("in");
+    outputs->filter_ctx = source;
+    inputs->name = av_strdup("out");
+    inputs->filter_ctx = sink;
+    // stats_mode=single: a palette of each frame's own colours; new=1: each
+    // frame mapped with its own palette (the GIF's local colour tables).
+    const std::string description =
+        "split[a][b];[a]palettegen=stats_mode=single:reserve_transparent=0[p];[b][p]paletteuse=new=1:dither=" + dither;
+    code = avfilter_graph_parse_ptr(graph, description.c_str(), &inputs, &outputs, nullptr);
+    avfilter_inout_free(&outputs);
+    avfilter_inout_free(&inputs);
+    if (code < 0) fail("making the GIF palette filter", code);
+    code = avfilter_graph_config(graph, nullptr);
+    if (code < 0) fail("making the GIF palette filter", code);
+  }
+
+  // Every paletted frame the graph has ready, to the encoder.
+  void drain_graph() {
+    while (true) {
+      const int code = av_buffersink_get_frame(sink, filtered);
+      if (code == AVERROR(EAGAIN) || code == AVERROR_EOF) return;
+      if (code < 0) fail("choosing a GIF palette", code);
+      send(filtered);
+      av_frame_unref(filtered);
     }
   }
 };
@@ -151,7 +215,8 @@ MovieEncoder::MovieEncoder(const std::filesystem::path& path, int width, int hei
   s.codec->height = s.coded_height;
   s.codec->time_base = av_inv_q(rate);
   s.codec->framerate = rate;
-  s.codec->pix_fmt = gif ? AV_PIX_FMT_RGB8 : AV_PIX_FMT_YUV420P;
+  const bool palette = gif && !options.gif_fixed_palette;
+  s.codec->pix_fmt = palette ? AV_PIX_FMT_PAL8 : gif ? AV_PIX_FMT_RGB8 : AV_PIX_FMT_YUV420P;
   if (s.format->oformat->flags & AVFMT_GLOBALHEADER) s.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* settings = nullptr;
   if (!gif) {
@@ -167,14 +232,18 @@ MovieEncoder::MovieEncoder(const std::filesystem::path& path, int width, int hei
   s.stream->time_base = s.codec->time_base;
   s.stream->avg_frame_rate = rate;
 
-  s.frame->format = s.codec->pix_fmt;
-  s.frame->width = s.coded_width;
-  s.frame->height = s.coded_height;
-  code = av_frame_get_buffer(s.frame, 0);
-  if (code < 0) s.fail("allocating a frame", code);
-  s.scaler = sws_getContext(s.coded_width, s.coded_height, AV_PIX_FMT_RGBA, s.coded_width, s.coded_height,
-                            s.codec->pix_fmt, SWS_POINT, nullptr, nullptr, nullptr);
-  if (!s.scaler) throw RenderError(path.string() + ": cannot set up the colour conversion");
+  if (palette) {
+    s.make_palette_graph(options.gif_dither);
+  } else {
+    s.frame->format = s.codec->pix_fmt;
+    s.frame->width = s.coded_width;
+    s.frame->height = s.coded_height;
+    code = av_frame_get_buffer(s.frame, 0);
+    if (code < 0) s.fail("allocating a frame", code);
+    s.scaler = sws_getContext(s.coded_width, s.coded_height, AV_PIX_FMT_RGBA, s.coded_width, s.coded_height,
+                              s.codec->pix_fmt, SWS_POINT, nullptr, nullptr, nullptr);
+    if (!s.scaler) throw RenderError(path.string() + ": cannot set up the colour conversion");
+  }
 
   code = avio_open(&s.format->pb, s.partial_path.c_str(), AVIO_FLAG_WRITE);
   if (code < 0) s.fail("cannot create " + s.partial_path.string(), code);
@@ -214,6 +283,20 @@ void MovieEncoder::add(const Image& image) {
     }
     source = s.padded_rgba.data();
   }
+  if (s.graph) {
+    // The image itself, lent to the graph (which copies what it keeps).
+    s.rgba->format = AV_PIX_FMT_RGBA;
+    s.rgba->width = s.coded_width;
+    s.rgba->height = s.coded_height;
+    s.rgba->data[0] = const_cast<std::uint8_t*>(source);
+    s.rgba->linesize[0] = stride;
+    s.rgba->pts = s.count++;
+    const int code = av_buffersrc_write_frame(s.source, s.rgba);
+    s.rgba->data[0] = nullptr;
+    if (code < 0) s.fail("choosing a GIF palette", code);
+    s.drain_graph();
+    return;
+  }
   int code = av_frame_make_writable(s.frame);
   if (code < 0) s.fail("preparing a frame", code);
   const std::uint8_t* planes[1] = {source};
@@ -232,6 +315,11 @@ std::filesystem::path MovieEncoder::close(bool complete) {
   if (s.finished) return s.closed_path;
   s.finished = true;
   s.closed_path = s.partial_path;
+  if (s.graph) {
+    const int end = av_buffersrc_add_frame(s.source, nullptr);  // the end of the stream
+    if (end < 0) s.fail("choosing a GIF palette", end);
+    s.drain_graph();
+  }
   s.send(nullptr);
   int code = av_write_trailer(s.format);
   if (code < 0) s.fail("writing the trailer", code);

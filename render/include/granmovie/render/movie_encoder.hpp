@@ -2,8 +2,8 @@
 // MovieEncoder: images to a movie file with FFmpeg's libraries.
 //
 // The container follows the file name: ".mp4" (and ".mkv", ".mov") hold H.264
-// from libx264 in yuv420p; ".gif" an animated GIF (256-colour 3-3-2 palette,
-// for slides and web pages). yuv420p needs even sizes: an odd width or height
+// from libx264 in yuv420p; ".gif" an animated GIF (each frame with its own
+// 256-colour palette, for slides and web pages). yuv420p needs even sizes: an odd width or height
 // is padded by one column or row repeating the edge, and the padding is
 // reported by padded(). The file is written as "<stem>.partial<ext>" and
 // renamed by finish() only: a failed or stopped encode (finish_partial(), or
@@ -28,6 +28,11 @@ struct MovieOptions {
   int crf = 18;                     // H.264 constant rate factor, 0 (lossless) .. 51
   std::string preset = "ultrafast"; // libx264 preset
   std::string tune = "none";        // libx264 tune, or "none"
+  // GIF: each frame's own 256-colour palette (libavfilter's palettegen and
+  // paletteuse, with this dither), or the fixed 3-3-2 palette of earlier
+  // versions (for comparison: docs/performance.md, Movies).
+  bool gif_fixed_palette = false;
+  std::string gif_dither = "none";
 };
 
 // What a movie may be: the libx264 presets, fastest first; the containers
