@@ -1,10 +1,17 @@
 #!/usr/bin/python3
 """The paper's claims, turned into measured statements with PASS/FAIL.
 
-    claims.py RUNS_DIR OUT.md [--quality draft|standard|paper]
+    claims.py SWEEP_DIR OUT.md [--quality draft|standard|paper]
 
-RUNS_DIR holds one folder per run of the paper, named like the scenes in
-assets/scenes/paper/ (r1.00_T1, r0.99_T9, ...), each with its run.h5.
+SWEEP_DIR is the output of `granmovie sweep` over the paper's scenes (an axis
+`scene` over assets/scenes/paper/, several seeds): its sweep.h5 names each
+point's scene, and runs/ holds every seed's run.h5. Each scene is measured as
+the ensemble of its seeds: profiles averaged over the seeds, errors the
+seed-to-seed standard errors (independent runs, so slow modes are in them).
+At T2/T1 = 1 the two gaps between the lines are equivalent by symmetry
+(Z -> Z + 40): each seed's profiles are folded onto one gap (both gaps
+averaged), which doubles the statistics and takes out the slow exchange of
+large disks between the gaps; claims.md says so.
 Exit status: 0 when every claim passes, 1 when one fails, 2 on bad input. The
 statistical target of paper quality (first row) is reported as PASS or NOT MET
 and does not change the exit status: it judges our runs, not the paper.
@@ -49,9 +56,8 @@ SMALL, LARGE = 0, 1  # species indices in the paper's scenes
 
 # --- loading -------------------------------------------------------------------
 
-def load(folder):
-    """The complete run in FOLDER/run.h5 (a runfile.Run); exits with a message otherwise."""
-    path = os.path.join(folder, "run.h5")
+def load(path):
+    """The complete run in PATH (a runfile.Run); exits with a message otherwise."""
     if not os.path.exists(path):
         sys.exit(f"claims: {path}: missing (run tools/reproduce-paper first)")
     try:
@@ -63,6 +69,26 @@ def load(folder):
     if run.profiles is None:
         sys.exit(f"claims: {path}: the run has no profiles (its scene has no [profiles] table)")
     return run
+
+
+def load_sweep(folder):
+    """{scene name: the ensemble of its seeds} from a sweep over the paper's scenes."""
+    try:
+        sweep, files = runfile.load_sweep(folder)
+    except runfile.RunFileError as e:
+        sys.exit(f"claims: {e}")
+    ensembles = {}
+    for point, paths in zip(sweep.points, files):
+        scene = [w for w in point.split() if w.startswith("scene=")]
+        if not scene:
+            sys.exit(f"claims: {sweep.path}: the sweep has no axis over the paper's scenes")
+        name = os.path.splitext(os.path.basename(scene[0][len("scene="):]))[0]
+        runs = [load(p) for p in paths]
+        ensembles[name] = runfile.ensemble(runs, fold_gaps=runfile.gaps_equivalent(runs[0]))
+    missing = sorted(set(RUNS_T1 + RUNS_R099) - set(ensembles))
+    if missing:
+        sys.exit(f"claims: {sweep.path}: no runs of {', '.join(missing)}")
+    return ensembles
 
 
 # --- the measures ----------------------------------------------------------------
@@ -120,6 +146,9 @@ CONVERGED_GROWTH = 1.4  # largest growth of the mean error from K to K/4 blocks 
 def error_of_rho_l(run):
     """(error / peak, growth, converged) for rho_L.
 
+    Of an ensemble of seeds: the largest over the bins of the seed-to-seed
+    standard error (independent runs: nothing to re-block). Of one run:
+
     The error is the largest over the bins of the standard error from the run's
     K blocks, corrected by the growth factor g = mean error at K/2 blocks / at K
     blocks when g > 1 (blocks shorter than the correlation time understate it).
@@ -127,8 +156,10 @@ def error_of_rho_l(run):
     (a K/4-block error is itself uncertain by about 1/sqrt(2(K/4 - 1)) per bin,
     less over 80 bins); with fewer than 8 blocks there is nothing to compare.
     """
-    blocks = run.profiles.density_blocks
     peak = run.profiles.density[LARGE].max()
+    if getattr(run, "seeds", 1) > 1:
+        return float(np.nanmax(run.profiles.density_error[LARGE]) / peak), 1.0, True
+    blocks = run.profiles.density_blocks
     if blocks is None or blocks.shape[0] < 8:
         return float(run.profiles.density_error[LARGE].max() / peak), 1.0, True
     large = blocks[:, LARGE, :]
@@ -220,7 +251,13 @@ def statistics(runs, percent):
     """Statistical quality of the runs themselves: the error of rho_L, and whether
     the blocks outlast the correlation time (re-blocking)."""
     quality = {name: error_of_rho_l(run) for name, run in runs.runs.items()}
-    text = "; ".join(f"{n} {100 * e:.2f} %" + ("" if ok else f" (not converged: ×{g:.2f})")
+    def how(name):
+        run = runs[name]
+        parts = [f"{run.seeds} seeds"] if getattr(run, "seeds", 1) > 1 else []
+        if getattr(run, "folded", False):
+            parts.append("gaps folded")
+        return f" ({', '.join(parts)})" if parts else ""
+    text = "; ".join(f"{n} {100 * e:.2f} %{how(n)}" + ("" if ok else f" (not converged: ×{g:.2f})")
                      for n, (e, g, ok) in sorted(quality.items()))
     met = max(e for e, _, _ in quality.values()) < percent / 100 and all(ok for _, _, ok in quality.values())
     return text, met
@@ -231,13 +268,17 @@ def gap_share(runs, _):
     equivalent, and large disks move between them over many seconds."""
     shares = []
     for name in RUNS_T1:
-        run = runs[name]
-        blocks = run.profiles.density_blocks
-        if blocks is None:
-            continue
-        gap = (run.Z > Z_HOT) & (run.Z < Z_COLD)
-        share = blocks[:, LARGE, gap].sum(axis=1) / blocks[:, LARGE, :].sum(axis=1)
-        shares.append(f"{name} {share.min():.2f}–{share.max():.2f}")
+        ensemble = runs[name]
+        members = getattr(ensemble, "members", (ensemble,))
+        values = []
+        for run in members:  # every seed's blocks, unfolded
+            blocks = run.profiles.density_blocks
+            if blocks is None:
+                continue
+            gap = (run.Z > Z_HOT) & (run.Z < Z_COLD)
+            values.extend(blocks[:, LARGE, gap].sum(axis=1) / blocks[:, LARGE, :].sum(axis=1))
+        if values:
+            shares.append(f"{name} {min(values):.2f}–{max(values):.2f}")
     return ("; ".join(shares), None) if shares else None
 
 
@@ -325,8 +366,8 @@ CLAIMS = [
           statistics, 3, kind="target",
           below_paper="Statistics ({quality} quality: not held to the {threshold:g} % of the paper quality)"),
     Claim("gap-share",
-          "Observed (T2/T1 = 1): share of the large disks in the gap Z = 15…55 over the blocks "
-          "(0.50 = even); a drifting share is a slow mode that longer blocks must outlast",
+          "Observed (T2/T1 = 1): share of the large disks in the gap Z = 15…55 over the blocks of every seed "
+          "(0.50 = even); a drifting share is the slow mode that folding the two gaps takes out",
           gap_share, None, kind="observation"),
     # T2/T1 = 1: large disks in the cold regions midway between the lines.
     *[Claim(f"peaks-midway-{n}",
@@ -391,7 +432,8 @@ def main():
         print(__doc__, file=sys.stderr)
         return 2
     folder, output = args
-    runs = Runs({name: load(os.path.join(folder, name)) for name in sorted(set(RUNS_T1 + RUNS_R099))}, quality)
+    ensembles = load_sweep(folder)
+    runs = Runs({name: ensembles[name] for name in sorted(set(RUNS_T1 + RUNS_R099))}, quality)
     table = rows(runs, quality)
 
     failed = sum(1 for r in table if r[2] == "FAIL")
@@ -399,7 +441,13 @@ def main():
     judged = sum(1 for r in table if r[2] in ("PASS", "FAIL"))
     with open(output, "w") as out:
         out.write("# The paper's claims, measured\n\n")
-        out.write(f"Runs in `{folder}`; measures defined in `tools/paper/claims.py`. "
+        seeds = sorted({r.seeds for r in runs.runs.values()})
+        out.write(f"Runs in `{folder}`, {'/'.join(map(str, seeds))} seeds per scene: each scene's profiles are the "
+                  "mean over its seeds, and its errors the seed-to-seed standard errors. At T2/T1 = 1 each seed's "
+                  "profiles are folded onto one gap first (both gaps averaged: Z and Z + 40 are equivalent by "
+                  "symmetry), which doubles the statistics and takes out the slow exchange of large disks between "
+                  "the gaps; the unfolded profiles are in `sweep.h5` and `figure2_unfolded.png`. ")
+        out.write(f"Measures defined in `tools/paper/claims.py`. "
                   f"Quality: {quality}. {judged - failed} of {judged} claims pass"
                   + ("; the statistical target is NOT MET (first row)" if any(r[2] == "NOT MET" for r in table) else "")
                   + ".\n\n")

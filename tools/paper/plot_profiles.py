@@ -4,7 +4,12 @@ tau (bottom) of small (left) and large (right) disks against Z = z / a_L,
 several runs overlaid, with bands of one standard error and the reservoir
 heights marked. Reads granmovie run files (HDF5) with runfile.py.
 
-    plot_profiles.py OUT.png RUN.h5 [RUN.h5 ...] [--labels L ...] [--title T]
+    plot_profiles.py OUT.png RUN.h5 [RUN.h5 ...] [--labels L ...] [--title T] [--fold]
+
+A curve may be several runs of one scene with different seeds, given as
+RUN1.h5,RUN2.h5,...: it is their mean, with the seed-to-seed standard error.
+--fold folds each curve whose two gaps between the lines are equivalent
+(two lines half a box apart at one temperature) onto one gap, repeated.
 """
 import argparse
 import os
@@ -30,6 +35,15 @@ def load(path):
     return run
 
 
+def load_curve(argument, fold):
+    """One curve: a run file, or seeds of one scene joined by commas (their ensemble)."""
+    runs = [load(p) for p in argument.split(",")]
+    folded = fold and runfile.gaps_equivalent(runs[0])
+    if len(runs) == 1 and not folded:
+        return runs[0]
+    return runfile.ensemble(runs, fold_gaps=folded)
+
+
 def label_of(run, runs):
     """r = ... when the runs differ in restitution, T2/T1 = ... when they differ in temperatures."""
     def ratio(r):
@@ -53,8 +67,9 @@ def main():
     parser.add_argument("runs", nargs="+")
     parser.add_argument("--labels", nargs="*")
     parser.add_argument("--title", default="")
+    parser.add_argument("--fold", action="store_true", help="fold curves with equivalent gaps onto one gap")
     args = parser.parse_args()
-    runs = [load(p) for p in args.runs]
+    runs = [load_curve(p, args.fold) for p in args.runs]
     if args.labels and len(args.labels) != len(runs):
         sys.exit(f"plot_profiles: {len(args.labels)} labels for {len(runs)} runs")
     labels = args.labels or [label_of(r, runs) for r in runs]
@@ -91,8 +106,14 @@ def main():
         ax.set_xlim(0, first.box[1] / first.a_large)
         ax.grid(alpha=0.3)
     axes[0][1].legend(fontsize=9)
-    if args.title:
-        fig.suptitle(args.title)
+    title = args.title
+    if any(getattr(r, "folded", False) for r in runs):
+        title += (": " if title else "") + "both gaps averaged (Z and Z + L/2, equivalent by symmetry)"
+    seeds = {getattr(r, "seeds", 1) for r in runs}
+    if seeds != {1}:
+        title += f"; mean of {'/'.join(str(k) for k in sorted(seeds))} seeds, bands: seed-to-seed standard error"
+    if title:
+        fig.suptitle(title, fontsize=10)
     fig.savefig(args.output, dpi=120)
 
 

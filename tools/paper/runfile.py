@@ -166,3 +166,108 @@ def load(path):
             stats=stats,
             frame_times=f["frames/time"][:] if "frames/time" in f else np.zeros(0),
         )
+
+
+# --- ensembles of seeds ----------------------------------------------------------
+
+def fold(profiles):
+    """The profiles folded onto one half of the box and repeated: bins b and
+    b + B/2 merged (densities averaged, temperatures weighted by density), as
+    the symmetry Z -> Z + L/2 allows when the two gaps between the lines are
+    equivalent (two lines half a box apart at equal temperatures). Averaging
+    the two gaps doubles the statistics and takes out the slow exchange of
+    disks between them."""
+    def halves(y):
+        h = y.shape[-1] // 2
+        return y[..., :h], y[..., h:2 * h]
+    d1, d2 = halves(profiles.density)
+    t1, t2 = halves(profiles.temperature)
+    density = 0.5 * (d1 + d2)
+    weight = np.maximum(d1 + d2, 1e-300)
+    temperature = (d1 * t1 + d2 * t2) / weight
+    twice = lambda y: np.concatenate([y, y], axis=-1)  # noqa: E731
+    nan = np.full_like(profiles.density, np.nan)
+    return Profiles(z=profiles.z, density=twice(density), density_error=nan, temperature=twice(temperature),
+                    temperature_error=nan, density_blocks=None, samples=profiles.samples, blocks=profiles.blocks)
+
+
+@dataclass
+class Ensemble(Run):
+    """Runs of one scene with different seeds, seen as one run: its profiles
+    are the mean over the seeds, with the seed-to-seed standard error
+    (std with ddof 1 / sqrt(K)); its frames are every seed's."""
+    members: tuple = ()
+    folded: bool = False
+
+    @property
+    def seeds(self):
+        return len(self.members)
+
+    def positions(self):
+        for run in self.members:
+            yield from run.positions()
+
+
+def ensemble(runs, fold_gaps=False):
+    """The Ensemble of runs (at least one) of the same scene but for the seed;
+    fold_gaps: fold each seed's profiles first (see fold)."""
+    runs = list(runs)
+    profiles = [fold(r.profiles) if fold_gaps else r.profiles for r in runs]
+    k = len(runs)
+
+    def mean_and_error(values):
+        values = np.array(values)
+        error = values.std(axis=0, ddof=1) / np.sqrt(k) if k > 1 else np.full(values.shape[1:], np.nan)
+        return values.mean(axis=0), error
+    density, density_error = mean_and_error([p.density for p in profiles])
+    temperature, temperature_error = mean_and_error([p.temperature for p in profiles])
+    first = runs[0]
+    combined = Profiles(z=first.profiles.z, density=density, density_error=density_error, temperature=temperature,
+                        temperature_error=temperature_error, density_blocks=None,
+                        samples=sum(p.samples for p in profiles), blocks=k)
+    stats = {key: sum(r.stats.get(key, 0) for r in runs) for key in first.stats}
+    return Ensemble(path=first.path, complete=all(r.complete for r in runs), format_version=first.format_version,
+                    program_version=first.program_version, scene_text=first.scene_text, scene=first.scene,
+                    box=first.box, species=first.species, particle_species=first.particle_species,
+                    reservoir_z=first.reservoir_z, reservoir_temperature=first.reservoir_temperature,
+                    profiles=combined, series=first.series, stats=stats,
+                    frame_times=np.concatenate([r.frame_times for r in runs]),
+                    members=tuple(runs), folded=fold_gaps)
+
+
+def gaps_equivalent(run):
+    """True when the box's two gaps between its lines are images of each other
+    under Z -> Z + L/2: two lines half a box apart, at one temperature."""
+    z, t = run.reservoir_z, run.reservoir_temperature
+    if len(z) != 2 or t[0] != t[1] or run.profiles is None or len(run.profiles.z) % 2:
+        return False
+    return bool(np.isclose(abs(z[1] - z[0]), 0.5 * run.box[1], rtol=1e-12, atol=0))
+
+
+@dataclass
+class Sweep:
+    path: str
+    points: list      # [P] the point's overrides ("key=value" words)
+    seeds: np.ndarray  # [P, K]
+    complete: bool
+
+
+def load_sweep(folder):
+    """DIR/sweep.h5 of `granmovie sweep`, and the run files of each point:
+    (Sweep, [[run path per seed] per point]). See docs/sweeps.md."""
+    import os
+    path = os.path.join(folder, "sweep.h5")
+    try:
+        f = h5py.File(path, "r")
+    except (FileNotFoundError, OSError) as e:
+        raise RunFileError(f"{path}: cannot read ({e})") from None
+    with f:
+        if _text(f.attrs.get("format", "")) != "granmovie-sweep":
+            raise RunFileError(f'{path}: not a granmovie sweep file (no format = "granmovie-sweep")')
+        points = [_text(p) for p in f["points/overrides"][:]]
+        seeds = f["points/seeds"][:]
+        sweep = Sweep(path=path, points=points, seeds=seeds, complete=int(f.attrs["complete"]) == 1)
+    digits = len(str(max(len(points), 2) - 1))
+    files = [[os.path.join(folder, "runs", f"p{p:0{digits}d}-s{s}", "run.h5") for s in seeds[p]]
+             for p in range(len(points))]
+    return sweep, files
