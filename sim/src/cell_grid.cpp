@@ -54,6 +54,13 @@ std::int32_t CellGrid::remove(std::int32_t cell, std::int32_t slot) {
   return last == slot ? -1 : moved;
 }
 
+void CellGrid::renumber(const std::vector<std::int32_t>& new_index) {
+  for (std::size_t c = 0; c < cell_count(); ++c) {
+    std::int32_t* record = &records_[c * stride_];
+    for (std::int32_t k = 1; k <= record[0]; ++k) record[k] = new_index[static_cast<std::size_t>(record[k])];
+  }
+}
+
 void CellGrid::clear() {
   for (std::size_t c = 0; c < cell_count(); ++c) records_[c * stride_] = 0;
 }

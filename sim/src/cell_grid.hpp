@@ -79,6 +79,8 @@ class CellGrid {
     return {record + 1, static_cast<std::size_t>(record[0])};
   }
   void clear();
+  // Every member m becomes new_index[m] (particles renumbered; places kept).
+  void renumber(const std::vector<std::int32_t>& new_index);
 
   // For checkpoints: the records as they are, and their capacity.
   const std::vector<std::int32_t>& records() const { return records_; }

@@ -2,7 +2,7 @@
 //
 // Saved: everything that is not derived from the scene — the particle arrays
 // (positions, velocities and local clocks, predictions, counters, last
-// contacts, TC clocks), the members of every cell in their order (a scan's
+// contacts, TC clocks, the particles' numbering), the members of every cell in their order (a scan's
 // order decides ties), each particle's band, the random generator, the clock
 // and its origin, the counters, the collapse window, the schedule and both
 // accumulators. Not saved, because they follow from the rest exactly: the
@@ -21,7 +21,7 @@
 namespace granmovie::sim {
 namespace {
 
-constexpr std::uint32_t state_version = 1;
+constexpr std::uint32_t state_version = 2;
 
 // Kinematics as plain values (Eigen's vectors are not trivially copyable).
 struct KinematicsRecord {
@@ -53,6 +53,7 @@ std::vector<std::byte> EventLoop::save() const {
   out.put(p.species);
   out.put(p.last_collision);
   out.put(p.last_contact);
+  out.put(p.id);
   // The cells compactly: their counts, then their members in order.
   std::vector<std::int32_t> counts, members;
   counts.reserve(cells.cell_count());
@@ -108,10 +109,19 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
   in.get(parts.species);
   in.get(parts.last_collision);
   in.get(parts.last_contact);
+  in.get(parts.id);
   const std::size_t count = e.n;
   if (kin.size() != count || parts.pred.size() != count || parts.mass.size() != count ||
-      parts.species.size() != count || parts.last_collision.size() != count || parts.last_contact.size() != count)
+      parts.species.size() != count || parts.last_collision.size() != count || parts.last_contact.size() != count ||
+      parts.id.size() != count)
     damaged("particle arrays of the wrong length");
+  parts.index_of.assign(count, -1);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::int32_t i = parts.id[k];
+    if (i < 0 || static_cast<std::size_t>(i) >= count || parts.index_of[static_cast<std::size_t>(i)] >= 0)
+      damaged("the particle numbering");
+    parts.index_of[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(k);
+  }
   parts.kin.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
     const KinematicsRecord& k = kin[i];

@@ -64,6 +64,9 @@ struct EventLoop {
   double origin = 0;  // s, absolute time of now = 0
   std::int64_t events_since_reorigin = 0;
   std::int64_t reorigin_every = 0;
+  static constexpr std::size_t renumber_from = 65536;  // disks
+  static constexpr std::int64_t renumber_every = 2;     // re-origins
+  std::vector<std::int32_t> cell_order;                 // cells along the Z-order curve
   RunStats stats;
   CollapseDetector collapse;
 
@@ -132,6 +135,8 @@ struct EventLoop {
   EventLoop(const Scene& s, Restored);  // the scene's parts only; restore() fills in the rest
   // The queue anew from the predictions and the schedule (after a restore).
   void rebuild_queue();
+
+  void renumber();
 
   void schedule(std::size_t i) { queue.update(i, std::min(p.pred[i].collision_time, p.pred[i].crossing_time)); }
 };

@@ -7,6 +7,7 @@
 
 #include "cell_grid.hpp"
 #include "periodic_box.hpp"
+#include "spatial_order.hpp"
 
 namespace granmovie::sim {
 
@@ -155,20 +156,6 @@ std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& ma
     for (auto& vi : v) vi *= scale;
   }
   return v;
-}
-
-// Interleaves the bits of x and z (Z-order curve): cells close in 2D get close keys.
-std::uint64_t morton(std::uint32_t x, std::uint32_t z) {
-  auto spread = [](std::uint64_t v) {
-    v &= 0xffffffffULL;
-    v = (v | (v << 16)) & 0x0000ffff0000ffffULL;
-    v = (v | (v << 8)) & 0x00ff00ff00ff00ffULL;
-    v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0fULL;
-    v = (v | (v << 2)) & 0x3333333333333333ULL;
-    v = (v | (v << 1)) & 0x5555555555555555ULL;
-    return v;
-  };
-  return spread(x) | (spread(z) << 1);
 }
 
 // Renumbers the particles along a Z-order curve over the cells, so that

@@ -57,6 +57,10 @@ struct Particles {
   std::vector<std::int32_t> species;
   std::vector<double> last_collision;       // s, local clock (TC model)
   std::vector<LastContact> last_contact;
+  // Particles are renumbered from time to time (EventLoop::renumber) so that
+  // neighbours in space stay neighbours in memory; id is the number a
+  // particle has outside (its place in frames and files), index_of the inverse.
+  std::vector<std::int32_t> id, index_of;
 
   std::size_t size() const { return kin.size(); }
 

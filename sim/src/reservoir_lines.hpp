@@ -46,6 +46,13 @@ class ReservoirLines {
   // For checkpoints.
   const std::vector<std::int32_t>& bands() const { return band_; }
   void restore_bands(std::vector<std::int32_t> bands) { band_ = std::move(bands); }
+  // Particle order[k] is particle k from now on.
+  void renumber(const std::vector<std::int32_t>& order) {
+    if (band_.empty()) return;
+    std::vector<std::int32_t> bands(band_.size());
+    for (std::size_t k = 0; k < order.size(); ++k) bands[k] = band_[static_cast<std::size_t>(order[k])];
+    band_ = std::move(bands);
+  }
 
  private:
   struct Line {

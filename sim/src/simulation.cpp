@@ -44,8 +44,12 @@ double Simulation::kinetic_energy() const { return impl_->p.total_kinetic_energy
 std::vector<double> Simulation::species_temperature() const {
   return impl_->p.species_temperature(impl_->scene.species.size());
 }
-double Simulation::mass(std::size_t i) const { return impl_->p.mass.at(i); }
-double Simulation::radius(std::size_t i) const { return impl_->p.kin.at(i).radius; }
+double Simulation::mass(std::size_t i) const {
+  return impl_->p.mass.at(static_cast<std::size_t>(impl_->p.index_of.at(i)));
+}
+double Simulation::radius(std::size_t i) const {
+  return impl_->p.kin.at(static_cast<std::size_t>(impl_->p.index_of.at(i))).radius;
+}
 Profiles Simulation::profiles() const { return impl_->profile.result(impl_->species_counts(), impl_->box.height); }
 const Series& Simulation::series() const { return impl_->series.series(); }
 

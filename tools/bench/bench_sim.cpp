@@ -1,9 +1,20 @@
-// Simulator speed: collisions per second of wall time on one core, for elastic
-// disks at area fraction 0.2 and N = 10^3 ... 10^6, and for the paper's scene
-// at r = 0.9; plus the memory per particle. Prints a table; asserts nothing.
+// Simulator speed: collisions per second of wall time on one core, and the
+// memory per particle. Prints a table; asserts nothing.
 //
-//   build/bin/bench_sim [--per-particle C] [--sizes 1000,10000,...] [--scene FILE | --no-scene]
+//   build/bin/bench_sim [--gas one-size|mixture|both] [--sizes 1296,12960,...]
+//                       [--after C] [--window W] [--scene FILE | --no-scene]
+//
+// Gases (no frames, no samples: the engine alone):
+//   one-size  elastic disks of one size at area fraction 0.2 in a unit box;
+//   mixture   the paper's mixture (size ratio 2, mass ratio 8, N_L / N = 120 /
+//             1296, area fraction 0.2032) at r = 0.9 with its two reservoir
+//             lines (T2/T1 = 1), the box scaled with N;
+//   and the paper scene FILE itself (default assets/scenes/paper/r0.90_T1.toml).
+// The rate is sustained: measured over a window of W collisions per particle
+// (default 20) after C per particle (default 1) have gone by, set-up not
+// counted; --after 10 --window 20 is "from 10 to 30 collisions per particle".
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -30,7 +41,7 @@ double resident_bytes() {
   return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
-sim::Scene elastic_scene(std::int64_t n) {
+sim::Scene one_size(std::int64_t n) {
   sim::Scene s;
   s.width = s.height = 1.0;
   s.species.push_back({"disk", std::sqrt(0.2 / (static_cast<double>(n) * std::numbers::pi)), n, {}});
@@ -39,63 +50,96 @@ sim::Scene elastic_scene(std::int64_t n) {
   return s;
 }
 
+// The paper's mixture, N disks in the paper's proportions and area fraction.
+sim::Scene mixture(std::int64_t n) {
+  sim::Scene s;
+  const auto large = std::max<std::int64_t>(1, n * 120 / 1296);
+  s.species.push_back({"small", 2.5e-4, n - large, {}});
+  s.species.push_back({"large", 5.0e-4, large, {}});
+  const double covered = std::numbers::pi * (static_cast<double>(n - large) * 2.5e-4 * 2.5e-4 +
+                                             static_cast<double>(large) * 5e-4 * 5e-4);
+  s.width = s.height = std::sqrt(covered / 0.2032);
+  s.restitution = 0.9;
+  s.tc = 1e-5;
+  s.reservoirs.push_back({s.height * 15.0 / 80.0, 1.0, sim::SignMode::Random, {}});
+  s.reservoirs.push_back({s.height * 55.0 / 80.0, 1.0, sim::SignMode::Random, {}});
+  s.duration = 1e9;
+  return s;
+}
+
 struct Measurement {
   double collisions_per_second, events_per_second, bytes_per_particle;
 };
 
-// Runs until `collisions` collisions after a warm-up of one collision per particle.
-Measurement measure(const sim::Scene& scene, double collisions) {
+// Runs until `target` collisions in small steps of simulated time.
+void run_collisions(sim::Simulation& simulation, double count) {
+  const auto target = static_cast<std::int64_t>(static_cast<double>(simulation.stats().collisions) + count);
+  double dt = 1e-4;
+  while (simulation.stats().collisions < target) {
+    const auto c0 = simulation.stats().collisions;
+    simulation.run_until(simulation.time() + dt);
+    const auto done = simulation.stats().collisions - c0;
+    // Aim at about a tenth of the rest per step.
+    if (done > 0) dt *= std::clamp(0.1 * static_cast<double>(target - c0) / static_cast<double>(done), 0.5, 4.0);
+    else dt *= 4;
+  }
+}
+
+Measurement measure(const sim::Scene& scene, double after, double window) {
+  malloc_trim(0);  // memory freed by the previous measurement back to the system
   const double before = resident_bytes();
   sim::Simulation simulation(scene);
-  const double after = resident_bytes();
+  const double after_setup = resident_bytes();
   const auto n = static_cast<double>(simulation.size());
-  // Warm-up, then the timed part, both driven by simulated time in small steps.
-  auto run_collisions = [&](double count) {
-    const auto target = static_cast<std::int64_t>(static_cast<double>(simulation.stats().collisions) + count);
-    double dt = 1e-3;
-    while (simulation.stats().collisions < target) {
-      const auto c0 = simulation.stats().collisions;
-      simulation.run_until(simulation.time() + dt);
-      const auto done = simulation.stats().collisions - c0;
-      // Aim at about a tenth of the rest per step.
-      if (done > 0) dt *= std::clamp(0.1 * static_cast<double>(target - c0) / static_cast<double>(done), 0.5, 4.0);
-      else dt *= 4;
-    }
-  };
-  run_collisions(n);
+  run_collisions(simulation, after * n);
   const auto c0 = simulation.stats().collisions;
   const auto e0 = simulation.stats().events;
   const auto start = std::chrono::steady_clock::now();
-  run_collisions(collisions);
+  run_collisions(simulation, window * n);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return {static_cast<double>(simulation.stats().collisions - c0) / wall,
-          static_cast<double>(simulation.stats().events - e0) / wall, (after - before) / n};
+          static_cast<double>(simulation.stats().events - e0) / wall, (after_setup - before) / n};
+}
+
+void print(const char* gas, std::int64_t n, const Measurement& m) {
+  std::printf("| %s | %lld | %.3g | %.3g | %.0f |\n", gas, static_cast<long long>(n), m.collisions_per_second,
+              m.events_per_second, m.bytes_per_particle);
+  std::fflush(stdout);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  double per_particle = 20;
-  std::vector<std::int64_t> sizes{1000, 10000, 100000, 1000000};
+  double after = 1, window = 20;
+  std::vector<std::int64_t> sizes{1296, 12960, 129600, 1000000};
+  std::string gas = "both";
   std::string scene_file = "assets/scenes/paper/r0.90_T1.toml";
   for (int a = 1; a < argc; ++a) {
-    if (!std::strcmp(argv[a], "--per-particle") && a + 1 < argc) per_particle = std::atof(argv[++a]);
+    if (!std::strcmp(argv[a], "--after") && a + 1 < argc) after = std::atof(argv[++a]);
+    else if (!std::strcmp(argv[a], "--window") && a + 1 < argc) window = std::atof(argv[++a]);
+    else if (!std::strcmp(argv[a], "--per-particle") && a + 1 < argc) window = std::atof(argv[++a]);
+    else if (!std::strcmp(argv[a], "--gas") && a + 1 < argc) gas = argv[++a];
     else if (!std::strcmp(argv[a], "--scene") && a + 1 < argc) scene_file = argv[++a];
     else if (!std::strcmp(argv[a], "--no-scene")) scene_file.clear();
     else if (!std::strcmp(argv[a], "--sizes") && a + 1 < argc) {
       sizes.clear();
       for (char* tok = std::strtok(argv[++a], ","); tok; tok = std::strtok(nullptr, ",")) sizes.push_back(std::atoll(tok));
     } else {
-      std::fprintf(stderr, "usage: bench_sim [--per-particle C] [--sizes N,N,...] [--scene FILE | --no-scene]\n");
+      std::fprintf(stderr,
+                   "usage: bench_sim [--gas one-size|mixture|both] [--sizes N,N,...] [--after C] [--window W] "
+                   "[--scene FILE | --no-scene]\n");
       return 2;
     }
   }
-  std::printf("| scene | N | collisions/s | events/s | bytes/particle |\n|---|---:|---:|---:|---:|\n");
+  if (gas != "one-size" && gas != "mixture" && gas != "both") {
+    std::fprintf(stderr, "bench_sim: --gas must be one-size, mixture or both\n");
+    return 2;
+  }
+  std::printf("collisions per particle: %g before, %g measured\n\n", after, window);
+  std::printf("| gas | N | collisions/s | events/s | bytes/particle |\n|---|---:|---:|---:|---:|\n");
   for (auto n : sizes) {
-    const auto m = measure(elastic_scene(n), per_particle * static_cast<double>(n));
-    std::printf("| elastic, area fraction 0.2 | %lld | %.3g | %.3g | %.0f |\n", static_cast<long long>(n),
-                m.collisions_per_second, m.events_per_second, m.bytes_per_particle);
-    std::fflush(stdout);
+    if (gas != "mixture") print("one size, area fraction 0.2", n, measure(one_size(n), after, window));
+    if (gas != "one-size") print("paper mixture, r = 0.9", n, measure(mixture(n), after, window));
   }
   if (scene_file.empty()) return 0;
   try {
@@ -104,10 +148,7 @@ int main(int argc, char** argv) {
     paper.frame_interval.reset();  // the engine alone
     paper.profiles.reset();
     paper.series_interval.reset();
-    const auto m = measure(paper, per_particle * 50 * static_cast<double>(paper.particle_count()));
-    std::printf("| %s | %lld | %.3g | %.3g | %.0f |\n", scene_file.c_str(),
-                static_cast<long long>(paper.particle_count()), m.collisions_per_second, m.events_per_second,
-                m.bytes_per_particle);
+    print(scene_file.c_str(), paper.particle_count(), measure(paper, after, window * 50));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_sim: %s\n", e.what());
     return 2;

@@ -14,6 +14,7 @@ struct RunStats {
   std::int64_t overlaps = 0;             // approaching pairs found overlapping, collided at once
   std::int64_t tc_elastic = 0;           // collisions made elastic by the TC model
   std::int64_t reorigins = 0;            // clock re-origins
+  std::int64_t renumberings = 0;         // particles renumbered along the cells (large N only)
   std::int64_t frames = 0, profile_samples = 0, series_samples = 0;
   double wall_seconds = 0;
 };
