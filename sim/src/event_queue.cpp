@@ -134,7 +134,11 @@ void EventQueue::shift(double dt) {
 void EventQueue::rebuild() {
   // Width: a few mean intervals between pending events, estimated from the
   // spread of the pending times (each slot's time is about one interval
-  // between its own events ahead; n slots share it).
+  // between its own events ahead; n slots share it). The mean is taken twice,
+  // the second time without times more than 10 means ahead: a few far slots
+  // (the end of a long run, the next frame) would otherwise stretch the
+  // width, pour nearly every slot into the current bucket's heap and turn
+  // the calendar into a binary heap (measured: 4x the heap work at 10^4 disks).
   double earliest = infinity, sum = 0;
   std::size_t finite = 0;
   for (const auto& s : slot_)
@@ -144,7 +148,15 @@ void EventQueue::rebuild() {
       ++finite;
     }
   if (finite > 1) {
-    const double mean_ahead = sum / static_cast<double>(finite) - earliest;
+    double mean_ahead = sum / static_cast<double>(finite) - earliest;
+    double near_sum = 0;
+    std::size_t near = 0;
+    for (const auto& s : slot_)
+      if (const double ahead = s.time - earliest; ahead <= 10 * mean_ahead) {
+        near_sum += ahead;
+        ++near;
+      }
+    if (near > 1) mean_ahead = near_sum / static_cast<double>(near);
     if (mean_ahead > 0) width_ = 2.0 * mean_ahead / static_cast<double>(finite);
   }
   inverse_width_ = 1.0 / width_;

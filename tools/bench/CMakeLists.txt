@@ -1,6 +1,6 @@
 # Benchmarks print numbers; they are never tests.
 add_executable(bench_sim bench_sim.cpp)
-target_link_libraries(bench_sim PRIVATE granmovie::sim granmovie::scene granmovie::temp_dir granmovie::warnings)
+target_link_libraries(bench_sim PRIVATE granmovie::sim granmovie::warnings)
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE granmovie::render granmovie::sim granmovie::temp_dir granmovie::warnings)
 add_executable(bench_movie bench_movie.cpp)

@@ -2,14 +2,16 @@
 // memory per particle. Prints a table; asserts nothing.
 //
 //   build/bin/bench_sim [--gas one-size|mixture|both] [--sizes 1296,12960,...]
-//                       [--after C] [--window W] [--scene FILE | --no-scene]
+//                       [--after C] [--window W]
 //
 // Gases (no frames, no samples: the engine alone):
 //   one-size  elastic disks of one size at area fraction 0.2 in a unit box;
 //   mixture   the paper's mixture (size ratio 2, mass ratio 8, N_L / N = 120 /
 //             1296, area fraction 0.2032) at r = 0.9 with its two reservoir
-//             lines (T2/T1 = 1), the box scaled with N;
-//   and the paper scene FILE itself (default assets/scenes/paper/r0.90_T1.toml).
+//             lines (T2/T1 = 1), the box scaled with N: at N = 1296 it is the
+//             paper's scene assets/scenes/paper/r0.90_T1.toml.
+// It links granmovie::sim alone (it runs under valgrind, which the render
+// libraries' dependencies do not).
 // The rate is sustained: measured over a window of W collisions per particle
 // (default 20) after C per particle (default 1) have gone by, set-up not
 // counted; --after 10 --window 20 is "from 10 to 30 collisions per particle".
@@ -27,7 +29,6 @@
 #include <string>
 #include <vector>
 
-#include "granmovie/scene/scene_file.hpp"
 #include "granmovie/sim/simulation.hpp"
 
 using namespace granmovie;
@@ -113,21 +114,17 @@ int main(int argc, char** argv) {
   double after = 1, window = 20;
   std::vector<std::int64_t> sizes{1296, 12960, 129600, 1000000};
   std::string gas = "both";
-  std::string scene_file = "assets/scenes/paper/r0.90_T1.toml";
   for (int a = 1; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--after") && a + 1 < argc) after = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--window") && a + 1 < argc) window = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--per-particle") && a + 1 < argc) window = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--gas") && a + 1 < argc) gas = argv[++a];
-    else if (!std::strcmp(argv[a], "--scene") && a + 1 < argc) scene_file = argv[++a];
-    else if (!std::strcmp(argv[a], "--no-scene")) scene_file.clear();
     else if (!std::strcmp(argv[a], "--sizes") && a + 1 < argc) {
       sizes.clear();
       for (char* tok = std::strtok(argv[++a], ","); tok; tok = std::strtok(nullptr, ",")) sizes.push_back(std::atoll(tok));
     } else {
       std::fprintf(stderr,
-                   "usage: bench_sim [--gas one-size|mixture|both] [--sizes N,N,...] [--after C] [--window W] "
-                   "[--scene FILE | --no-scene]\n");
+                   "usage: bench_sim [--gas one-size|mixture|both] [--sizes N,N,...] [--after C] [--window W]\n");
       return 2;
     }
   }
@@ -140,17 +137,5 @@ int main(int argc, char** argv) {
   for (auto n : sizes) {
     if (gas != "mixture") print("one size, area fraction 0.2", n, measure(one_size(n), after, window));
     if (gas != "one-size") print("paper mixture, r = 0.9", n, measure(mixture(n), after, window));
-  }
-  if (scene_file.empty()) return 0;
-  try {
-    sim::Scene paper = scene::load_scene_file(scene_file).physics;
-    paper.duration = 1e9;
-    paper.frame_interval.reset();  // the engine alone
-    paper.profiles.reset();
-    paper.series_interval.reset();
-    print(scene_file.c_str(), paper.particle_count(), measure(paper, after, window * 50));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_sim: %s\n", e.what());
-    return 2;
   }
 }
