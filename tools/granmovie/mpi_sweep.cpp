@@ -9,8 +9,10 @@
 // Run files are written by the rank that makes them, straight into the
 // shared DIR/runs/; rank 0 merges them into sweep.h5 at the end.
 //
-// Messages: a request (tag 1) carries the last result {run, exit code}, or
-// {-1, 0} for the first; the answer (tag 2) is a run index, or -1 to stop.
+// Messages: a request (tag 1) carries the last result {run, exit code,
+// collisions, wall microseconds}, or {-1, ...} for the first; the answer
+// (tag 2) is a run index, or -1 to stop. The manager reads no file while it
+// hands out runs: a dispatch costs a message each way.
 // The manager polls with MPI_Iprobe, so it still sees a stop signal while
 // every rank is busy; launchers pass SIGINT and SIGTERM to every rank, whose
 // runs then stop by themselves.
@@ -30,6 +32,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <thread>
@@ -63,7 +66,7 @@ namespace {
 
 constexpr int request_tag = 1, answer_tag = 2;
 
-// Runs r in this process, its messages into its log.txt.
+// Runs r in this process, its messages into its log.txt; returns its exit code.
 int make_run(const SweepPlan& plan, std::size_t r, const std::atomic<bool>& stop) {
   const RunJob job = plan.job(r);
   std::error_code error;
@@ -109,14 +112,18 @@ SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, co
                                 bool progress, const std::atomic<bool>& stop) {
   SweepResults results;
   if (mpi.rank() != 0) {
-    long long last[2] = {-1, 0};
+    long long last[4] = {-1, 0, 0, 0};
     while (true) {
-      MPI_Send(last, 2, MPI_LONG_LONG, 0, request_tag, MPI_COMM_WORLD);
+      MPI_Send(last, 4, MPI_LONG_LONG, 0, request_tag, MPI_COMM_WORLD);
       long long run = -1;
       MPI_Recv(&run, 1, MPI_LONG_LONG, 0, answer_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (run < 0) return results;
+      const auto r = static_cast<std::size_t>(run);
+      const RunResult result = result_of(plan.runs[r], make_run(plan, r, stop));
       last[0] = run;
-      last[1] = make_run(plan, static_cast<std::size_t>(run), stop);
+      last[1] = result.code;
+      last[2] = result.collisions;
+      last[3] = std::llround(result.wall_seconds * 1e6);
     }
   }
   using clock = std::chrono::steady_clock;
@@ -136,11 +143,11 @@ SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, co
       continue;
     }
     const auto received = clock::now();
-    long long last[2] = {-1, 0};
-    MPI_Recv(last, 2, MPI_LONG_LONG, status.MPI_SOURCE, request_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    long long last[4] = {-1, 0, 0, 0};
+    MPI_Recv(last, 4, MPI_LONG_LONG, status.MPI_SOURCE, request_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (last[0] >= 0) {
       const auto r = static_cast<std::size_t>(last[0]);
-      results.runs[r] = result_of(plan.runs[r], static_cast<int>(last[1]));
+      results.runs[r] = {static_cast<int>(last[1]), last[2], static_cast<double>(last[3]) * 1e-6};
       line.done(r, results.runs[r]);
     }
     long long answer = -1;
