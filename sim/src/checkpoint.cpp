@@ -2,15 +2,17 @@
 //
 // Saved: everything that is not derived from the scene — the particle arrays
 // (positions, velocities and local clocks, predictions, counters, last
-// contacts, TC clocks, the particles' numbering), the members of every cell in their order (a scan's
-// order decides ties), each particle's band, the random generator, the clock
-// and its origin, the counters, the collapse window, the schedule and both
-// accumulators. Not saved, because they follow from the rest exactly: the
-// event queue (its order is a function of the slot times alone: the earliest
-// time, the lowest slot among equals), the slot times (the earlier of each
-// particle's predictions; the schedule's times), the cell grid's geometry and
-// the lines. A restored loop therefore makes the same events in the same
-// order, to the bit, as the one that was saved.
+// contacts, TC clocks, the particles' numbering, each particle's cell and its
+// place in it: the order of a cell's members decides ties in a scan), each
+// particle's band, the random generator, the clock and its origin, the
+// counters, the collapse window, the schedule and both accumulators. Not
+// saved, because they follow from the rest exactly: the event queue (its
+// order is a function of the slot times alone: the earliest time, the lowest
+// slot among equals), the slot times (the earlier of each particle's
+// predictions; the schedule's times), the cell grid (from each particle's
+// cell and place), masses (from species), the lines. A restored loop
+// therefore makes the same events in the same order, to the bit, as the one
+// that was saved. About 120 bytes per particle.
 
 #include <algorithm>
 
@@ -21,7 +23,7 @@
 namespace granmovie::sim {
 namespace {
 
-constexpr std::uint32_t state_version = 2;
+constexpr std::uint32_t state_version = 3;
 
 // Kinematics as plain values (Eigen's vectors are not trivially copyable).
 struct KinematicsRecord {
@@ -45,26 +47,19 @@ std::vector<KinematicsRecord> records_of(const std::vector<Kinematics>& kin) {
 
 std::vector<std::byte> EventLoop::save() const {
   StateWriter out;
+  const auto profile_size = profile.state().count.size();
+  out.reserve(n * (sizeof(KinematicsRecord) + sizeof(Prediction) + sizeof(double) + sizeof(std::int32_t) * 3 +
+                   sizeof(LastContact)) +
+              2 * profile_size * sizeof(double) +
+              series.series().time.size() * (3 + scene.species.size()) * sizeof(double) + 4096);
   out.put(state_version);
   out.put(static_cast<std::uint64_t>(n));
   out.put(records_of(p.kin));
   out.put(p.pred);
-  out.put(p.mass);
   out.put(p.species);
   out.put(p.last_collision);
   out.put(p.last_contact);
   out.put(p.id);
-  // The cells compactly: their counts, then their members in order.
-  std::vector<std::int32_t> counts, members;
-  counts.reserve(cells.cell_count());
-  members.reserve(n);
-  for (std::size_t c = 0; c < cells.cell_count(); ++c) {
-    const auto m = cells.members(static_cast<std::int32_t>(c));
-    counts.push_back(static_cast<std::int32_t>(m.size()));
-    members.insert(members.end(), m.begin(), m.end());
-  }
-  out.put(counts);
-  out.put(members);
   out.put(lines.bands());
   out.put(rng.state());
   out.put(now);
@@ -105,14 +100,12 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
   std::vector<KinematicsRecord> kin;
   in.get(kin);
   in.get(parts.pred);
-  in.get(parts.mass);
   in.get(parts.species);
   in.get(parts.last_collision);
   in.get(parts.last_contact);
   in.get(parts.id);
   const std::size_t count = e.n;
-  if (kin.size() != count || parts.pred.size() != count || parts.mass.size() != count ||
-      parts.species.size() != count || parts.last_collision.size() != count || parts.last_contact.size() != count ||
+  if (kin.size() != count || parts.pred.size() != count || parts.species.size() != count || parts.last_collision.size() != count || parts.last_contact.size() != count ||
       parts.id.size() != count)
     damaged("particle arrays of the wrong length");
   parts.index_of.assign(count, -1);
@@ -123,45 +116,45 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
     parts.index_of[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(k);
   }
   parts.kin.resize(count);
+  parts.mass.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
     const KinematicsRecord& k = kin[i];
     parts.kin[i] = {Eigen::Vector2d(k.rx, k.rz), Eigen::Vector2d(k.vx, k.vz), k.t, k.radius, k.cx, k.cz, k.slot, k.counter};
     if (parts.species[i] < 0 || static_cast<std::size_t>(parts.species[i]) >= scene.species.size())
       damaged("a species index");
+    if (k.radius != scene.species[static_cast<std::size_t>(parts.species[i])].radius) damaged("a radius");
+    parts.mass[i] = scene.species_mass(static_cast<std::size_t>(parts.species[i]));
     if (k.cx < 0 || k.cz < 0) damaged("a cell");
     const Prediction& q = parts.pred[i];
     if (q.partner >= static_cast<std::int64_t>(count) || q.partner < -1) damaged("a collision partner");
   }
 
   e.cells = CellGrid(e.box, 2.0 * scene.largest_radius(), count, scene.smallest_radius());
-  std::vector<std::int32_t> counts, members;
-  in.get(counts);
-  in.get(members);
-  if (counts.size() != e.cells.cell_count() || members.size() != count) damaged("the cells");
+  // The cells from each particle's cell and place in it (their members'
+  // order is what the places say).
+  std::vector<std::int32_t> counts(e.cells.cell_count(), 0);
+  for (const Kinematics& k : parts.kin) {
+    if (k.cx >= e.cells.nx() || k.cz >= e.cells.nz() || k.slot < 0 || static_cast<std::size_t>(k.slot) >= count)
+      damaged("a cell");
+    auto& c = counts[static_cast<std::size_t>(e.cells.index(k.cx, k.cz))];
+    c = std::max(c, k.slot + 1);
+  }
   int capacity = e.cells.capacity();
   std::size_t total = 0;
   for (const std::int32_t c : counts) {
-    if (c < 0 || static_cast<std::size_t>(c) > count) damaged("the cells");
     total += static_cast<std::size_t>(c);
     capacity = std::max(capacity, static_cast<int>(c));
   }
   if (total != count) damaged("the cells");
   const std::size_t stride = static_cast<std::size_t>(capacity) + 1;
-  std::vector<std::int32_t> records(e.cells.cell_count() * stride, 0);
-  std::size_t at = 0;
-  for (std::size_t c = 0; c < counts.size(); ++c) {
-    records[c * stride] = counts[c];
-    for (std::int32_t k = 0; k < counts[c]; ++k) {
-      const std::int32_t i = members[at++];
-      if (i < 0 || static_cast<std::size_t>(i) >= count) damaged("a cell member");
-      const Kinematics& place = parts.kin[static_cast<std::size_t>(i)];
-      if (place.cx >= e.cells.nx() || place.cz >= e.cells.nz() ||
-          e.cells.index(place.cx, place.cz) != static_cast<std::int32_t>(c) || place.slot != k)
-        damaged("a cell member's place");
-      records[c * stride + 1 + static_cast<std::size_t>(k)] = i;
-    }
+  std::vector<std::int32_t> records(e.cells.cell_count() * stride, -1);
+  for (std::size_t c = 0; c < counts.size(); ++c) records[c * stride] = counts[c];
+  for (std::size_t i = 0; i < count; ++i) {
+    const Kinematics& k = parts.kin[i];
+    std::int32_t& place = records[static_cast<std::size_t>(e.cells.index(k.cx, k.cz)) * stride + 1 + static_cast<std::size_t>(k.slot)];
+    if (place >= 0) damaged("two particles in one place of a cell");
+    place = static_cast<std::int32_t>(i);
   }
-  if (at != count) damaged("the cells");
   e.cells.restore(capacity, std::move(records));
 
   std::vector<double> z(count);

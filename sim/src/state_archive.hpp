@@ -17,6 +17,9 @@ namespace granmovie::sim {
 
 class StateWriter {
  public:
+  // Room for `bytes` at once: growing a state of many MB by doubling costs
+  // copies and page faults (the page faults dominate on virtual machines).
+  void reserve(std::size_t bytes) { bytes_.reserve(bytes); }
   template <class T>
   void put(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
