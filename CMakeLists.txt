@@ -12,6 +12,16 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 option(GRANMOVIE_BUILD_TESTS "Build the GoogleTest suites" ON)
+# Instrumented builds, each in a folder of its own (docs/testing.md):
+# AddressSanitizer + UndefinedBehaviorSanitizer on our targets (build-asan/,
+# tools/test --sanitize), and the libFuzzer targets of tests/fuzz, which need
+# clang (build-fuzz/, tools/fuzz).
+option(GRANMOVIE_SANITIZE "Build our targets with ASan and UBSan" OFF)
+option(GRANMOVIE_FUZZ "Build the libFuzzer targets (tests/fuzz; clang only)" OFF)
+if(GRANMOVIE_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "GRANMOVIE_FUZZ needs clang (libFuzzer); configure with "
+                      "-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang, or use tools/fuzz")
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
@@ -26,8 +36,13 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(tools)
 
-if(GRANMOVIE_BUILD_TESTS)
+if(GRANMOVIE_BUILD_TESTS OR GRANMOVIE_FUZZ)
   enable_testing()
+endif()
+if(GRANMOVIE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(GRANMOVIE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
