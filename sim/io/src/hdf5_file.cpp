@@ -1,5 +1,8 @@
 #include "hdf5_file.hpp"
 
+#include <algorithm>
+#include <limits>
+
 #include "granmovie/io/error.hpp"
 
 namespace granmovie::io::detail {
@@ -84,11 +87,25 @@ void expect_dims(hid_t parent, const std::string& name, const std::vector<hsize_
     throw IoError(context + ": " + name + " has shape " + shape_text(dims) + ", expected " + shape_text(expected));
 }
 
-void expect_stored(hid_t dataset, const std::string& name, hsize_t bytes, const std::string& context) {
+hsize_t value_count(const std::vector<hsize_t>& dims, const std::string& name, const std::string& context) {
+  hsize_t count = 1;
+  for (const hsize_t d : dims) {
+    if (d != 0 && count > std::numeric_limits<hsize_t>::max() / d)
+      throw IoError(context + ": " + name + " has shape " + shape_text(dims) + ", more values than can be counted (a damaged file)");
+    count *= d;
+  }
+  return count;
+}
+
+void expect_stored(hid_t dataset, const std::string& name, hsize_t count, std::size_t value_size,
+                   const std::string& context) {
+  Handle type = type_handle(H5Dget_type(dataset), context, name);
+  const std::size_t size = std::max(value_size, H5Tget_size(type));
   const hsize_t stored = H5Dget_storage_size(dataset);
-  if (bytes > stored)
-    throw IoError(context + ": " + name + " claims " + std::to_string(bytes) + " bytes but the file stores " +
-                  std::to_string(stored) + " (a damaged file)");
+  // Divided rather than multiplied, so that a huge count cannot wrap around.
+  if (size == 0 || count > stored / size)
+    throw IoError(context + ": " + name + " claims " + std::to_string(count) + " values of " + std::to_string(size) +
+                  " bytes but the file stores " + std::to_string(stored) + " bytes (a damaged file)");
 }
 
 std::vector<std::string> read_strings(hid_t parent, const std::string& name, hsize_t count, const std::string& context) {
@@ -105,8 +122,38 @@ std::vector<std::string> read_strings(hid_t parent, const std::string& name, hsi
   return out;
 }
 
+namespace {
+// The readers below read one value into one variable, and HDF5 1.10 trusts a
+// damaged attribute, so two things are checked before H5Aread:
+// - it holds one value: H5Aread writes as many as the attribute's dataspace
+//   holds, and a damaged file may claim any number;
+// - the file stores that value whole: H5Aread copies one value's size as
+//   stored (for a variable-length string, a 4-byte length and a global heap ID
+//   of an address and a 4-byte index) from the attribute's data, however
+//   short the file made it.
+void expect_one_value(hid_t attr, const std::string& name, const std::string& context) {
+  Handle space = space_handle(H5Aget_space(attr), context, "attribute " + name);
+  const hssize_t values = H5Sget_simple_extent_npoints(space);
+  if (values != 1)
+    throw IoError(context + ": attribute " + name + " holds " + std::to_string(values) + " values, expected one");
+  Handle type = type_handle(H5Aget_type(attr), context, "attribute " + name);
+  std::size_t stored = H5Tget_size(type);
+  if (H5Tis_variable_str(type) > 0) {
+    Handle file = file_handle(H5Iget_file_id(attr), context, "attribute " + name);
+    Handle plist = plist_handle(H5Fget_create_plist(file), context, "attribute " + name);
+    std::size_t address_size = 0, length_size = 0;
+    check(H5Pget_sizes(plist, &address_size, &length_size), context, "attribute " + name);
+    stored = 4 + address_size + 4;
+  }
+  if (H5Aget_storage_size(attr) < stored)
+    throw IoError(context + ": attribute " + name + " stores " + std::to_string(H5Aget_storage_size(attr)) +
+                  " bytes, less than its one value (a damaged file)");
+}
+}  // namespace
+
 std::string read_string_attribute(hid_t object, const std::string& name, const std::string& context) {
   Handle attr = attribute_handle(H5Aopen(object, name.c_str(), H5P_DEFAULT), context, "attribute " + name);
+  expect_one_value(attr, name, context);
   Handle type = string_type(context);
   char* pointer = nullptr;
   check(H5Aread(attr, type, &pointer), context, "read attribute " + name);
@@ -117,6 +164,7 @@ std::string read_string_attribute(hid_t object, const std::string& name, const s
 
 long long read_integer_attribute(hid_t object, const std::string& name, const std::string& context) {
   Handle attr = attribute_handle(H5Aopen(object, name.c_str(), H5P_DEFAULT), context, "attribute " + name);
+  expect_one_value(attr, name, context);
   std::int64_t value = 0;
   check(H5Aread(attr, H5T_NATIVE_INT64, &value), context, "read attribute " + name);
   return value;

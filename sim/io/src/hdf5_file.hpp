@@ -37,19 +37,25 @@ std::vector<hsize_t> dataset_dims(hid_t parent, const std::string& name, const s
 
 // Throws IoError unless the dataset's shape is `expected` ("[a, b]" in the message).
 void expect_dims(hid_t parent, const std::string& name, const std::vector<hsize_t>& expected, const std::string& context);
-// Throws IoError when the dataset claims more bytes than the file stores for
-// it: a damaged file must not make a reader allocate what it claims.
-void expect_stored(hid_t dataset, const std::string& name, hsize_t bytes, const std::string& context);
+// The number of values of a shape; IoError when it does not fit in 64 bits
+// (a damaged file's dimensions, whose product would wrap around).
+hsize_t value_count(const std::vector<hsize_t>& dims, const std::string& name, const std::string& context);
+// Throws IoError when the dataset's `count` values claim more bytes than the
+// file stores for it, at `value_size` bytes each (what the reader allocates)
+// or at the size of the dataset's stored type (what HDF5 reads; HDF5 1.10
+// trusts a chunk's claimed size and reads past a shorter one). A damaged file
+// must make a reader allocate or read no more than it holds.
+void expect_stored(hid_t dataset, const std::string& name, hsize_t count, std::size_t value_size,
+                   const std::string& context);
 
 // A whole dataset of the given shape (IoError for any other shape).
 template <class T>
 std::vector<T> read_dataset(hid_t parent, const std::string& name, const std::vector<hsize_t>& expected,
                             const std::string& context) {
   expect_dims(parent, name, expected, context);
-  hsize_t count = 1;
-  for (auto d : expected) count *= d;
+  const hsize_t count = value_count(expected, name, context);
   Handle set = dataset_handle(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), context, "open " + name);
-  expect_stored(set, name, count * sizeof(T), context);
+  expect_stored(set, name, count, sizeof(T), context);
   std::vector<T> data(count);
   if (count > 0) check(H5Dread(set, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), context, "read " + name);
   return data;
@@ -57,6 +63,7 @@ std::vector<T> read_dataset(hid_t parent, const std::string& name, const std::ve
 
 // A one-dimensional string dataset of `count` entries.
 std::vector<std::string> read_strings(hid_t parent, const std::string& name, hsize_t count, const std::string& context);
+// A scalar attribute (IoError unless it holds exactly one value).
 std::string read_string_attribute(hid_t object, const std::string& name, const std::string& context);
 long long read_integer_attribute(hid_t object, const std::string& name, const std::string& context);
 

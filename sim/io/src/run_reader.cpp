@@ -1,6 +1,7 @@
 #include "granmovie/io/run_reader.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "granmovie/io/run_writer.hpp"
 #include "hdf5_file.hpp"
@@ -20,14 +21,21 @@ struct RunReader::Impl {
 
   // The per-frame datasets hold [F, N, 2] doubles in chunks no larger than the
   // writer makes (about 4 MiB; a claim of more is a damaged file, and reading
-  // it would allocate the claim).
+  // it would allocate the claim), stored as 8-byte numbers (HDF5 1.10 reads a
+  // chunk at the size its stored type claims, past the end of a shorter one).
   void check_frames(const char* name) const {
     expect_dims(file, name, {frame_times.size(), particles, 2}, context);
     Handle set = dataset_handle(H5Dopen2(file, name, H5P_DEFAULT), context, name);
+    Handle type = type_handle(H5Dget_type(set), context, name);
+    if (H5Tget_size(type) != sizeof(double))
+      throw IoError(context + ": " + name + " is not stored as 8-byte numbers (a damaged file)");
     Handle plist = plist_handle(H5Dget_create_plist(set), context, name);
     if (H5Pget_layout(plist) == H5D_CHUNKED) {
       hsize_t chunk[3] = {0, 0, 0};
-      if (H5Pget_chunk(plist, 3, chunk) != 3 || chunk[0] * chunk[1] * chunk[2] * sizeof(double) > (hsize_t{1} << 26))
+      // Chunk sides are 32-bit, so their product is taken in doubles: it cannot wrap around.
+      if (H5Pget_chunk(plist, 3, chunk) != 3 ||
+          static_cast<double>(chunk[0]) * static_cast<double>(chunk[1]) * static_cast<double>(chunk[2]) * sizeof(double) >
+              static_cast<double>(hsize_t{1} << 26))
         throw IoError(context + ": " + name + " has chunks larger than any run file's (a damaged file)");
     }
   }
@@ -120,7 +128,8 @@ sim::Profiles RunReader::profiles() const {
   sim::Profiles p;
   if (!exists(s.file, "profiles/density")) return p;
   const auto dims = dataset_dims(s.file, "profiles/density", s.context);
-  if (dims.size() != 2 || dims[0] != s.species_count || dims[1] == 0)
+  if (dims.size() != 2 || dims[0] != s.species_count || dims[1] == 0 ||
+      dims[1] > static_cast<hsize_t>(std::numeric_limits<int>::max()))  // bins are an int
     throw IoError(s.context + ": profiles/density is not [species, bins] with the scene's " +
                   std::to_string(s.species_count) + " species");
   const hsize_t S = dims[0], B = dims[1];
@@ -133,8 +142,11 @@ sim::Profiles RunReader::profiles() const {
   p.temperature_error = read_dataset<double>(s.file, "profiles/temperature_error", {S, B}, s.context);
   Handle g = group_handle(H5Gopen2(s.file, "profiles", H5P_DEFAULT), s.context, "profiles");
   p.samples = read_integer_attribute(g, "samples", s.context);
-  p.blocks = static_cast<int>(read_integer_attribute(g, "blocks", s.context));
-  if (p.blocks < 0 || p.samples < 0) throw IoError(s.context + ": profiles has a negative count of blocks or samples");
+  const long long blocks = read_integer_attribute(g, "blocks", s.context);
+  // Checked before it is narrowed to an int (2^32 + 16 blocks must not read as 16).
+  if (blocks < 0 || blocks > std::numeric_limits<int>::max() || p.samples < 0)
+    throw IoError(s.context + ": profiles has a negative or impossible count of blocks or samples");
+  p.blocks = static_cast<int>(blocks);
   if (exists(s.file, "profiles/density_blocks"))  // absent from files written before it was added
     p.density_blocks =
         read_dataset<double>(s.file, "profiles/density_blocks", {static_cast<hsize_t>(p.blocks), S, B}, s.context);
