@@ -268,6 +268,30 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
 
 namespace {
 
+// libpng allocates a chunk's claimed length before it reads the chunk (a
+// 100-byte file claiming a 2 GB tEXt chunk made it allocate 2 GB; its chunk
+// limits do not cover text chunks). So the chunks' lengths are walked first,
+// up to IEND, and a chunk that claims more bytes than the file holds after it
+// is refused: what libpng allocates for a chunk never exceeds the file. The
+// file is left after the signature. A file that cannot seek (a pipe) is left
+// to libpng.
+void check_chunk_lengths(std::FILE* file, const std::filesystem::path& path) {
+  if (std::fseek(file, 0, SEEK_END) != 0) return;
+  const long size = std::ftell(file);
+  for (long at = 8; size > 0 && at + 8 <= size;) {
+    png_byte header[8];
+    if (std::fseek(file, at, SEEK_SET) != 0 || std::fread(header, 1, 8, file) != 8) break;
+    const png_uint_32 length = png_get_uint_32(header);
+    const std::string type(reinterpret_cast<const char*>(header + 4), 4);
+    if (length > PNG_UINT_31_MAX || static_cast<long>(length) > size - at - 12)
+      throw RenderError(path.string() + ": chunk " + type + " claims " + std::to_string(length) +
+                        " bytes, more than the file holds (a truncated or damaged PNG)");
+    if (type == "IEND") break;
+    at += 12 + static_cast<long>(length);
+  }
+  if (std::fseek(file, 8, SEEK_SET) != 0) throw RenderError(path.string() + ": cannot read");
+}
+
 // Opens a PNG and reads its header (and, with expand, sets up RGBA8 rows).
 // Frees libpng's state on every path out.
 class PngReader {
@@ -280,8 +304,14 @@ class PngReader {
     png_byte signature[8] = {};
     if (std::fread(signature, 1, 8, file_.get()) != 8 || png_sig_cmp(signature, 0, 8))
       throw RenderError(path.string() + ": not a PNG file");
+    check_chunk_lengths(file_.get(), path);
     r_ = PngRead{file_.get(), nullptr, nullptr, 0, 0, nullptr, 0, {}};
-    if (!read_header_with_libpng(r_, expand)) fail();
+    if (!read_header_with_libpng(r_, expand)) {
+      // A constructor that throws never runs its destructor: libpng's state
+      // is freed here (every damaged PNG leaked it). The message stays in r_.
+      png_destroy_read_struct(&r_.png, &r_.info, nullptr);
+      fail();
+    }
   }
   ~PngReader() { png_destroy_read_struct(&r_.png, &r_.info, nullptr); }
   PngReader(const PngReader&) = delete;
