@@ -18,12 +18,23 @@ fail() {
 py=/usr/bin/python3
 S="$src/assets/scenes/tests/small_mixture.toml"
 
+# limit_memory KB: bounds the memory of what the (sub)shell runs next. An
+# address-space limit (ulimit -v) normally; for a program built with
+# AddressSanitizer (tools/test --sanitize), which reserves terabytes of
+# address space for its shadow memory and cannot start under ulimit -v, the
+# same bound on resident memory (ASan's hard_rss_limit_mb).
+if grep -q -a __asan_init "$bin"; then
+  limit_memory() { export ASAN_OPTIONS="${ASAN_OPTIONS:-}${ASAN_OPTIONS:+:}hard_rss_limit_mb=$(($1 / 1000))"; }
+else
+  limit_memory() { ulimit -v "$1"; }
+fi
+
 # expect CODE PATTERN -- COMMAND...: runs COMMAND (at most 30 s, 2 GB of
 # memory, 200 MB of file) and checks its exit code and that stderr holds PATTERN.
 expect() {
   local code=$1 pattern=$2; shift 3
   local out status
-  out=$( (ulimit -v 2000000 -f 200000; timeout 30 "$@") 2>&1 >/dev/null); status=$?
+  out=$( (limit_memory 2000000; ulimit -f 200000; timeout 30 "$@") 2>&1 >/dev/null); status=$?
   [ "$status" -eq "$code" ] || fail "exit $status (expected $code): $* -- $out"
   echo "$out" | grep -q -- "$pattern" || fail "message of '$*' lacks '$pattern': $out"
 }
@@ -39,7 +50,7 @@ expect 2 "species\[0\].mass: the mass of this species is 1e-300" -- "$bin" run "
 expect 2 "larger than 1 MB" -- "$bin" run /dev/zero -o "$work/z"
 expect 2 "a folder, not a scene file" -- "$bin" run "$work" -o "$work/z"
 # A huge box for few disks: memory follows N, not the box's area.
-( ulimit -v 1000000; timeout 30 "$bin" run "$S" -o "$work/box" --quiet --set box.width=400 --set box.height=400 \
+( limit_memory 1000000; timeout 30 "$bin" run "$S" -o "$work/box" --quiet --set box.width=400 --set box.height=400 \
     --set reservoir.0.z=4 --set reservoir.1.z=14 --set run.duration=1 ) || fail "a 400 m box of 330 disks did not run in 1 GB"
 
 # --- messages ------------------------------------------------------------------
@@ -91,7 +102,7 @@ with open(sys.argv[1], "wb") as f:
 EOF
 "$bin" render "$work/r/run.h5" -o "$work/t.png" || fail "render"
 expect 2 "sizes differ" -- "$bin" compare "$work/huge.png" "$work/t.png"
-( ulimit -v 1000000; timeout 30 "$bin" compare "$work/huge.png" "$work/huge.png" >/dev/null 2>&1 ); code=$?
+( limit_memory 1000000; timeout 30 "$bin" compare "$work/huge.png" "$work/huge.png" >/dev/null 2>&1 ); code=$?
 [ $code -eq 2 ] || fail "compare of a truncated 20000^2 PNG exited $code"
 
 # --- failures never look like success --------------------------------------------------
