@@ -2,14 +2,20 @@ cmake_minimum_required(VERSION 3.25)
 project(granmovie VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C compiler
 
 # Targets carry their own usage requirements; nothing here is set globally
-# except the language standard and the output folder for executables.
+# except the language standard and the output folders.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+include(GNUInstallDirs)
+# The build tree has the layout of an installed tree (bin/, lib/,
+# share/granmovie/), so the program finds its data files the same way in both
+# (render/src/data_files.cpp): nothing of the source tree is compiled in.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(GRANMOVIE_DATA_SUBDIR ${CMAKE_INSTALL_DATADIR}/granmovie)
 
 option(GRANMOVIE_BUILD_TESTS "Build the GoogleTest suites" ON)
 # Sweeps across MPI ranks (granmovie sweep under mpirun or srun): on when an
@@ -30,10 +36,13 @@ elseif(GRANMOVIE_MPI STREQUAL "AUTO")
 endif()
 
 include(cmake/granmovie_helpers.cmake)
+include(cmake/granmovie_data.cmake)
 
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(tools)
+
+include(cmake/granmovie_install.cmake)
 
 if(GRANMOVIE_BUILD_TESTS)
   enable_testing()

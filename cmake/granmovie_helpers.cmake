@@ -29,3 +29,39 @@ function(granmovie_add_test name)
     PROPERTIES ${properties}
     DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# granmovie_library(TARGET NAME): what every granmovie library shares; makes
+# the alias granmovie::NAME (also its name in an installed granmovie's CMake
+# package, cmake/granmovie_install.cmake).
+# Libraries are shared: the program, the tests and programs built against an
+# installed granmovie use one copy, and their private dependencies (OSMesa,
+# libav, HDF5, TOML, FreeType) stay private: a consumer links only what a
+# library's headers expose (Eigen). Installed, the libraries find each other in
+# their own folder ($ORIGIN), so an installed tree can be moved as a whole. The
+# SONAME carries the full version: there is no ABI promise between releases.
+# -fno-semantic-interposition lets the compiler inline and call directly within
+# a library as in a static build (by default a shared library must assume that
+# any of its exported functions may be replaced when it is loaded).
+function(granmovie_library target name)
+  get_target_property(type ${target} TYPE)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  if(NOT type STREQUAL "INTERFACE_LIBRARY")
+    set_target_properties(${target} PROPERTIES
+      VERSION ${PROJECT_VERSION}
+      SOVERSION ${PROJECT_VERSION}
+      INSTALL_RPATH "$ORIGIN")
+    target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  endif()
+  add_library(granmovie::${name} ALIAS ${target})
+  set_property(GLOBAL APPEND PROPERTY GRANMOVIE_LIBRARIES ${target})
+endfunction()
+
+# granmovie_public_headers(TARGET INTERFACE|PUBLIC DIR): DIR (an include folder
+# holding granmovie/...) is TARGET's public include folder in the build tree;
+# installed, its headers go to include/ (cmake/granmovie_install.cmake).
+function(granmovie_public_headers target scope dir)
+  target_include_directories(${target} ${scope}
+    $<BUILD_INTERFACE:${dir}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_property(GLOBAL APPEND PROPERTY GRANMOVIE_INCLUDE_DIRS ${dir})
+endfunction()

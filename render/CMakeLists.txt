@@ -3,11 +3,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(Fontconfig REQUIRED)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 
 # granmovie::render — Frame values to images, PNG files, comparisons, text.
-add_library(granmovie_render
+add_library(granmovie_render SHARED
   src/disk_instances.cpp
   src/gl.cpp
   src/grid_pass.cpp
@@ -20,11 +21,20 @@ add_library(granmovie_render
   src/png_file.cpp
   src/image_compare.cpp
   src/text.cpp
+  src/data_files.cpp
   src/movie_encoder.cpp
   src/movie_reader.cpp)
-target_include_directories(granmovie_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+granmovie_public_headers(granmovie_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granmovie_render
   PUBLIC granmovie::frame
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG ZLIB::ZLIB Freetype::Freetype Threads::Threads granmovie::warnings)
-target_compile_definitions(granmovie_render PRIVATE GL_GLEXT_PROTOTYPES GRANMOVIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_library(granmovie::render ALIAS granmovie_render)
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG ZLIB::ZLIB Freetype::Freetype Fontconfig::Fontconfig
+          Threads::Threads ${CMAKE_DL_LIBS} granmovie::warnings)
+# Where the data files are, relative to the program's folder and to this
+# library's (the same in the build tree and in an installed tree): relative
+# paths only, so an installed tree can be moved.
+file(RELATIVE_PATH data_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${GRANMOVIE_DATA_SUBDIR})
+file(RELATIVE_PATH data_from_lib ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_PREFIX}/${GRANMOVIE_DATA_SUBDIR})
+set_source_files_properties(src/data_files.cpp PROPERTIES COMPILE_DEFINITIONS
+  "GRANMOVIE_DATA_FROM_BIN=\"${data_from_bin}\";GRANMOVIE_DATA_FROM_LIB=\"${data_from_lib}\"")
+target_compile_definitions(granmovie_render PRIVATE GL_GLEXT_PROTOTYPES)
+granmovie_library(granmovie_render render)

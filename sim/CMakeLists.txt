@@ -1,7 +1,7 @@
 add_subdirectory(frame)
 
 # granmovie::sim — the event-driven core. Links Eigen only.
-add_library(granmovie_sim
+add_library(granmovie_sim SHARED
   src/cell_grid.cpp
   src/checkpoint.cpp
   src/collapse_detector.cpp
@@ -13,9 +13,9 @@ add_library(granmovie_sim
   src/series_recorder.cpp
   src/event_loop.cpp
   src/simulation.cpp)
-target_include_directories(granmovie_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+granmovie_public_headers(granmovie_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granmovie_sim PUBLIC granmovie::frame Eigen3::Eigen PRIVATE granmovie::warnings)
-add_library(granmovie::sim ALIAS granmovie_sim)
+granmovie_library(granmovie_sim sim)
 
 add_subdirectory(scene)
 add_subdirectory(io)

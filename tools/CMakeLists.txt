@@ -17,7 +17,14 @@ add_executable(granmovie
   granmovie/terminal.cpp)
 target_link_libraries(granmovie PRIVATE granmovie::sim granmovie::scene granmovie::io granmovie::render CLI11::CLI11 Threads::Threads
   granmovie::warnings)
-target_compile_definitions(granmovie PRIVATE GRANMOVIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Installed, the program finds its libraries relative to itself (bin/../lib),
+# so an installed tree can be moved anywhere.
+file(RELATIVE_PATH lib_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(granmovie PROPERTIES INSTALL_RPATH "$ORIGIN/${lib_from_bin}")
+# The data files (the font, the plot script) are staged into the build tree
+# with the program, which looks for them next to itself.
+add_dependencies(granmovie granmovie_data)
+install(TARGETS granmovie RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(MPI_C_FOUND)
   target_link_libraries(granmovie PRIVATE MPI::MPI_C)
   target_compile_definitions(granmovie PRIVATE GRANMOVIE_HAVE_MPI)

@@ -1,11 +1,17 @@
 #include "granmovie/render/text.hpp"
 
+#include <fontconfig/fontconfig.h>
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
+#include <optional>
 #include <stdexcept>
+#include <system_error>
+
+#include "granmovie/render/data_files.hpp"
 
 namespace granmovie::render {
 
@@ -60,9 +66,56 @@ void Font::draw(Image& image, int x, int y, const std::string& text, Rgb color) 
   }
 }
 
+namespace {
+
+constexpr const char* font_file = "fonts/DejaVuSans.ttf";
+
+// The system's DejaVu Sans (Book), through fontconfig. Only that face: for any
+// name fontconfig returns its best substitute, and another font would change
+// every label's metrics.
+std::optional<std::filesystem::path> system_dejavu_sans() {
+  if (!FcInit()) return std::nullopt;
+  FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>("DejaVu Sans:style=Book"));
+  if (!pattern) return std::nullopt;
+  FcConfigSubstitute(nullptr, pattern, FcMatchPattern);
+  FcDefaultSubstitute(pattern);
+  FcResult result = FcResultNoMatch;
+  FcPattern* match = FcFontMatch(nullptr, pattern, &result);
+  FcPatternDestroy(pattern);
+  if (!match) return std::nullopt;
+  std::optional<std::filesystem::path> found;
+  FcChar8 *family = nullptr, *style = nullptr, *file = nullptr;
+  if (FcPatternGetString(match, FC_FAMILY, 0, &family) == FcResultMatch &&
+      FcPatternGetString(match, FC_STYLE, 0, &style) == FcResultMatch &&
+      FcPatternGetString(match, FC_FILE, 0, &file) == FcResultMatch &&
+      std::strcmp(reinterpret_cast<const char*>(family), "DejaVu Sans") == 0 &&
+      std::strcmp(reinterpret_cast<const char*>(style), "Book") == 0) {
+    std::error_code error;
+    const std::filesystem::path path(reinterpret_cast<const char*>(file));
+    if (std::filesystem::is_regular_file(path, error)) found = path;
+  }
+  FcPatternDestroy(match);
+  return found;
+}
+
+std::filesystem::path find_default_font() {
+  // An explicit GRANMOVIE_ASSETS wins, then the system's font, then the copy
+  // shipped in share/granmovie/fonts/ (found like every data file).
+  if (const char* assets = std::getenv("GRANMOVIE_ASSETS"); assets && *assets) {
+    std::error_code error;
+    const auto path = std::filesystem::path(assets) / font_file;
+    if (std::filesystem::is_regular_file(path, error)) return path;
+  }
+  if (auto path = system_dejavu_sans()) return *path;
+  return data_file(font_file);
+}
+
+}  // namespace
+
 std::filesystem::path default_font_path() {
-  if (const char* assets = std::getenv("GRANMOVIE_ASSETS")) return std::filesystem::path(assets) / "fonts/DejaVuSans.ttf";
-  return std::filesystem::path(GRANMOVIE_SOURCE_DIR) / "assets/fonts/DejaVuSans.ttf";
+  // Looked up once: fontconfig reads its configuration and caches on the first call.
+  static const std::filesystem::path path = find_default_font();
+  return path;
 }
 
 }  // namespace granmovie::render

@@ -1,7 +1,8 @@
 // granmovie profiles RUN.h5... [-o PLOT.png] [--csv OUT.csv] [--labels L...] [--title T]
 // The density and temperature profiles of runs: a table (CSV, written here)
 // and a plot like the paper's Figs. 2 and 3 (drawn by matplotlib through
-// tools/paper/plot_profiles.py, run with Debian's /usr/bin/python3).
+// plot_profiles.py, run with Debian's /usr/bin/python3; the script is one of
+// the data files, share/granmovie/python/ next to the program).
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 
 #include "commands.hpp"
 #include "granmovie/io/run_reader.hpp"
+#include "granmovie/render/data_files.hpp"
 #include "run_files.hpp"
 
 namespace granmovie::tools {
@@ -52,7 +54,7 @@ int write_csv(const ProfilesOptions& o) {
 
 // Runs the plotting script without a shell (no quoting of user paths).
 int plot(const ProfilesOptions& o) {
-  const std::filesystem::path script = std::filesystem::path(GRANMOVIE_SOURCE_DIR) / "tools/paper/plot_profiles.py";
+  const std::filesystem::path script = render::data_file("python/plot_profiles.py");
   std::vector<std::string> args{"/usr/bin/python3", script.string(), o.plot};
   args.insert(args.end(), o.runs.begin(), o.runs.end());
   if (!o.labels.empty()) {

@@ -27,8 +27,10 @@ class Font {
   std::unique_ptr<Impl> impl_;
 };
 
-// The font shipped with granmovie (assets/fonts/DejaVuSans.ttf), found next to
-// the executable's source tree or through GRANMOVIE_ASSETS.
+// DejaVu Sans, the font of every label: GRANMOVIE_ASSETS/fonts/DejaVuSans.ttf
+// when that variable is set and the file exists, else the system's DejaVu Sans
+// through fontconfig (Debian: fonts-dejavu-core), else the copy shipped in
+// share/granmovie/fonts/ (data_files.hpp). Throws RenderError when none is found.
 std::filesystem::path default_font_path();
 
 }  // namespace granmovie::render
