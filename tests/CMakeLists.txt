@@ -11,13 +11,17 @@ granmovie_add_test(test_sim_validation
   LIBS granmovie::sim LABELS validation)
 granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim LABELS long)
 granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp LIBS granmovie::scene)
-granmovie_add_test(test_io SOURCES io/test_run_file.cpp LIBS granmovie::io granmovie::scene)
+granmovie_add_test(test_io SOURCES io/test_run_file.cpp io/test_trajectory.cpp LIBS granmovie::io granmovie::scene)
 
 add_test(NAME cli.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run PROPERTIES LABELS cli TIMEOUT 300)
 
 add_test(NAME cli.reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.reliability PROPERTIES LABELS cli TIMEOUT 300)
+
+# granmovie export: GSD read back with gsd.hoomd (python3-gsd), extended XYZ with a parser of its own.
+add_test(NAME cli.export COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.export PROPERTIES LABELS cli TIMEOUT 300)
 
 add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 600)

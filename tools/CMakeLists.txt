@@ -7,6 +7,7 @@ add_executable(granmovie
   granmovie/figure_command.cpp
   granmovie/movie_command.cpp
   granmovie/profiles_command.cpp
+  granmovie/export_command.cpp
   granmovie/run_files.cpp
   granmovie/sweep_command.cpp
   granmovie/sweep_plan.cpp

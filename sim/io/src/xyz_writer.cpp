@@ -1,0 +1,105 @@
+// Extended XYZ (the convention of QUIP, ASE and OVITO): per frame a line with
+// the particle count, a line of key=value pairs, then one line per particle.
+// 2D runs in a 3D format: positions and velocities get z = 0, and the cell's
+// third vector is one largest diameter thick, centred on z = 0 through Origin
+// (OVITO reads it; ASE ignores it), periodic in x and y only (pbc="T T F").
+// Positions are the run file's, x in [0, width), y = z in [0, height): the
+// cell starts at the origin, so no shift (unlike GSD, docs/export.md). Lengths
+// in millimetres, velocities in mm/s (trajectory_writer.hpp says why).
+// Numbers carry 9 significant digits (single precision exactly, the run
+// file's double to about 1e-9 relative); times the shortest text that reads
+// back as the same double.
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+
+#include "trajectory_writers.hpp"
+
+namespace granmovie::io::detail {
+namespace {
+
+// A species name as one whitespace-free column: blanks and quotes become '_',
+// an empty name "species<k>".
+std::string column_name(const std::string& name, std::size_t k) {
+  if (name.empty()) return "species" + std::to_string(k);
+  std::string out = name;
+  for (char& c : out)
+    if (std::isspace(static_cast<unsigned char>(c)) || c == '"') c = '_';
+  return out;
+}
+
+class XyzWriter final : public TrajectoryWriter {
+ public:
+  XyzWriter(const std::filesystem::path& path, const TrajectorySpecies& species) : path_(path), species_(species) {
+    out_.open(path, std::ios::trunc);
+    if (!out_) throw IoError(path.string() + ": cannot create the file");
+    for (std::size_t k = 0; k < species.names.size(); ++k) names_.push_back(column_name(species.names[k], k));
+  }
+
+  void add(const Frame& frame, std::uint64_t step) override {
+    const std::size_t n = frame.size(), s = frame.species_radius.size();
+    if (frame.species.size() != n || (!frame.velocity.empty() && frame.velocity.size() != n))
+      throw IoError(path_.string() + ": a frame's arrays differ in length");
+    if (names_.size() != s || species_.masses.size() != s)
+      throw IoError(path_.string() + ": " + std::to_string(s) + " species in the frame, " +
+                    std::to_string(names_.size()) + " names and " + std::to_string(species_.masses.size()) +
+                    " masses given");
+    const bool velocities = frame.velocity.size() == n && n > 0;
+    constexpr double mm = trajectory_millimetres_per_metre;
+    double thickness = 0;
+    for (const double r : frame.species_radius) thickness = std::max(thickness, 2 * r * mm);
+    if (!(thickness > 0)) thickness = std::min(frame.box[0], frame.box[1]) * mm / 100;
+
+    std::string text = std::to_string(n) + '\n';
+    char time[64] = {};
+    std::to_chars(time, time + sizeof time - 1, frame.time);
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "Lattice=\"%.9g 0 0 0 %.9g 0 0 0 %.9g\" Origin=\"0 0 %.9g\" pbc=\"T T F\" "
+                  "Properties=species:S:1:pos:R:3%s:radius:R:1:mass:R:1 Time=%s Step=%llu\n",
+                  frame.box[0] * mm, frame.box[1] * mm, thickness, -thickness / 2, velocities ? ":velo:R:3" : "", time,
+                  static_cast<unsigned long long>(step));
+    text += line;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(frame.species[i]);
+      if (frame.species[i] < 0 || k >= s) throw IoError(path_.string() + ": a species index out of range");
+      int used = std::snprintf(line, sizeof line, "%s %.9g %.9g 0", names_[k].c_str(), frame.position[i][0] * mm,
+                               frame.position[i][1] * mm);
+      if (velocities)
+        used += std::snprintf(line + used, sizeof line - static_cast<std::size_t>(used), " %.9g %.9g 0",
+                              frame.velocity[i][0] * mm, frame.velocity[i][1] * mm);
+      std::snprintf(line + used, sizeof line - static_cast<std::size_t>(used), " %.9g %.9g\n",
+                    frame.species_radius[k] * mm, species_.masses[k]);
+      text += line;
+    }
+    out_ << text;
+    out_.flush();
+    if (!out_) throw IoError(path_.string() + ": writing failed (disk full?)");
+    ++frames_;
+  }
+
+  void finish() override {
+    out_.close();
+    if (!out_) throw IoError(path_.string() + ": writing failed (disk full?)");
+  }
+
+  std::size_t frames() const override { return frames_; }
+
+ private:
+  std::filesystem::path path_;
+  TrajectorySpecies species_;
+  std::vector<std::string> names_;
+  std::ofstream out_;
+  std::size_t frames_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<TrajectoryWriter> make_xyz_writer(const std::filesystem::path& path, const TrajectorySpecies& species) {
+  return std::make_unique<XyzWriter>(path, species);
+}
+
+}  // namespace granmovie::io::detail
