@@ -45,7 +45,11 @@ endfunction()
 function(granmovie_library target name)
   get_target_property(type ${target} TYPE)
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
-  if(NOT type STREQUAL "INTERFACE_LIBRARY")
+  # The public headers are C++20: a consumer gets the standard with the target.
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_compile_features(${target} INTERFACE cxx_std_20)
+  else()
+    target_compile_features(${target} PUBLIC cxx_std_20)
     set_target_properties(${target} PROPERTIES
       VERSION ${PROJECT_VERSION}
       SOVERSION ${PROJECT_VERSION}

@@ -23,6 +23,12 @@ set_tests_properties(cli.reliability PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.export COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.export PROPERTIES LABELS cli TIMEOUT 300)
 
+# cmake --install into a fresh prefix, moved elsewhere: the installed program
+# alone (source and build trees hidden when run as root), and
+# examples/image-regression built against it through find_package(granmovie).
+add_test(NAME install.relocatable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.relocatable PROPERTIES LABELS install TIMEOUT 300 ENVIRONMENT CMAKE=${CMAKE_COMMAND})
+
 add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 600)
 

@@ -1,0 +1,13 @@
+# A project of its own, built against an installed granmovie:
+#   cmake -S examples/image-regression -B build-example -DCMAKE_PREFIX_PATH=PREFIX
+#   cmake --build build-example
+# (PREFIX is where `cmake --install` put granmovie; /usr for the Debian package.)
+cmake_minimum_required(VERSION 3.25)
+project(image_regression LANGUAGES CXX)
+
+# granmovie::render brings its include folder, the C++20 it needs and its
+# library; its own dependencies (OSMesa, libpng, libav) are its business.
+find_package(granmovie 0.1 REQUIRED COMPONENTS render)
+
+add_executable(image-regression image_regression.cpp)
+target_link_libraries(image-regression PRIVATE granmovie::render)
