@@ -5,7 +5,7 @@
 #   fonts/    DejaVu Sans and its licence (when fontconfig has no DejaVu Sans)
 #   python/   the profile plot of `granmovie profiles` and the run-file reader it imports
 #   scenes/   the paper's and the movies' scenes
-#   sweeps/   the Slurm job script
+#   sweeps/   the Slurm job scripts
 
 add_custom_target(granmovie_data ALL)
 
@@ -39,5 +39,6 @@ file(GLOB paper_scenes CONFIGURE_DEPENDS ${src}/assets/scenes/paper/*.toml)
 granmovie_data(DESTINATION scenes/paper FILES ${paper_scenes})
 file(GLOB movie_scenes CONFIGURE_DEPENDS ${src}/assets/scenes/movies/*.toml)
 granmovie_data(DESTINATION scenes/movies FILES ${movie_scenes})
-granmovie_data(DESTINATION sweeps PROGRAMS ${src}/assets/sweeps/slurm-sweep.sh)
+file(GLOB job_scripts CONFIGURE_DEPENDS ${src}/assets/sweeps/*.sh)
+granmovie_data(DESTINATION sweeps PROGRAMS ${job_scripts})
 unset(src)
