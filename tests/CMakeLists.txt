@@ -19,6 +19,11 @@ set_tests_properties(cli.run PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.reliability PROPERTIES LABELS cli TIMEOUT 300)
 
+# --version, help COMMAND, misspelt commands and usage errors; every option of
+# every subcommand's --help documented in docs/cli.md (and no stale rows).
+add_test(NAME cli.conventions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_conventions.py $<TARGET_FILE:granmovie> ${PROJECT_SOURCE_DIR}/docs/cli.md)
+set_tests_properties(cli.conventions PROPERTIES LABELS cli TIMEOUT 120)
+
 # granmovie export: GSD read back with gsd.hoomd (python3-gsd), extended XYZ with a parser of its own.
 add_test(NAME cli.export COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.export PROPERTIES LABELS cli TIMEOUT 300)
