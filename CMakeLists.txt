@@ -43,6 +43,7 @@ add_subdirectory(render)
 add_subdirectory(tools)
 
 include(cmake/granmovie_install.cmake)
+include(cmake/granmovie_package.cmake)
 
 if(GRANMOVIE_BUILD_TESTS)
   enable_testing()

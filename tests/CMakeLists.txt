@@ -34,6 +34,13 @@ set_tests_properties(cli.export PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME install.relocatable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.relocatable PROPERTIES LABELS install TIMEOUT 300 ENVIRONMENT CMAKE=${CMAKE_COMMAND})
 
+# The Debian package built from this tree, its file list checked, installed with
+# apt-get, used from a folder of its own and removed (root only: skipped
+# otherwise). Label long: it changes the machine's /usr while it runs.
+add_test(NAME package.deb
+  COMMAND ${in_temp_dir} ${PROJECT_SOURCE_DIR}/tools/package --build ${PROJECT_BINARY_DIR} -o @TMP@ --install-check)
+set_tests_properties(package.deb PROPERTIES LABELS "package;long" TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
 add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 600)
 
