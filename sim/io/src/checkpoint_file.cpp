@@ -91,7 +91,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     const auto dims = dataset_dims(file, "state", context);
     if (dims.size() != 1) throw IoError(context + ": damaged (state)");
     Handle set = dataset_handle(H5Dopen2(file, "state", H5P_DEFAULT), context, "open state");
-    expect_stored(set, "state", dims[0], context);
+    expect_stored(set, "state", dims[0], 1, context);
     c.state.resize(dims[0]);
     if (dims[0] > 0) check(H5Dread(set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.state.data()), context, "read state");
   } catch (const IoError& e) {
