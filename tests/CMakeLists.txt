@@ -7,17 +7,39 @@ granmovie_add_test(test_sim
           sim/test_checkpoint.cpp
   LIBS granmovie::sim)
 granmovie_add_test(test_sim_validation
-  SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp
+  SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp sim/test_renumber.cpp
   LIBS granmovie::sim LABELS validation)
 granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim LABELS long)
 granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp LIBS granmovie::scene)
-granmovie_add_test(test_io SOURCES io/test_run_file.cpp LIBS granmovie::io granmovie::scene)
+granmovie_add_test(test_io SOURCES io/test_run_file.cpp io/test_trajectory.cpp LIBS granmovie::io granmovie::scene)
 
 add_test(NAME cli.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run PROPERTIES LABELS cli TIMEOUT 300)
 
 add_test(NAME cli.reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.reliability PROPERTIES LABELS cli TIMEOUT 300)
+
+# --version, help COMMAND, misspelt commands and usage errors; every option of
+# every subcommand's --help documented in docs/cli.md (and no stale rows).
+add_test(NAME cli.conventions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_conventions.py $<TARGET_FILE:granmovie> ${PROJECT_SOURCE_DIR}/docs/cli.md)
+set_tests_properties(cli.conventions PROPERTIES LABELS cli TIMEOUT 120)
+
+# granmovie export: GSD read back with gsd.hoomd (python3-gsd), extended XYZ with a parser of its own.
+add_test(NAME cli.export COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.export PROPERTIES LABELS cli TIMEOUT 300)
+
+# cmake --install into a fresh prefix, moved elsewhere: the installed program
+# alone (source and build trees hidden when run as root), and
+# examples/image-regression built against it through find_package(granmovie).
+add_test(NAME install.relocatable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.relocatable PROPERTIES LABELS install TIMEOUT 300 ENVIRONMENT CMAKE=${CMAKE_COMMAND})
+
+# The Debian package built from this tree, its file list checked, installed with
+# apt-get, used from a folder of its own and removed (root only: skipped
+# otherwise). Label long: it changes the machine's /usr while it runs.
+add_test(NAME package.deb
+  COMMAND ${in_temp_dir} ${PROJECT_SOURCE_DIR}/tools/package --build ${PROJECT_BINARY_DIR} -o @TMP@ --install-check)
+set_tests_properties(package.deb PROPERTIES LABELS "package;long" TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 
 add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 600)
