@@ -1,5 +1,7 @@
-// Simulator speed: collisions per second of wall time on one core, and the
-// memory per particle. Prints a table; asserts nothing.
+// Simulator speed: collisions per second on one core, of wall time and of the
+// thread's CPU time (on a shared machine the CPU rate is the steadier one; the
+// two agree when the machine is quiet), and the memory per particle. Prints a
+// table; asserts nothing.
 //
 //   build/bin/bench_sim [--gas one-size|mixture|both] [--sizes 1296,12960,...]
 //                       [--after C] [--window W]
@@ -17,6 +19,7 @@
 // counted; --after 10 --window 20 is "from 10 to 30 collisions per particle".
 
 #include <malloc.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -69,8 +72,14 @@ sim::Scene mixture(std::int64_t n) {
 }
 
 struct Measurement {
-  double collisions_per_second, events_per_second, bytes_per_particle;
+  double collisions_per_second, collisions_per_cpu_second, events_per_second, bytes_per_particle;
 };
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 // Runs until `target` collisions in small steps of simulated time.
 void run_collisions(sim::Simulation& simulation, double count) {
@@ -96,15 +105,18 @@ Measurement measure(const sim::Scene& scene, double after, double window) {
   const auto c0 = simulation.stats().collisions;
   const auto e0 = simulation.stats().events;
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_seconds();
   run_collisions(simulation, window * n);
+  const double cpu = thread_cpu_seconds() - cpu_start;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {static_cast<double>(simulation.stats().collisions - c0) / wall,
-          static_cast<double>(simulation.stats().events - e0) / wall, (after_setup - before) / n};
+  const auto collisions = static_cast<double>(simulation.stats().collisions - c0);
+  return {collisions / wall, collisions / cpu, static_cast<double>(simulation.stats().events - e0) / wall,
+          (after_setup - before) / n};
 }
 
 void print(const char* gas, std::int64_t n, const Measurement& m) {
-  std::printf("| %s | %lld | %.3g | %.3g | %.0f |\n", gas, static_cast<long long>(n), m.collisions_per_second,
-              m.events_per_second, m.bytes_per_particle);
+  std::printf("| %s | %lld | %.3g | %.3g | %.3g | %.0f |\n", gas, static_cast<long long>(n), m.collisions_per_second,
+              m.collisions_per_cpu_second, m.events_per_second, m.bytes_per_particle);
   std::fflush(stdout);
 }
 
@@ -133,7 +145,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf("collisions per particle: %g before, %g measured\n\n", after, window);
-  std::printf("| gas | N | collisions/s | events/s | bytes/particle |\n|---|---:|---:|---:|---:|\n");
+  std::printf("| gas | N | collisions/s | collisions/CPU-s | events/s | bytes/particle |\n"
+              "|---|---:|---:|---:|---:|---:|\n");
   for (auto n : sizes) {
     if (gas != "mixture") print("one size, area fraction 0.2", n, measure(one_size(n), after, window));
     if (gas != "one-size") print("paper mixture, r = 0.9", n, measure(mixture(n), after, window));
