@@ -145,8 +145,9 @@ struct MovieEncoder::Impl {
     if (code < 0) fail("making the GIF palette filter (buffer)", code);
     code = avfilter_graph_create_filter(&sink, avfilter_get_by_name("buffersink"), "out", nullptr, nullptr, graph);
     if (code < 0) fail("making the GIF palette filter (buffersink)", code);
-    const AVPixelFormat formats[] = {AV_PIX_FMT_PAL8, AV_PIX_FMT_NONE};
-    code = static_cast<int>(av_opt_set_int_list(sink, "pix_fmts", formats, AV_PIX_FMT_NONE, AV_OPT_SEARCH_CHILDREN));
+    const AVPixelFormat paletted = AV_PIX_FMT_PAL8;  // the sink's one format
+    code = av_opt_set_bin(sink, "pix_fmts", reinterpret_cast<const std::uint8_t*>(&paletted), sizeof paletted,
+                          AV_OPT_SEARCH_CHILDREN);
     if (code < 0) fail("making the GIF palette filter (pixel format)", code);
     AVFilterInOut* outputs = avfilter_inout_alloc();
     AVFilterInOut* inputs = avfilter_inout_alloc();

@@ -332,7 +332,7 @@ void PageDecorator::draw_panel(Image& page, const PageLayout& layout, const Rend
       const std::string name = density ? "density (1 = uniform)" : "temperature (mass-unit (m/s)²)";
       small.draw(panel_, plot.x + (plot.width - small.text_width(name)) / 2, plot.y + plot.height + tick + line, name, ink);
       if (q == 0) {
-        const std::string z_name = "Z = z / a_L";
+        const std::string z_name = "Z = z / largest radius";
         draw_upright(panel_, small, plot.x - 1 - tick - pad / 4 - small.text_width("000") - pad / 2 - line,
                      plot.y + (plot.height - small.text_width(z_name)) / 2, z_name, ink);
       }

@@ -91,7 +91,7 @@ Command add_render_command(CLI::App& app) {
   frame->excludes(time)->excludes(all);
   time->excludes(all);
   cmd->add_option("-o,--output", o->output, "Output PNG (or pattern with --all)")->required();
-  cmd->add_option("--set", o->overrides, "Override a key of the look: render.*, species.NAME.color, title");
+  cmd->add_option("--set", o->overrides, "Override a key of the look: render.*, species.NAME.color, title, output.layout");
   return [o] { return render_frames(*o); };
 }
 
