@@ -117,7 +117,10 @@ struct UnionFind {
 void speeds(const Frame& f, std::vector<double>& out) {
   check_velocities(f, "speed");
   out.resize(f.size());
-  for (std::size_t i = 0; i < f.size(); ++i) out[i] = std::hypot(f.velocity[i][0], f.velocity[i][1]);
+  // sqrt(vx^2 + vz^2) rather than std::hypot, which guards against overflow
+  // no speed comes near and costs several times more.
+  for (std::size_t i = 0; i < f.size(); ++i)
+    out[i] = std::sqrt(f.velocity[i][0] * f.velocity[i][0] + f.velocity[i][1] * f.velocity[i][1]);
 }
 
 void kinetic_energies(const Frame& f, std::vector<double>& out) {

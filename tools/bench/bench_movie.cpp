@@ -4,7 +4,17 @@
 // encode) frames per second, in line and with rendering and encoding on a
 // second thread. Prints tables; asserts nothing.
 //
+// With --run RUN.h5: the frames of that run instead (tools/bench/movie_defaults
+// runs the quickstart clustering movie), drawn in its movie's look (size,
+// colours, the time and title), each frame once, through a FrameHistory as
+// `granmovie movie` draws them; the table is then preset x CRF x tune (none,
+// animation, stillimage) with the whole movie's size in MB, and the GIF's
+// palette built from the movie's colours against the fixed 3-3-2 palette.
+// PSNR is against the rendered frames (the PNGs `render --all` writes hold
+// the same pixels).
+//
 //   build/bin/bench_movie [--frames N]
+//   build/bin/bench_movie --run RUN.h5 [--presets a,b,...] [--crfs 18,23,...] [--tunes none,animation,...] [--gif-frames N]
 
 #include <chrono>
 #include <condition_variable>
@@ -13,8 +23,13 @@
 #include <deque>
 #include <filesystem>
 #include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <thread>
 
+#include "granmovie/io/run_reader.hpp"
+#include "granmovie/render/frame_history.hpp"
 #include "granmovie/render/movie_encoder.hpp"
 #include "granmovie/render/movie_reader.hpp"
 #include "granmovie/render/renderer.hpp"
@@ -96,9 +111,127 @@ double end_to_end_fps(const sim::Scene& scene, bool threaded, const std::filesys
   return static_cast<double>(movie.frames()) / seconds_since(start);
 }
 
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// Encodes `images` with `options` into `path`: encode frames per second, and
+// the file's bytes, mean and least PSNR of its decoded frames against the images.
+struct Encoded {
+  double fps = 0, mean_db = 0, min_db = 99;
+  std::uintmax_t bytes = 0;
+};
+Encoded encode(const std::vector<render::Image>& images, const std::filesystem::path& path,
+               const render::MovieOptions& options) {
+  Encoded e;
+  const auto t = clock_type::now();
+  {
+    render::MovieEncoder movie(path, images.front().width, images.front().height, options);
+    for (const auto& img : images) movie.add(img);
+    movie.finish();
+  }
+  e.fps = static_cast<double>(images.size()) / seconds_since(t);
+  e.bytes = std::filesystem::file_size(path);
+  const auto decoded = render::read_movie(path);
+  double sum = 0;
+  for (std::size_t k = 0; k < images.size() && k < decoded.frames.size(); ++k) {
+    // H.264 pads odd sizes: compare the image's own pixels.
+    render::Image d = decoded.frames[k];
+    if (d.width != images[k].width || d.height != images[k].height) {
+      render::Image cropped(images[k].width, images[k].height);
+      for (int y = 0; y < cropped.height; ++y)
+        std::memcpy(cropped.pixel(0, y), d.pixel(0, y), static_cast<std::size_t>(cropped.width) * 4);
+      d = std::move(cropped);
+    }
+    const double p = render::psnr(images[k], d);
+    sum += p;
+    e.min_db = std::min(e.min_db, p);
+  }
+  if (decoded.frames.size() != images.size()) e.min_db = 0;  // frames lost: never a good row
+  e.mean_db = sum / static_cast<double>(images.size());
+  std::filesystem::remove(path);
+  return e;
+}
+
+int run_file_table(int argc, char** argv) {
+  std::string run_path, presets = "ultrafast,superfast,veryfast,faster,fast,medium", crfs = "18,23,28",
+                        tunes = "none,animation,stillimage";
+  int gif_frames = 100;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    const bool has = k + 1 < argc;
+    if (a == "--run" && has) run_path = argv[++k];
+    else if (a == "--presets" && has) presets = argv[++k];
+    else if (a == "--crfs" && has) crfs = argv[++k];
+    else if (a == "--tunes" && has) tunes = argv[++k];
+    else if (a == "--gif-frames" && has) gif_frames = std::atoi(argv[++k]);
+    else {
+      std::fprintf(stderr, "bench_movie: unknown argument %s\n", a.c_str());
+      return 2;
+    }
+  }
+  const io::RunReader run(run_path);
+  render::RenderStyle style = run.scene().style;
+  style.overlay = run.scene().output.overlay;
+  style.title = run.scene().title;
+  const double fps = run.scene().output.movie_options.fps;
+  render::Renderer renderer;
+  render::FrameHistory history;
+  std::vector<render::Image> images;
+  const auto t = clock_type::now();
+  for (std::size_t k = 0; k < run.frame_times().size(); ++k) {
+    images.emplace_back();
+    renderer.render(run.frame(k), style, images.back(), &history);
+  }
+  std::printf("%zu frames of %s, %dx%d px, %.0f frames/s (%.1f s of movie); read + render %.1f ms per frame\n\n",
+              images.size(), run_path.c_str(), images.front().width, images.front().height, fps,
+              static_cast<double>(images.size()) / fps, 1e3 * seconds_since(t) / static_cast<double>(images.size()));
+  const granmovie::test::TempDir scratch("bench-movie");
+  std::printf("| preset | CRF | tune | MB | encode fps | PSNR mean (dB) | PSNR min (dB) |\n|---|---:|---|---:|---:|---:|---:|\n");
+  for (const auto& preset : split(presets))
+    for (const auto& crf : split(crfs))
+      for (const auto& tune : split(tunes)) {
+        render::MovieOptions options;
+        options.fps = fps;
+        options.preset = preset;
+        options.crf = std::stoi(crf);
+        options.tune = tune;
+        const Encoded e = encode(images, scratch / "bench.mp4", options);
+        std::printf("| %s | %s | %s | %.2f | %.0f | %.1f | %.1f |\n", preset.c_str(), crf.c_str(), tune.c_str(),
+                    static_cast<double>(e.bytes) / 1e6, e.fps, e.mean_db, e.min_db);
+        std::fflush(stdout);
+      }
+  // GIF: the first gif_frames frames (a GIF of the whole movie is tens of MB either way).
+  if (gif_frames > 0) {
+    std::vector<render::Image> first(images.begin(), images.begin() + std::min<std::ptrdiff_t>(gif_frames, static_cast<std::ptrdiff_t>(images.size())));
+    std::printf("\nGIF, the first %zu frames:\n\n| palette | MB | encode fps | PSNR mean (dB) | PSNR min (dB) |\n|---|---:|---:|---:|---:|\n",
+                first.size());
+    for (const bool fixed : {true, false})
+      for (const char* dither : {"none", "bayer"}) {
+        if (fixed && std::strcmp(dither, "none")) continue;
+        render::MovieOptions options;
+        options.fps = fps;
+        options.gif_fixed_palette = fixed;
+        options.gif_dither = dither;
+        const Encoded e = encode(first, scratch / "bench.gif", options);
+        std::printf("| %s | %.2f | %.0f | %.1f | %.1f |\n",
+                    fixed ? "fixed 3-3-2" : (std::string("palettegen, paletteuse dither=") + dither).c_str(),
+                    static_cast<double>(e.bytes) / 1e6, e.fps, e.mean_db, e.min_db);
+        std::fflush(stdout);
+      }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int k = 1; k < argc; ++k)
+    if (!std::strcmp(argv[k], "--run")) return run_file_table(argc, argv);
   int frames = 60;
   if (argc == 3 && !std::strcmp(argv[1], "--frames")) frames = std::atoi(argv[2]);
   const auto scene = clustering_scene(frames);

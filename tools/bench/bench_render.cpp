@@ -3,16 +3,22 @@
 // 16x-supersampled frame, with the automatic choice, and render + PNG (our
 // default: zlib level 1, run-length strategy, no filters; and libpng's
 // default: level 6 with adaptive filters). Prints a table; asserts nothing.
+// With --looks: instead, the cost of each colour mode, the colour bar and the
+// profiles panel against the plain frame (colour by species, no margins) at
+// 1,296 and 10^6 disks, as frames of one sequence (a FrameHistory, as in a
+// movie), each with its ratio to the plain frame of the same run.
 //
-//   build/bin/bench_render [--repeat K]
+//   build/bin/bench_render [--repeat K] [--looks]
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <numbers>
+#include <vector>
 
 #include "bench_common.hpp"
+#include "granmovie/render/frame_history.hpp"
 #include "granmovie/render/image_compare.hpp"
 #include "granmovie/render/png_file.hpp"
 #include "granmovie/render/renderer.hpp"
@@ -43,15 +49,82 @@ Frame random_frame(std::int64_t n) {
   for (const auto& p : r) f.position.push_back({p.x(), p.y()});
   for (const auto& s : scene.species) f.species_radius.push_back(s.radius);
   f.reservoir_z = {0.1875, 0.6875};
+  // Velocities (for speed and kinetic energy): Gaussian, unit variance per component.
+  for (std::size_t i = 0; i < f.position.size(); ++i) f.velocity.push_back({rng.normal(), rng.normal()});
+  f.species_mass = {1.0, 4.0};
   return f;
+}
+
+// ms per frame of each look, and its ratio to the plain frame's.
+void looks(render::Renderer& renderer, int repeat) {
+  struct Look {
+    const char* name;
+    render::RenderStyle style;
+  };
+  std::vector<Look> list;
+  render::RenderStyle plain;  // 1024 x 1024, colour by species
+  list.push_back({"plain (species, no margins)", plain});
+  const auto by = [&](const char* name, render::ColorBy mode, bool bar) {
+    render::RenderStyle s = plain;
+    s.color_by = mode;
+    s.colorbar = bar;
+    list.push_back({name, s});
+  };
+  by("speed", render::ColorBy::Speed, false);
+  by("kinetic_energy", render::ColorBy::KineticEnergy, false);
+  by("local_area_fraction", render::ColorBy::LocalAreaFraction, false);
+  by("cluster (size)", render::ColorBy::Cluster, false);
+  {
+    render::RenderStyle s = plain;
+    s.color_by = render::ColorBy::Cluster;
+    s.cluster_colors = render::ClusterColors::Label;
+    list.push_back({"cluster (label)", s});
+  }
+  by("speed + colour bar", render::ColorBy::Speed, true);
+  {
+    render::RenderStyle s = plain;
+    s.layout = render::Layout::FrameAndProfiles;
+    list.push_back({"species + profiles panel", s});
+    s.panel = render::Panel::DensityAndTemperature;
+    list.push_back({"species + panel with temperature", s});
+  }
+  std::printf("| disks | look | ms per frame | ratio to plain |\n|---:|---|---:|---:|\n");
+  for (std::int64_t n : {1296LL, 1000000LL}) {
+    Frame frame = random_frame(n);
+    double plain_ms = 0;
+    for (const Look& look : list) {
+      render::FrameHistory history;
+      render::Image image;
+      // Frames of a sequence: each a new time, so that the history takes each in.
+      const double ms = milliseconds(repeat, [&] {
+        frame.time += 0.02;
+        renderer.render(frame, look.style, image, &history);
+      });
+      if (plain_ms == 0) plain_ms = ms;
+      std::printf("| %lld | %s | %.1f | %.2f |\n", static_cast<long long>(n), look.name, ms, ms / plain_ms);
+      std::fflush(stdout);
+    }
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   int repeat = 10;
-  if (argc == 3 && !std::strcmp(argv[1], "--repeat")) repeat = std::atoi(argv[2]);
+  bool by_look = false;
+  for (int k = 1; k < argc; ++k) {
+    if (!std::strcmp(argv[k], "--repeat") && k + 1 < argc) repeat = std::atoi(argv[++k]);
+    else if (!std::strcmp(argv[k], "--looks")) by_look = true;
+    else {
+      std::fprintf(stderr, "usage: bench_render [--repeat K] [--looks]\n");
+      return 2;
+    }
+  }
   render::Renderer renderer;
+  if (by_look) {
+    looks(renderer, repeat);
+    return 0;
+  }
   render::RenderStyle style;  // 1024 x 1024
   const granmovie::test::TempDir scratch("bench-render");
   const auto path = scratch / "bench.png";
