@@ -13,6 +13,9 @@ namespace {
 
 constexpr Rgb ink{0, 0, 0};
 constexpr Rgb white{255, 255, 255};
+// The panel's axis names; each plot is at least as wide as its name.
+constexpr const char* density_name = "density (1 = uniform)";
+constexpr const char* temperature_name = "temperature (mass-unit (m/s)²)";
 
 void fill(Image& image, Rect r, Rgb c) {
   const int x0 = std::max(0, r.x), x1 = std::min(image.width, r.x + r.width);
@@ -149,7 +152,8 @@ PageLayout page_layout(const RenderStyle& style, Fonts& fonts) {
   if (panel) {
     const int plots = style.panel == Panel::DensityAndTemperature ? 2 : 1;
     const int gutter = pad + small.line_height() + pad / 2 + small.text_width("000") + pad / 2 + tick;
-    const int plot_w = std::max(64, h * 3 / 8);
+    int plot_w = std::max({64, h * 3 / 8, small.text_width(density_name) + pad});
+    if (plots == 2) plot_w = std::max(plot_w, small.text_width(temperature_name) + pad);
     const int sub = gutter + plot_w + pad;
     bottom = 3 * small.line_height() + pad;
     p.panel = {x, top, plots * sub, h + bottom};
@@ -329,7 +333,7 @@ void PageDecorator::draw_panel(Image& page, const PageLayout& layout, const Rend
         for (int y = plot.y + plot.height + 1; y <= plot.y + plot.height + tick; ++y) blend(panel_, all, x, y, ink, 1);
         small.draw(panel_, x - small.text_width(t.label) / 2, plot.y + plot.height + tick, t.label, ink);
       }
-      const std::string name = density ? "density (1 = uniform)" : "temperature (mass-unit (m/s)²)";
+      const std::string name = density ? density_name : temperature_name;
       small.draw(panel_, plot.x + (plot.width - small.text_width(name)) / 2, plot.y + plot.height + tick + line, name, ink);
       if (q == 0) {
         const std::string z_name = "Z = z / largest radius";

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -45,6 +46,53 @@ TEST(MovieCli, RunWritesTheMovieTheSceneAsksFor) {
   const double psnr = render::psnr(render::read_png(dir / "f7.png"), facts.frames[7]);
   RecordProperty("psnr_db", std::to_string(psnr));
   EXPECT_GE(psnr, 35.0);
+}
+
+// PSNR of the luma (Rec. 601 weights) of b against a, dB.
+static double luma_psnr(const render::Image& a, const render::Image& b) {
+  double sum = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const auto* p = a.pixel(x, y);
+      const auto* q = b.pixel(x, y);
+      const double d = 0.299 * (p[0] - q[0]) + 0.587 * (p[1] - q[1]) + 0.114 * (p[2] - q[2]);
+      sum += d * d;
+    }
+  const double mse = sum / (static_cast<double>(a.width) * a.height);
+  return mse == 0 ? 99 : 10 * std::log10(255.0 * 255.0 / mse);
+}
+
+// A look that carries from frame to frame (the colour range of the first
+// frame, the panel's running mean) is the same in the movie `run` makes, the
+// PNG `render --frame K` makes and the movie `movie` makes again. Compared in
+// luma: viridis' lightness rises with the value, so a colour range other than
+// the PNG's shows there, while yuv420p's halved chroma, which small coloured
+// disks at 256 px suffer (30 dB in RGB), does not.
+TEST(MovieCli, LooksAreTheSameInRunRenderAndMovie) {
+  const test::TempDir tmp("movie-cli-looks");
+  const fs::path& dir = tmp.path();
+  const std::string look = " --set render.width=256 --set render.height=256 --set render.color_by=\"speed\""
+                           " --set output.layout=\"frame+profiles\"";
+  ASSERT_EQ(shell(bin + " run " + scene + " -o " + dir.string() + " --quiet --set output.movie=clip.mp4 --set output.overlay=none" + look), 0);
+  ASSERT_EQ(shell(bin + " render " + (dir / "run.h5").string() + " --frame 7 -o " + (dir / "f7.png").string() +
+                  " --set render.color_by=\"speed\" --set output.layout=\"frame+profiles\" --set render.width=256 --set render.height=256"), 0);
+  ASSERT_EQ(shell(bin + " movie " + (dir / "run.h5").string() + " -o " + (dir / "again.mp4").string() + " --overlay none" + look), 0);
+  const auto png = render::read_png(dir / "f7.png");
+  EXPECT_GT(png.width, 256 + 256 / 2);  // the colour bar and the panel beside the box
+  EXPECT_GT(png.height, 256);           // the panel's labels below
+  for (const char* name : {"clip.mp4", "again.mp4"}) {
+    const auto facts = render::read_movie((dir / name).string());
+    ASSERT_EQ(facts.frames.size(), 11u) << name;
+    // yuv420p pads odd sizes by one: compare the PNG's own pixels.
+    EXPECT_EQ(facts.width, png.width + (png.width & 1)) << name;
+    EXPECT_EQ(facts.height, png.height + (png.height & 1)) << name;
+    render::Image frame(png.width, png.height);
+    for (int y = 0; y < png.height; ++y)
+      for (int x = 0; x < png.width; ++x)
+        for (int c = 0; c < 4; ++c) frame.pixel(x, y)[c] = facts.frames[7].pixel(x, y)[c];
+    EXPECT_GE(luma_psnr(png, frame), 35.0) << name;
+    EXPECT_GE(render::psnr(png, frame), 25.0) << name;
+  }
 }
 
 TEST(MovieCli, MovieFromAStoredRun) {

@@ -84,6 +84,45 @@ TEST(Movie, AnimatedGif) {
   EXPECT_EQ(facts.frames.size(), 5u);
 }
 
+// A GIF's palette built from its own frames (palettegen, paletteuse) holds
+// their colours: frames coloured by speed through viridis come back at 35 dB
+// or more, where the fixed 3-3-2 palette (the --fixed comparison) cannot
+// hold viridis' blues and greens.
+TEST(Movie, GifPaletteFromTheMoviesOwnColours) {
+  const test::TempDir dir("movie");
+  render::Renderer renderer;
+  render::RenderStyle style;
+  style.width = 160;
+  style.height = 80;
+  style.color_by = render::ColorBy::Speed;
+  style.range = std::array<double, 2>{0, 1};
+  std::vector<render::Image> images;
+  for (int k = 0; k < 4; ++k) {
+    Frame f = test::edge_cases();
+    for (std::size_t i = 0; i < f.size(); ++i) f.velocity.push_back({0.1 * static_cast<double>((i + k) % 10), 0});
+    f.time = 0.1 * k;
+    images.push_back(renderer.render(f, style));
+  }
+  double least[2] = {99, 99};
+  for (const bool fixed : {false, true}) {
+    const auto path = dir / (fixed ? "fixed.gif" : "palette.gif");
+    render::MovieOptions options;
+    options.fps = 10;
+    options.gif_fixed_palette = fixed;
+    render::MovieEncoder movie(path, images[0].width, images[0].height, options);
+    for (const auto& img : images) movie.add(img);
+    movie.finish();
+    const auto facts = render::read_movie(path);
+    EXPECT_EQ(facts.codec, "gif");
+    ASSERT_EQ(facts.frames.size(), images.size());
+    for (std::size_t k = 0; k < images.size(); ++k) least[fixed] = std::min(least[fixed], render::psnr(images[k], facts.frames[k]));
+  }
+  RecordProperty("psnr_db_palette", std::to_string(least[0]));
+  RecordProperty("psnr_db_fixed", std::to_string(least[1]));
+  EXPECT_GE(least[0], 35.0);
+  EXPECT_LT(least[1], least[0] - 5) << "the fixed palette did as well: the palette test shows nothing";
+}
+
 TEST(Movie, UnfinishedEncoderLeavesAPlayablePartialFileNeverTheFinalName) {
   // As when a run fails: the encoder is destroyed without finish(), here
   // while an exception unwinds.

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include <array>
 #include <filesystem>
 #include <string>
 
@@ -193,4 +194,51 @@ TEST(SceneFile, MissingFile) {
   } catch (const SceneError& e) {
     EXPECT_STREQ(e.what(), "no/such/scene.toml: cannot open the scene file");
   }
+}
+
+TEST(SceneFile, LookKeysAreReadAndBadOnesNamed) {
+  const auto file = parse_scene(base + "[render]\ncolor_by = \"cluster\"\ncolormap = \"magma\"\nrange = [1, 50]\n"
+                                       "cluster_gap = 1e-4\nregion = [0.03, 0.0, 0.01, 0.02]\n"
+                                       "[output]\nlayout = \"frame+profiles\"\noverlay_position = \"top-right\"\noverlay_opacity = 0.5\n",
+                                "scene.toml");
+  EXPECT_EQ(file.style.color_by, granmovie::render::ColorBy::Cluster);
+  EXPECT_EQ(file.style.colormap, granmovie::render::Colormap::Magma);
+  EXPECT_EQ(*file.style.range, (std::array<double, 2>{1, 50}));
+  EXPECT_EQ(*file.style.cluster_gap, 1e-4);
+  EXPECT_EQ(*file.style.region, (std::array<double, 4>{0.03, 0.0, 0.01, 0.02}));
+  EXPECT_EQ(file.style.layout, granmovie::render::Layout::FrameAndProfiles);
+  EXPECT_EQ(file.style.overlay_position, granmovie::render::OverlayPosition::TopRight);
+  EXPECT_EQ(file.style.overlay_opacity, 0.5);
+  // Line 19 is the key's own line in each.
+  auto m = error_of(base + "[render]\ncolor_by = \"density\"\n");
+  EXPECT_NE(m.find("scene.toml:19: render.color_by: expected \"species\", \"speed\", \"kinetic_energy\", "
+                   "\"local_area_fraction\" or \"cluster\", got \"density\""), std::string::npos) << m;
+  m = error_of(base + "[render]\ncolormap = \"jet\"\n");
+  EXPECT_NE(m.find("scene.toml:19: render.colormap: expected \"viridis\", \"magma\", \"cividis\" or \"gray\", got \"jet\""),
+            std::string::npos) << m;
+  m = error_of(base + "[render]\nrange = [2, 1]\n");
+  EXPECT_NE(m.find("scene.toml:19: render.range: expected [lo, hi], two numbers with lo < hi"), std::string::npos) << m;
+  EXPECT_NE(m.find("got [2, 1] (inverted)"), std::string::npos) << m;
+  m = error_of(base + "[render]\nregion = [0, 0, 0.05, 0.01]\n");
+  EXPECT_NE(m.find("scene.toml:19: render.region: expected [x0, z0, x1, z1] (m)"), std::string::npos) << m;
+  EXPECT_NE(m.find("got [0, 0, 0.05, 0.01] (outside the box and its images beside it)"), std::string::npos) << m;
+  m = error_of(base + "[render]\nregion = [0, 0, 0.01, 0.01]\ntile = [2, 2]\n");
+  EXPECT_NE(m.find("scene.toml:20: render.tile: expected no tiling with a region"), std::string::npos) << m;
+  m = error_of(base + "[render]\ncluster_gap = 0\n");
+  EXPECT_NE(m.find("scene.toml:19: render.cluster_gap: expected a positive distance (m)"), std::string::npos) << m;
+  EXPECT_NE(m.find("got 0"), std::string::npos) << m;
+  m = error_of(base + "[render]\nneighbourhood = 0.5\n");
+  EXPECT_NE(m.find("scene.toml:19: render.neighbourhood: expected a positive distance below half the box's smaller side, 0.02 m, got 0.5"),
+            std::string::npos) << m;
+  m = error_of(base + "[render]\ncolor_by = \"speed\"\ncolor_scale = \"log\"\nrange = [0, 1]\n");
+  EXPECT_NE(m.find("render.range: expected lo > 0 on a logarithmic color_scale, got 0"), std::string::npos) << m;
+  m = error_of(base + "[output]\nlayout = \"profiles\"\n");
+  EXPECT_NE(m.find("scene.toml:19: output.layout: expected \"frame\" or \"frame+profiles\", got \"profiles\""), std::string::npos) << m;
+  m = error_of(base + "[output]\noverlay_opacity = 1.5\n");
+  EXPECT_NE(m.find("scene.toml:19: output.overlay_opacity: expected a number in [0, 1]"), std::string::npos) << m;
+  m = error_of(base + "[output]\ntune = \"cartoon\"\n");
+  EXPECT_NE(m.find("scene.toml:19: output.tune: expected"), std::string::npos) << m;
+  // On the command line too.
+  m = error_of(base, {"render.colormap=\"jet\""});
+  EXPECT_NE(m.find("render.colormap: expected \"viridis\""), std::string::npos) << m;
 }
