@@ -79,6 +79,24 @@ struct CellGrid {
       }
     }
   }
+
+  // The same over half the neighbourhood: the cell itself and the 4 cells
+  // (1, 0), (-1, 1), (0, 1), (1, 1) from it. Over all cells every pair of
+  // neighbouring cells is met once (with gx or gy = 2, twice through the two
+  // shifts, at most one of which brings the disks within reach).
+  template <class Visit>
+  void forward(int cx, int cy, Visit visit) const {
+    static constexpr int offsets[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+    for (const auto& o : offsets) {
+      int nx = cx + o[0], ny = cy + o[1];
+      double sx = 0, sz = 0;
+      if (nx < 0) nx += gx, sx = -width;
+      else if (nx >= gx) nx -= gx, sx = width;
+      if (ny >= gy) ny -= gy, sz = height;
+      const std::size_t c = static_cast<std::size_t>(ny) * static_cast<std::size_t>(gx) + static_cast<std::size_t>(nx);
+      visit(start[c], start[c + 1], sx, sz, o[0] == 0 && o[1] == 0);
+    }
+  }
 };
 
 void check_reach(const Frame& f, double reach, const char* what) {
@@ -179,9 +197,10 @@ void find_clusters(const Frame& f, double gap, Clusters& out) {
       for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
         const double xi = grid.x[k], zi = grid.z[k], ai = grid.weight[k] + gap;
         const std::uint32_t i = grid.index[k];
-        grid.around(cx, cy, [&](std::uint32_t first, std::uint32_t last, double sx, double sz) {
-          for (std::uint32_t j = first; j < last; ++j) {
-            if (grid.index[j] <= i) continue;  // each pair once
+        // Each pair once: in the disk's own cell the disks after it, and the
+        // forward half of the cells around (uniting is idempotent besides).
+        grid.forward(cx, cy, [&](std::uint32_t first, std::uint32_t last, double sx, double sz, bool own) {
+          for (std::uint32_t j = own ? k + 1 : first; j < last; ++j) {
             const double dx = grid.x[j] + sx - xi, dz = grid.z[j] + sz - zi, reach = ai + grid.weight[j];
             if (dx * dx + dz * dz < reach * reach) sets.unite(i, grid.index[j]);
           }

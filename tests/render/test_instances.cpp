@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
 
 #include "disk_instances.hpp"
 #include "frames.hpp"
@@ -99,4 +102,55 @@ TEST(Instances, SpeciesWithoutAColourGetTheDefault) {
   DiskInstances d;
   d.build(f, s, 64.0f);
   EXPECT_EQ(d.instances[0].rgba[0], render::RenderStyle::default_species_color(1).r);
+}
+
+// The cell-grid quantities against brute force over every pair (minimum
+// image) on random frames: local area fractions to 1e-12, clusters the same
+// partition of the disks.
+TEST(DiskValues, LocalAreaFractionAndClustersAgreeWithEveryPair) {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 4; ++trial) {
+    Frame f;
+    f.box = {1.0 + 0.3 * trial, 1.0};
+    f.species_radius = {0.01, 0.02};
+    std::uniform_real_distribution<double> ux(0, f.box[0]), uz(0, f.box[1]);
+    for (int i = 0; i < 600; ++i) {
+      f.position.push_back({ux(rng), uz(rng)});
+      f.species.push_back(i % 5 == 0 ? 1 : 0);
+    }
+    const auto image = [&](double d, double period) { return d - period * std::round(d / period); };
+    const auto dist2 = [&](std::size_t i, std::size_t j) {
+      const double dx = image(f.position[i][0] - f.position[j][0], f.box[0]);
+      const double dz = image(f.position[i][1] - f.position[j][1], f.box[1]);
+      return dx * dx + dz * dz;
+    };
+    const double R = 0.07, gap = 0.012;
+    std::vector<double> laf;
+    render::detail::local_area_fractions(f, R, laf);
+    render::detail::Clusters clusters;
+    render::detail::find_clusters(f, gap, clusters);
+    std::vector<std::size_t> parent(f.size());
+    for (std::size_t i = 0; i < f.size(); ++i) parent[i] = i;
+    const auto root = [&](std::size_t i) {
+      while (parent[i] != i) i = parent[i];
+      return i;
+    };
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      double sum = 0;
+      for (std::size_t j = 0; j < f.size(); ++j) {
+        if (dist2(i, j) < R * R) sum += f.radius(j) * f.radius(j);
+        const double reach = f.radius(i) + f.radius(j) + gap;
+        if (j > i && dist2(i, j) < reach * reach) parent[root(j)] = root(i);
+      }
+      EXPECT_NEAR(laf[i], sum / (R * R), 1e-12) << "trial " << trial << ", disk " << i;
+    }
+    // The same partition: disks share a group exactly when they share a root.
+    std::size_t largest = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      largest = std::max<std::size_t>(largest, static_cast<std::size_t>(clusters.size[static_cast<std::size_t>(clusters.group[i])]));
+      for (std::size_t j = i + 1; j < f.size(); ++j)
+        ASSERT_EQ(clusters.group[i] == clusters.group[j], root(i) == root(j)) << "trial " << trial << ", disks " << i << ", " << j;
+    }
+    EXPECT_GT(largest, 3u) << "no cluster of more than 3: the test shows little";
+  }
 }
