@@ -163,23 +163,29 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
   });
   out.assign(f.size(), std::numeric_limits<double>::quiet_NaN());
   const double r2 = radius * radius;
+  // Each pair once (the forward half of the neighbourhood), adding to both
+  // disks' sums, in the grid's order; each disk counts itself.
+  std::vector<double> sum(grid.weight);
   for (int cy = 0; cy < grid.gy; ++cy)
     for (int cx = 0; cx < grid.gx; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(grid.gx) + static_cast<std::size_t>(cx);
       for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
-        const double xi = grid.x[k], zi = grid.z[k];
-        double sum = 0;
-        grid.around(cx, cy, [&](std::uint32_t first, std::uint32_t last, double sx, double sz) {
+        const double xi = grid.x[k], zi = grid.z[k], wi = grid.weight[k];
+        double own = 0;
+        grid.forward(cx, cy, [&](std::uint32_t first, std::uint32_t last, double sx, double sz, bool same) {
           const double ox = sx - xi, oz = sz - zi;
           // Branch-free, so that the compiler vectorises the run.
-          for (std::uint32_t j = first; j < last; ++j) {
+          for (std::uint32_t j = same ? k + 1 : first; j < last; ++j) {
             const double dx = grid.x[j] + ox, dz = grid.z[j] + oz;
-            sum += dx * dx + dz * dz < r2 ? grid.weight[j] : 0.0;
+            const bool near = dx * dx + dz * dz < r2;
+            own += near ? grid.weight[j] : 0.0;
+            sum[j] += near ? wi : 0.0;
           }
         });
-        out[grid.index[k]] = sum / r2;
+        sum[k] += own;
       }
     }
+  for (std::size_t k = 0; k < sum.size(); ++k) out[grid.index[k]] = sum[k] / r2;
 }
 
 void find_clusters(const Frame& f, double gap, Clusters& out) {
