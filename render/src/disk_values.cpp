@@ -22,6 +22,8 @@ struct CellGrid {
   std::vector<std::uint32_t> start;  // per cell (row-major) and one past the last
   std::vector<double> x, z, weight;
   std::vector<std::uint32_t> index;
+  std::vector<std::uint32_t> cell;  // per disk (scratch)
+  std::vector<double> sum;          // per placed disk (scratch of local_area_fractions)
 
   template <class Weight>
   void build(const Frame& f, double reach, Weight weight_of) {
@@ -30,7 +32,7 @@ struct CellGrid {
     gx = std::max(1, static_cast<int>(std::floor(width / reach)));
     gy = std::max(1, static_cast<int>(std::floor(height / reach)));
     const std::size_t n = f.size(), cells = static_cast<std::size_t>(gx) * static_cast<std::size_t>(gy);
-    std::vector<std::uint32_t> cell(n);
+    cell.resize(n);
     start.assign(cells + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
       const double px = f.position[i][0], pz = f.position[i][1];
@@ -116,7 +118,8 @@ void check_velocities(const Frame& f, const char* mode) {
 
 struct UnionFind {
   std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) {
+  void reset(std::size_t n) {
+    parent.resize(n);
     for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::uint32_t>(i);
   }
   std::uint32_t find(std::uint32_t i) {
@@ -156,7 +159,9 @@ void kinetic_energies(const Frame& f, std::vector<double>& out) {
 
 void local_area_fractions(const Frame& f, double radius, std::vector<double>& out) {
   check_reach(f, radius, "neighbourhood");
-  CellGrid grid;
+  // Kept from frame to frame (per thread: one renderer per thread): a movie's
+  // frames of 10^6 disks would otherwise page-fault tens of MB back in each.
+  thread_local CellGrid grid;
   grid.build(f, radius, [&](std::size_t i) {
     const double a = f.radius(i);
     return a * a;  // pi cancels against the circle's pi R^2
@@ -165,7 +170,8 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
   const double r2 = radius * radius;
   // Each pair once (the forward half of the neighbourhood), adding to both
   // disks' sums, in the grid's order; each disk counts itself.
-  std::vector<double> sum(grid.weight);
+  std::vector<double>& sum = grid.sum;
+  sum.assign(grid.weight.begin(), grid.weight.end());
   for (int cy = 0; cy < grid.gy; ++cy)
     for (int cx = 0; cx < grid.gx; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(grid.gx) + static_cast<std::size_t>(cx);
@@ -193,10 +199,11 @@ void find_clusters(const Frame& f, double gap, Clusters& out) {
   for (double a : f.species_radius) largest = std::max(largest, a);
   check_reach(f, 2 * largest + gap, "cluster gap plus two largest radii");
   if (!(gap > 0)) throw RenderError("renderer: the cluster gap must be a positive distance");
-  CellGrid grid;
+  thread_local CellGrid grid;  // kept, as in local_area_fractions
   grid.build(f, 2 * largest + gap, [&](std::size_t i) { return f.radius(i); });
   const std::size_t n = f.size();
-  UnionFind sets(n);
+  thread_local UnionFind sets;
+  sets.reset(n);
   for (int cy = 0; cy < grid.gy; ++cy)
     for (int cx = 0; cx < grid.gx; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(grid.gx) + static_cast<std::size_t>(cx);
@@ -215,7 +222,8 @@ void find_clusters(const Frame& f, double gap, Clusters& out) {
     }
   out.group.assign(n, -1);
   out.size.clear();
-  std::vector<std::int32_t> id_of_root(n, -1);
+  thread_local std::vector<std::int32_t> id_of_root;
+  id_of_root.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t root = sets.find(static_cast<std::uint32_t>(i));
     if (id_of_root[root] < 0) {

@@ -6,10 +6,13 @@
 // With --looks: instead, the cost of each colour mode, the colour bar and the
 // profiles panel against the plain frame (colour by species, no margins) at
 // 1,296 and 10^6 disks, as frames of one sequence (a FrameHistory, as in a
-// movie), each with its ratio to the plain frame of the same run.
+// movie), each with its ratio to the plain frame of the same run: the looks
+// drawn in turn, --repeat rounds, each look's least time kept.
 //
 //   build/bin/bench_render [--repeat K] [--looks]
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -88,22 +91,25 @@ void looks(render::Renderer& renderer, int repeat) {
     s.panel = render::Panel::DensityAndTemperature;
     list.push_back({"species + panel with temperature", s});
   }
-  std::printf("| disks | look | ms per frame | ratio to plain |\n|---:|---|---:|---:|\n");
+  // On a shared machine: the looks taken in turn, round after round, and each
+  // look's fastest frame kept (the least disturbed by other work).
+  std::printf("| disks | look | ms per frame (least of %d rounds) | ratio to plain |\n|---:|---|---:|---:|\n", repeat);
   for (std::int64_t n : {1296LL, 1000000LL}) {
     Frame frame = random_frame(n);
-    double plain_ms = 0;
-    for (const Look& look : list) {
-      render::FrameHistory history;
-      render::Image image;
-      // Frames of a sequence: each a new time, so that the history takes each in.
-      const double ms = milliseconds(repeat, [&] {
-        frame.time += 0.02;
-        renderer.render(frame, look.style, image, &history);
-      });
-      if (plain_ms == 0) plain_ms = ms;
-      std::printf("| %lld | %s | %.1f | %.2f |\n", static_cast<long long>(n), look.name, ms, ms / plain_ms);
-      std::fflush(stdout);
-    }
+    std::vector<render::FrameHistory> histories(list.size());
+    std::vector<double> least(list.size(), 1e300);
+    std::vector<render::Image> images(list.size());  // one per look: no look reallocates another's pages
+    for (int round = 0; round <= repeat; ++round)  // round 0 warms up
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        frame.time += 0.02;  // a new frame of the sequence: the history takes each in
+        const auto start = std::chrono::steady_clock::now();
+        renderer.render(frame, list[k].style, images[k], &histories[k]);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        if (round > 0) least[k] = std::min(least[k], ms);
+      }
+    for (std::size_t k = 0; k < list.size(); ++k)
+      std::printf("| %lld | %s | %.1f | %.2f |\n", static_cast<long long>(n), list[k].name, least[k], least[k] / least[0]);
+    std::fflush(stdout);
   }
 }
 
