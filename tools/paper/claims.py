@@ -403,7 +403,7 @@ CLAIMS = [
 
 
 def rows(runs, quality):
-    """(statement, measured, verdict) for each claim the runs can tell, in table order."""
+    """(statement, measured, verdict, kind) for each record the runs can tell, in table order."""
     out = []
     for claim in CLAIMS:
         result = claim.measure(runs, claim.threshold)
@@ -418,7 +418,7 @@ def rows(runs, quality):
         else:
             verdict = "—"
             statement = claim.below_paper or statement
-        out.append((statement.format(threshold=claim.threshold, quality=quality), measured, verdict))
+        out.append((statement.format(threshold=claim.threshold, quality=quality), measured, verdict, claim.kind))
     return out
 
 
@@ -436,9 +436,10 @@ def main():
     runs = Runs({name: ensembles[name] for name in sorted(set(RUNS_T1 + RUNS_R099))}, quality)
     table = rows(runs, quality)
 
-    failed = sum(1 for r in table if r[2] == "FAIL")
-    # A quality target not met is reported, but the claims are what pass or fail.
-    judged = sum(1 for r in table if r[2] in ("PASS", "FAIL"))
+    # A quality target is reported (met or not), but the claims are what pass or fail.
+    failed = sum(1 for r in table if r[3] == "claim" and r[2] == "FAIL")
+    judged = sum(1 for r in table if r[3] == "claim")
+    target = next((r[2] for r in table if r[3] == "target" and r[2] != "—"), None)
     with open(output, "w") as out:
         out.write("# The paper's claims, measured\n\n")
         seeds = sorted({r.seeds for r in runs.runs.values()})
@@ -449,12 +450,15 @@ def main():
                   "the gaps; the unfolded profiles are in `sweep.h5` and `figure2_unfolded.png`. ")
         out.write(f"Measures defined in `tools/paper/claims.py`. "
                   f"Quality: {quality}. {judged - failed} of {judged} claims pass"
-                  + ("; the statistical target is NOT MET (first row)" if any(r[2] == "NOT MET" for r in table) else "")
+                  + {"PASS": "; the statistical target is met (first row)",
+                     "NOT MET": "; the statistical target is NOT MET (first row)"}.get(target, "")
                   + ".\n\n")
         out.write("| claim | measured | verdict |\n|---|---|---|\n")
-        for text, measured, verdict in table:
+        for text, measured, verdict, _ in table:
             out.write(f"| {text} | {measured} | {verdict} |\n")
-    print(f"claims: {judged - failed} of {judged} pass; wrote {output}")
+    print(f"claims: {judged - failed} of {judged} pass"
+          + {"PASS": ", statistical target met", "NOT MET": ", statistical target NOT MET"}.get(target, "")
+          + f"; wrote {output}")
     return 1 if failed else 0
 
 
