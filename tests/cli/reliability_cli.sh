@@ -147,11 +147,20 @@ stop_within() {
   [ $status -eq "$code" ] || fail "stopped by $signal, exited $status ($*)"
   awk -v a="$start" -v b="$(date +%s.%N)" -v c="$bound" 'BEGIN { exit !(b - a < c) }' || fail "$signal took more than $bound s ($*)"
 }
-stop_within INT 130 1 --set frames.interval=1e-7
-stop_within TERM 143 1 --set profiles.interval=1e-12
-stop_within HUP 129 1 --set profiles.interval=1e-9 --set series.interval=1
-# A series sampled a million times a second holds some 100 MB after 1 s, which
-# the stop writes (the run file and its checkpoint) before it exits.
+# Each signal against each sampling far faster than the 3 disks collide: frames
+# (1e-7), profiles (1e-12, and 1e-9 with a series).
+for sig in INT:130 TERM:143 HUP:129; do
+  stop_within "${sig%:*}" "${sig#*:}" 1 --set frames.interval=1e-7
+  stop_within "${sig%:*}" "${sig#*:}" 1 --set profiles.interval=1e-12
+  stop_within "${sig%:*}" "${sig#*:}" 1 --set profiles.interval=1e-9 --set series.interval=1
+done
+# A series sampled about a million times a second (wall time) holds some 45 MB
+# after 1 s, which the stop writes twice (the run file and its checkpoint)
+# before it exits: about 1 s on 2 busy cores, hence the looser bound
+# (docs/testing.md, "Signals").
+for sig in INT:130 TERM:143 HUP:129; do
+  stop_within "${sig%:*}" "${sig#*:}" 4 --set series.interval=1e-7
+done
 stop_within TERM 143 4 --set series.interval=1e-9
 
 # --- devices and links are written through, never replaced ---------------------------------
