@@ -42,9 +42,4 @@ add_custom_target(fuzz)  # cmake --build build-fuzz --target fuzz: every target 
 granmovie_add_fuzzer(fuzz_scene SOURCES fuzz_scene.cpp MAX_LEN 8192 LIBS granmovie::scene)
 granmovie_add_fuzzer(fuzz_run_file SOURCES fuzz_run_file.cpp MAX_LEN 65536 LIBS granmovie::io granmovie::scene HDF5::HDF5)
 granmovie_add_fuzzer(fuzz_png SOURCES fuzz_png.cpp MAX_LEN 16384 LIBS granmovie::render)
-
-# The sweep files of `granmovie sweep` get a target here once their parser
-# exists: fuzz_sweep.cpp calling the parser on the input as sweep text (its
-# own error type being the documented answer), seeds in corpus/fuzz_sweep/,
-# and one more line:
-#   granmovie_add_fuzzer(fuzz_sweep SOURCES fuzz_sweep.cpp MAX_LEN 8192 LIBS <the sweep library>)
+granmovie_add_fuzzer(fuzz_sweep SOURCES fuzz_sweep.cpp MAX_LEN 8192 LIBS granmovie::scene)
