@@ -66,7 +66,7 @@ expect 2 "expected a file name, got a folder" -- "$bin" render "$work/r/run.h5" 
 expect 2 "is a folder" -- "$bin" render "$work/r/run.h5" -o "$work/folder"
 [ -z "$(ls -A "$work/folder")" ] || fail "render -o folder/ left files in the folder: $(ls -A "$work/folder")"
 expect 2 "stopped before the first frame" -- \
-  sh -c "'$bin' run '$S' -o '$work/nf' --quiet --set run.warmup=100 --set limits.frames=1e9 & p=\$!; sleep 1; kill -TERM \$p; wait \$p; '$bin' render '$work/nf/run.h5.partial' -o '$work/x.png'"
+  sh -c "'$bin' run '$S' -o '$work/nf' --quiet --set run.warmup=100 --set limits.frames=1e9 & p=\$!; '$src/tests/support/signal_when_ready.sh' \$p TERM 1; wait \$p; '$bin' render '$work/nf/run.h5.partial' -o '$work/x.png'"
 expect 2 "is the file of a run that did not finish" -- "$bin" render "$work/nf/run.h5.partial" -o "$work/x.png"
 # An 11-frame run of 330 disks: chunks no longer than the run (about 240 kB, not 8 MB).
 [ "$(stat -c %s "$work/r/run.h5")" -lt 1000000 ] || fail "11 frames of 330 disks make $(stat -c %s "$work/r/run.h5") bytes"
@@ -138,7 +138,9 @@ stop_within() {
     --set run.duration=1e6 --set limits.frames=1e30 --set limits.frame_bytes=1e40 --set limits.profile_samples=1e30 \
     --set limits.series_samples=1e30 "$@" &
   local pid=$! start status
-  sleep 1
+  # 1 s after the run installed its stop handlers (signal 0: none sent).
+  "$src/tests/support/signal_when_ready.sh" $pid 0 1 ||
+    { kill -KILL $pid; fail "the run did not install its stop handlers ($*)"; return; }
   start=$(date +%s.%N)
   kill "-$signal" $pid
   for _ in $(seq 50); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done

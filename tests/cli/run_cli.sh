@@ -59,8 +59,7 @@ msg=$("$bin" run "$scene" -o "$work/j" --quality best 2>&1); code=$?
 # Interrupted: SIGINT stops the run, the file is readable but not complete.
 "$bin" run "$scene" -o "$work/e" --set run.duration=1000 --set frames.interval=0.1 --quiet &
 pid=$!
-sleep 1.5
-kill -INT $pid
+"$src/tests/support/signal_when_ready.sh" $pid INT 1.5 || { kill -KILL $pid; fail "the run did not install its stop handlers"; }
 wait $pid; code=$?
 [ $code -eq 130 ] || fail "interrupted run exited $code"
 [ ! -e "$work/e/run.h5" ] || fail "an interrupted run left a complete-looking run.h5"

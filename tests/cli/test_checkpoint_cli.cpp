@@ -29,10 +29,19 @@ std::string run(const fs::path& dir, const std::string& more = "") {
   return bin + " run " + scene + " -o " + dir.string() + " --quiet" + sets + more;
 }
 
-// Starts `command` in the background, sends `signal` after `seconds`, waits; returns the exit code.
+// Starts `command` in the background, sends `signal` `seconds` after the program
+// has installed its stop handlers (tests/support/signal_when_ready.sh: a fixed
+// sleep alone can signal it before, on a busy machine), waits; returns the exit code.
 int interrupt(const std::string& command, const std::string& signal, double seconds) {
-  return shell("( " + command + " & pid=$!; sleep " + std::to_string(seconds) + "; kill -" + signal +
-               " $pid; wait $pid )");
+  return shell("( " + command + " & pid=$!; tests/support/signal_when_ready.sh $pid " + signal + " " +
+               std::to_string(seconds) + " || kill -KILL $pid; wait $pid )");
+}
+
+// Starts `command` in the background, kills it (SIGKILL) once `file` exists
+// (at most 120 s), waits; returns the exit code.
+int kill_when_exists(const std::string& command, const fs::path& file) {
+  return shell("( " + command + " & pid=$!; i=0; while [ ! -e '" + file.string() +
+               "' ] && [ $i -lt 2400 ]; do sleep 0.05; i=$((i + 1)); done; kill -KILL $pid; wait $pid )");
 }
 
 void expect_same_run(const fs::path& a, const fs::path& b) {
@@ -106,8 +115,8 @@ TEST_F(CheckpointCli, KilledBetweenAndDuringCheckpointsAndResumedIsBitIdentical)
   const test::TempDir tmp("checkpoint-kill");
   const fs::path dir = tmp.path();
   std::string out;
-  ASSERT_EQ(interrupt(run(dir), "KILL", 1.0), 137);
-  ASSERT_TRUE(fs::exists(dir / "run.h5.checkpoint")) << "no periodic checkpoint in 1 s";
+  ASSERT_EQ(kill_when_exists(run(dir), dir / "run.h5.checkpoint"), 137);
+  ASSERT_TRUE(fs::exists(dir / "run.h5.checkpoint")) << "no periodic checkpoint in 120 s";
   ASSERT_EQ(interrupt(run(dir, "--resume"), "KILL", 0.9), 137);
   // Killed while writing the next checkpoint (a test hook): the previous one is whole.
   const auto before = fs::last_write_time(dir / "run.h5.checkpoint");

@@ -69,7 +69,7 @@ TEST(MovieCli, InterruptedRunLeavesAPlayableMovie) {
                           " --quiet --set run.duration=1000 --set frames.interval=0.01 --set output.movie=clip.mp4"
                           " --set limits.frames=1e6";
   std::string out;
-  const int code = shell("( " + run + " & pid=$!; sleep 2; kill -INT $pid; wait $pid )", &out);
+  const int code = shell("( " + run + " & pid=$!; tests/support/signal_when_ready.sh $pid INT 2 || kill -KILL $pid; wait $pid )", &out);
   EXPECT_EQ(code, 130) << out;
   EXPECT_FALSE(fs::exists(dir / "run.h5"));
   EXPECT_TRUE(fs::exists(dir / "run.h5.partial"));
