@@ -12,6 +12,7 @@ add_library(granmovie_sim SHARED
   src/scene.cpp
   src/series_recorder.cpp
   src/event_loop.cpp
+  src/renumber.cpp
   src/simulation.cpp)
 granmovie_public_headers(granmovie_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granmovie_sim PUBLIC granmovie::frame Eigen3::Eigen PRIVATE granmovie::warnings)
