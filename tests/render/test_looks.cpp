@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "frames.hpp"
+#include "golden.hpp"
 #include "granmovie/render/frame_history.hpp"
 #include "granmovie/render/image_compare.hpp"
 #include "granmovie/render/look.hpp"
@@ -21,6 +22,7 @@
 #include "profiles.hpp"
 
 using namespace granmovie;
+using test::check_golden;
 namespace fs = std::filesystem;
 using render::ColorBy;
 using render::Colormap;
@@ -406,23 +408,9 @@ TEST(Caption, InTheMarginOrOnAPlateOfTheGivenOpacity) {
   EXPECT_EQ(opaque.pixel(255, 0)[0], 0);
 }
 
-// Goldens of each look, on the fixed hand-built frame with velocities:
-// compared with granmovie compare's code at its default tolerance.
-// GRANMOVIE_UPDATE_GOLDENS=1 rewrites them (a deliberate act).
+// Goldens of each look, on the fixed hand-built frame with velocities
+// (golden.hpp: compared at granmovie compare's default tolerance).
 namespace {
-
-void check_golden(const render::Image& img, const std::string& name) {
-  const fs::path golden = fs::path("tests/render/golden") / name;
-  if (const char* update = std::getenv("GRANMOVIE_UPDATE_GOLDENS"); update && std::string(update) == "1") {
-    render::write_png(golden, img);
-    GTEST_SKIP() << "golden rewritten: " << golden;
-  }
-  ASSERT_TRUE(fs::exists(golden)) << golden << " missing; GRANMOVIE_UPDATE_GOLDENS=1 writes it";
-  const auto expected = render::read_png(golden);
-  const auto c = render::compare_images(expected, img, 32);
-  ASSERT_TRUE(c.same_size) << name;
-  EXPECT_EQ(c.bad_pixels, 0) << name << ": rms " << c.rms << ", max " << c.max_difference;
-}
 
 // The edge-case frame with a velocity and mass per disk, and a clump.
 Frame golden_frame() {

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "frames.hpp"
+#include "golden.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/render/image_compare.hpp"
 #include "granmovie/render/png_file.hpp"
@@ -17,6 +18,7 @@
 #include "temp_dir.hpp"
 
 using namespace granmovie;
+using test::check_golden;
 namespace fs = std::filesystem;
 
 namespace {
@@ -185,21 +187,7 @@ TEST(Renderer, SameFrameSameBytes) {
   EXPECT_EQ(renderer().render(f, style(400, 200)), renderer().render(f, style(400, 200)));
 }
 
-// Golden images: compared with granmovie compare's code at its default
-// tolerance. GRANMOVIE_UPDATE_GOLDENS=1 rewrites them (a deliberate act).
-void check_golden(const render::Image& img, const std::string& name) {
-  const fs::path golden = fs::path("tests/render/golden") / name;
-  if (const char* update = std::getenv("GRANMOVIE_UPDATE_GOLDENS"); update && std::string(update) == "1") {
-    render::write_png(golden, img);
-    GTEST_SKIP() << "golden rewritten: " << golden;
-  }
-  ASSERT_TRUE(fs::exists(golden)) << golden << " missing; GRANMOVIE_UPDATE_GOLDENS=1 writes it";
-  const auto expected = render::read_png(golden);
-  const auto c = render::compare_images(expected, img, 32);
-  ASSERT_TRUE(c.same_size);
-  EXPECT_EQ(c.bad_pixels, 0) << name << ": rms " << c.rms << ", max " << c.max_difference;
-}
-
+// Golden images (golden.hpp: compared at granmovie compare's default tolerance).
 TEST(Golden, HandBuiltFrameWithEdgesCornerLinesNonSquareBox) {
   auto s = style(400, 200);
   s.outline = render::Rgb{255, 0, 0};
