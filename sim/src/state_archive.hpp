@@ -62,7 +62,8 @@ class StateReader {
     get(count);
     if (count > (bytes_.size() - at_) / sizeof(T)) fail();
     values.resize(count);
-    std::memcpy(values.data(), bytes_.data() + at_, count * sizeof(T));
+    // An empty vector's data() may be null, which memcpy must never be given.
+    if (count > 0) std::memcpy(values.data(), bytes_.data() + at_, count * sizeof(T));
     at_ += count * sizeof(T);
   }
   void get(std::string& text) {

@@ -46,12 +46,18 @@ timeout -k 5 120 "$bin" sweep "$work/sweep.toml" -o "$work/j1" -j 1 --quiet || f
 timeout -k 5 120 "$bin" sweep "$work/sweep.toml" -o "$work/j2" -j 2 --quiet || fail "sweep -j 2 exited $?"
 same_datasets "$work/j1/sweep.h5" "$work/j2/sweep.h5" || fail "-j 1 and -j 2 differ"
 if command -v mpirun >/dev/null; then
+  # Built with AddressSanitizer (tools/test --sanitize): Open MPI's components,
+  # loaded and unloaded at run time, leave allocations that LeakSanitizer
+  # cannot name (and so cannot suppress); leaks are not checked in the ranks.
+  asan_options="${ASAN_OPTIONS-}"
+  if grep -q -a __asan_init "$bin"; then export ASAN_OPTIONS="${ASAN_OPTIONS:-}${ASAN_OPTIONS:+:}detect_leaks=0"; fi
   timeout -k 5 120 mpirun -np 3 "$bin" sweep "$work/sweep.toml" -o "$work/mpi" --quiet || fail "mpirun -np 3 exited $?"
   same_datasets "$work/j1/sweep.h5" "$work/mpi/sweep.h5" || fail "-j 1 and mpirun -np 3 differ"
   msg=$(timeout -k 5 60 mpirun -np 1 "$bin" sweep "$work/sweep.toml" -o "$work/np1" 2>&1); code=$?
   [ $code -ne 0 ] || fail "mpirun -np 1 exited 0"
   echo "$msg" | grep -q "under mpirun with a single process" || fail "message: $msg"
   [ ! -e "$work/np1/sweep.h5" ] || fail "mpirun -np 1 wrote a sweep.h5"
+  export ASAN_OPTIONS="$asan_options"
 else
   echo "mpirun missing: install openmpi-bin (tools/install-deps does)"; exit 1
 fi
