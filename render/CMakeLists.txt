@@ -5,6 +5,8 @@ find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(Fontconfig REQUIRED)
 find_package(ZLIB REQUIRED)
+# libdeflate for its Adler-32 only (SIMD; zlib's took 0.9 ms of a 1024^2 PNG).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavfilter libavutil libswscale)
 
 # granmovie::render — Frame values to images, PNG files, comparisons, text.
@@ -33,7 +35,7 @@ add_library(granmovie_render SHARED
 granmovie_public_headers(granmovie_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granmovie_render
   PUBLIC granmovie::frame
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG ZLIB::ZLIB Freetype::Freetype Fontconfig::Fontconfig
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG ZLIB::ZLIB PkgConfig::LIBDEFLATE Freetype::Freetype Fontconfig::Fontconfig
           Threads::Threads ${CMAKE_DL_LIBS} granmovie::warnings)
 # Where the data files are, relative to the program's folder and to this
 # library's (the same in the build tree and in an installed tree): relative

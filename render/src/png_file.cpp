@@ -1,9 +1,14 @@
 #include "granmovie/render/png_file.hpp"
 
+#include <libdeflate.h>
+#include <unistd.h>
 #include <png.h>
 #include <zlib.h>
 
 #include <cerrno>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -41,59 +46,148 @@ void rgb_row(const Image& image, int y, std::uint8_t* out) {
   }
 }
 
-// One part of an image's deflate stream: raw deflate (no zlib header) of
-// `size` bytes, ended on a byte boundary (Z_SYNC_FLUSH) or, for the last part,
-// with the final block; and the Adler-32 of its input.
+// One part of an image's deflate stream: rows [y0, y1) as RGB behind their
+// filter byte 0, in `rows`, and their raw deflate (no zlib header), ended on
+// a byte boundary (Z_SYNC_FLUSH) or, for the last part, with the final block,
+// in `out` after `front` free bytes (room for the zlib header) and with 4
+// free bytes after it (room for the Adler-32); and the Adler-32 of the rows.
+// Both buffers are reused from image to image: their pages are faulted in
+// and zeroed once, not for every frame.
 struct DeflatedPart {
-  std::vector<std::uint8_t> bytes;
+  std::size_t size = 0;  // bytes of `out` used, `front` included
   uLong adler = 0;
   bool ok = false;
 };
 
-DeflatedPart deflate_part(const std::uint8_t* data, std::size_t size, const PngOptions& options, bool last) {
+DeflatedPart deflate_rows(const Image& image, int y0, int y1, const PngOptions& options, bool last,
+                          std::vector<std::uint8_t>& rows, std::vector<std::uint8_t>& out, std::size_t front) {
   DeflatedPart part;
+  const std::size_t stride = static_cast<std::size_t>(image.width) * 3 + 1;
+  const std::size_t size = stride * static_cast<std::size_t>(y1 - y0);
+  if (rows.size() < size) rows.resize(size);
+  for (int y = y0; y < y1; ++y) {
+    std::uint8_t* row = &rows[static_cast<std::size_t>(y - y0) * stride];
+    *row = 0;  // filter: none
+    rgb_row(image, y, row + 1);
+  }
   z_stream z{};
   if (deflateInit2(&z, options.compression, Z_DEFLATED, -15, 8, options.run_length ? Z_RLE : Z_DEFAULT_STRATEGY) != Z_OK)
     return part;
-  part.bytes.resize(deflateBound(&z, size) + 64);  // + room for the sync flush's empty block
-  z.next_in = const_cast<Bytef*>(data);
+  const std::size_t bound = deflateBound(&z, size) + 64;  // + room for the sync flush's empty block
+  if (out.size() < front + bound + 4) out.resize(front + bound + 4);
+  z.next_in = rows.data();
   z.avail_in = static_cast<uInt>(size);
-  z.next_out = part.bytes.data();
-  z.avail_out = static_cast<uInt>(part.bytes.size());
+  z.next_out = out.data() + front;
+  z.avail_out = static_cast<uInt>(bound);
   const int status = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
   part.ok = (last ? status == Z_STREAM_END : status == Z_OK) && z.avail_in == 0;
-  part.bytes.resize(part.bytes.size() - z.avail_out);
+  part.size = front + bound - z.avail_out;
   deflateEnd(&z);
-  part.adler = adler32_z(1, data, size);
+  // libdeflate's Adler-32 (vectorised) takes 0.05 ms of a 1024^2 frame, zlib's 0.9.
+  part.adler = libdeflate_adler32(1, rows.data(), size);
   return part;
 }
 
-// The IDAT data of an unfiltered RGB8 image, compressed on two cores: the rows
-// (each behind its filter byte 0) are cut in two halves, deflated apart and
-// joined into one zlib stream (a sync flush ends the first half on a byte
-// boundary; the Adler-32s are combined). Row data never refers across the cut
-// without filters, so nothing is lost but a few bytes. Deflate is nearly all
-// of a PNG's cost: this halves it (tools/bench/bench_tradeoffs_render).
-std::vector<std::uint8_t> idat_on_two_cores(const Image& image, const PngOptions& options, bool& ok) {
-  const std::size_t stride = static_cast<std::size_t>(image.width) * 3 + 1;
-  std::vector<std::uint8_t> rows(stride * static_cast<std::size_t>(image.height));
-  for (int y = 0; y < image.height; ++y) {
-    std::uint8_t* out = &rows[static_cast<std::size_t>(y) * stride];
-    *out = 0;  // filter: none
-    rgb_row(image, y, out + 1);
+// A helper thread of the thread that writes PNGs, made on its first PNG and
+// kept until that thread ends. A thread started for each image was put by
+// the kernel on the writer's own core whenever the other had just run the
+// renderer's rasterizer threads (a new thread goes where the recent load is
+// least), so that the two halves took turns on one core: render + PNG took
+// 3 ms more than the two apart. A sleeping thread woken is put on an idle core.
+class PngHelper {
+ public:
+  PngHelper() : thread_([this] { serve(); }) {}
+  ~PngHelper() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      quit_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
   }
-  const std::size_t cut = stride * static_cast<std::size_t>(image.height / 2);
+  PngHelper(const PngHelper&) = delete;
+  PngHelper& operator=(const PngHelper&) = delete;
+
+  // Runs task on the helper; wait() returns once it is done.
+  void start(std::function<void()> task) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      task_ = std::move(task);
+      done_ = false;
+    }
+    wake_.notify_one();
+  }
+  void wait() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    finished_.wait(lock, [&] { return done_; });
+  }
+
+ private:
+  void serve() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (true) {
+      wake_.wait(lock, [&] { return quit_ || task_; });
+      if (quit_) return;
+      const std::function<void()> task = std::move(task_);
+      task_ = nullptr;
+      lock.unlock();
+      task();
+      lock.lock();
+      done_ = true;
+      finished_.notify_one();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_, finished_;
+  std::function<void()> task_;
+  bool done_ = true, quit_ = false;
+  std::thread thread_;  // last: it starts once the members above exist
+};
+
+// This thread's helper. A forked child (a run of a local sweep) inherits the
+// parent's record of its helper but not the thread: it makes its own, and
+// leaves the inherited record alone (destroying it would join a thread that
+// is not there).
+PngHelper& png_helper() {
+  thread_local std::unique_ptr<PngHelper> helper;
+  thread_local pid_t owner = 0;
+  if (!helper || owner != getpid()) {
+    (void)helper.release();
+    helper = std::make_unique<PngHelper>();
+    owner = getpid();
+  }
+  return *helper;
+}
+
+// The IDAT data of an unfiltered RGB8 image, compressed on two cores: the rows
+// are cut in two halves, converted and deflated apart (the first by the
+// helper) and joined into one zlib stream (a sync flush ends the first half
+// on a byte boundary; the Adler-32s are combined), written as two IDAT
+// chunks. Row data never refers across the cut without filters, so nothing
+// is lost but a few bytes. Deflate is nearly all of a PNG's cost: this halves
+// it (tools/bench/bench_tradeoffs_render).
+struct Idat {
+  std::vector<std::uint8_t> rows[2], bytes[2];  // per half, reused
+  std::size_t size[2] = {0, 0};
+};
+
+bool idat_on_two_cores(const Image& image, const PngOptions& options, Idat& idat) {
+  const int cut = image.height / 2;
+  PngHelper& helper = png_helper();
   DeflatedPart first;
-  std::thread worker([&] { first = deflate_part(rows.data(), cut, options, false); });
-  const DeflatedPart second = deflate_part(rows.data() + cut, rows.size() - cut, options, true);
-  worker.join();
-  ok = first.ok && second.ok;
-  std::vector<std::uint8_t> stream{0x78, 0x01};  // zlib header: deflate, 32 KB window
-  stream.insert(stream.end(), first.bytes.begin(), first.bytes.end());
-  stream.insert(stream.end(), second.bytes.begin(), second.bytes.end());
-  const uLong adler = adler32_combine(first.adler, second.adler, static_cast<z_off_t>(rows.size() - cut));
-  for (int shift = 24; shift >= 0; shift -= 8) stream.push_back(static_cast<std::uint8_t>(adler >> shift));
-  return stream;
+  helper.start([&] { first = deflate_rows(image, 0, cut, options, false, idat.rows[0], idat.bytes[0], 2); });
+  DeflatedPart second = deflate_rows(image, cut, image.height, options, true, idat.rows[1], idat.bytes[1], 0);
+  helper.wait();
+  if (!first.ok || !second.ok) return false;
+  idat.bytes[0][0] = 0x78;  // zlib header: deflate, 32 KB window
+  idat.bytes[0][1] = 0x01;
+  const auto second_rows = static_cast<z_off_t>(image.height - cut) * (static_cast<z_off_t>(image.width) * 3 + 1);
+  const uLong adler = adler32_combine(first.adler, second.adler, second_rows);
+  for (int shift = 24; shift >= 0; shift -= 8) idat.bytes[1][second.size++] = static_cast<std::uint8_t>(adler >> shift);
+  idat.size[0] = first.size;
+  idat.size[1] = second.size;
+  return true;
 }
 
 // --- the libpng calls ----------------------------------------------------------
@@ -112,8 +206,7 @@ struct PngWrite {
   const PngOptions* options;
   png_text* texts;
   int text_count;
-  const std::uint8_t* idat;  // null: libpng deflates `rows`
-  std::size_t idat_size;
+  const Idat* idat;  // null: libpng deflates `rows`
   png_bytep* rows;
   char message[256];
 };
@@ -143,7 +236,8 @@ bool write_with_libpng(PngWrite& w) {
   if (w.text_count > 0) png_set_text(png, info, w.texts, w.text_count);
   png_write_info(png, info);
   if (w.idat) {
-    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), w.idat, w.idat_size);
+    for (int half = 0; half < 2; ++half)
+      png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), w.idat->bytes[half].data(), w.idat->size[half]);
     png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   } else {
     png_write_image(png, w.rows);
@@ -234,17 +328,16 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
     texts.push_back(t);
   }
   PngWrite w{file.get(), static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), &options,
-             texts.data(), static_cast<int>(texts.size()), nullptr, 0, nullptr, {}};
-  std::vector<std::uint8_t> idat, pixels;
+             texts.data(), static_cast<int>(texts.size()), nullptr, nullptr, {}};
+  // Kept per thread that writes PNGs (a movie or a sweep writes thousands).
+  thread_local Idat idat;
+  std::vector<std::uint8_t> pixels;
   std::vector<png_bytep> rows;
   if (!options.filters && image.height >= 2) {
     // Unfiltered images (the default) are compressed here, on two cores, and
-    // written as one IDAT chunk; libpng writes the other chunks.
-    bool ok = false;
-    idat = idat_on_two_cores(image, options, ok);
-    if (!ok) throw RenderError(path.string() + ": zlib could not compress the image");
-    w.idat = idat.data();
-    w.idat_size = idat.size();
+    // written as two IDAT chunks; libpng writes the other chunks.
+    if (!idat_on_two_cores(image, options, idat)) throw RenderError(path.string() + ": zlib could not compress the image");
+    w.idat = &idat;
   } else {
     const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
     pixels.resize(stride * static_cast<std::size_t>(image.height));

@@ -1,6 +1,12 @@
 // The renderer against arithmetic (area, centroid, periodic copies), against
 // golden images, and for determinism.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <cmath>
 #include <cstdlib>
@@ -200,6 +206,41 @@ TEST(Golden, FixedSeedPaperScene) {
   simulation.run();
   Frame f = simulation.frame();
   check_golden(renderer().render(f, style(512, 512)), "paper_r0.90_t0.05.png");
+}
+
+// Each thread that writes PNGs has a helper thread of its own, kept from
+// image to image; a forked child (a run of a local sweep) makes its own
+// rather than wait for its parent's, which it does not have.
+TEST(Png, WritersOnSeveralThreadsAndInAForkedChild) {
+  const test::TempDir dir("png-threads");
+  render::Image image(301, 257, render::Rgb{10, 20, 30});
+  for (int k = 0; k < 5000; ++k) image.pixel((k * 37) % 301, (k * 11) % 257)[k % 3] = static_cast<std::uint8_t>(k);
+  auto round_trip = [&](const std::string& name) {
+    const fs::path path = dir / name;
+    render::write_png(path, image, {});
+    return render::read_png(path) == image;
+  };
+  ASSERT_TRUE(round_trip("parent.png"));  // the parent's helper now exists
+  std::vector<std::thread> writers;
+  std::vector<int> good(3, 0);
+  for (int t = 0; t < 3; ++t)
+    writers.emplace_back([&, t] {
+      for (int k = 0; k < 5; ++k) good[static_cast<std::size_t>(t)] += round_trip("thread" + std::to_string(t) + ".png");
+    });
+  for (auto& w : writers) w.join();
+  EXPECT_EQ(good, std::vector<int>(3, 5));
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) _exit(round_trip("child.png") ? 0 : 1);
+  int status = 0;
+  for (int waited = 0; waited < 200 && waitpid(child, &status, WNOHANG) == 0; ++waited)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  if (waitpid(child, &status, WNOHANG) == 0) {  // still there after 20 s: it hangs
+    kill(child, SIGKILL);
+    waitpid(child, &status, 0);
+    FAIL() << "the forked child did not finish writing its PNG";
+  }
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the forked child's PNG did not read back";
 }
 
 TEST(Png, WrittenFilesReadBackExactlyWithEveryOption) {

@@ -73,6 +73,8 @@ sim::Scene mixture(std::int64_t n) {
 
 struct Measurement {
   double collisions_per_second, collisions_per_cpu_second, events_per_second, bytes_per_particle;
+  // Per collision, over the window: what the other events were.
+  double cell_crossings, line_crossings, stale_events;
 };
 
 double thread_cpu_seconds() {
@@ -102,21 +104,32 @@ Measurement measure(const sim::Scene& scene, double after, double window) {
   const double after_setup = resident_bytes();
   const auto n = static_cast<double>(simulation.size());
   run_collisions(simulation, after * n);
-  const auto c0 = simulation.stats().collisions;
-  const auto e0 = simulation.stats().events;
+  const sim::RunStats s0 = simulation.stats();
+  const auto c0 = s0.collisions;
+  const auto e0 = s0.events;
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = thread_cpu_seconds();
   run_collisions(simulation, window * n);
   const double cpu = thread_cpu_seconds() - cpu_start;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto collisions = static_cast<double>(simulation.stats().collisions - c0);
-  return {collisions / wall, collisions / cpu, static_cast<double>(simulation.stats().events - e0) / wall,
-          (after_setup - before) / n};
+  const sim::RunStats& s1 = simulation.stats();
+  const auto collisions = static_cast<double>(s1.collisions - c0);
+  auto per_collision = [&](std::int64_t before_count, std::int64_t after_count) {
+    return static_cast<double>(after_count - before_count) / collisions;
+  };
+  return {collisions / wall,
+          collisions / cpu,
+          static_cast<double>(s1.events - e0) / wall,
+          (after_setup - before) / n,
+          per_collision(s0.cell_crossings, s1.cell_crossings),
+          per_collision(s0.reservoir_crossings, s1.reservoir_crossings),
+          per_collision(s0.stale_events, s1.stale_events)};
 }
 
 void print(const char* gas, std::int64_t n, const Measurement& m) {
-  std::printf("| %s | %lld | %.3g | %.3g | %.3g | %.0f |\n", gas, static_cast<long long>(n), m.collisions_per_second,
-              m.collisions_per_cpu_second, m.events_per_second, m.bytes_per_particle);
+  std::printf("| %s | %lld | %.3g | %.3g | %.3g | %.2f / %.3f / %.2f | %.0f |\n", gas, static_cast<long long>(n),
+              m.collisions_per_second, m.collisions_per_cpu_second, m.events_per_second, m.cell_crossings,
+              m.line_crossings, m.stale_events, m.bytes_per_particle);
   std::fflush(stdout);
 }
 
@@ -145,8 +158,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf("collisions per particle: %g before, %g measured\n\n", after, window);
-  std::printf("| gas | N | collisions/s | collisions/CPU-s | events/s | bytes/particle |\n"
-              "|---|---:|---:|---:|---:|---:|\n");
+  std::printf("| gas | N | collisions/s | collisions/CPU-s | events/s | per collision: cell / line crossings / stale "
+              "| bytes/particle |\n|---|---:|---:|---:|---:|---:|---:|\n");
   for (auto n : sizes) {
     if (gas != "mixture") print("one size, area fraction 0.2", n, measure(one_size(n), after, window));
     if (gas != "one-size") print("paper mixture, r = 0.9", n, measure(mixture(n), after, window));
