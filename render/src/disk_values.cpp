@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <thread>
+#include <utility>
 #include <tuple>
 
 #include "granmovie/render/error.hpp"
@@ -13,17 +15,24 @@ namespace granmovie::render::detail {
 namespace {
 
 // The disks sorted by cell of a periodic grid whose cells are no smaller than
-// `reach` (m), in arrays of their own (coordinates, a per-disk weight, the
-// disk's index): a disk's neighbours within reach lie in its cell and the 8
-// around it, each visited as a contiguous run. A counting sort: two passes.
+// `reach` (m), each as one record (coordinates, a per-disk weight, the disk's
+// index): a disk's neighbours within reach lie in its cell and the 8 around
+// it, each visited as a contiguous run. A counting sort: two passes. One
+// record rather than four arrays, because the sort's second pass writes to a
+// random place per disk: at 10^6 disks its cache misses were most of the
+// cost of finding clusters.
 struct CellGrid {
   int gx = 1, gy = 1;
   double width = 0, height = 0;
   std::vector<std::uint32_t> start;  // per cell (row-major) and one past the last
-  std::vector<double> x, z, weight;
-  std::vector<std::uint32_t> index;
+  struct Disk {
+    double x, z, weight;
+    std::uint32_t index;
+  };
+  std::vector<Disk> disk;
   std::vector<std::uint32_t> cell;  // per disk (scratch)
-  std::vector<double> sum;          // per placed disk (scratch of local_area_fractions)
+  std::vector<double> sum, other_sum;  // per placed disk (scratch of local_area_fractions)
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges[2];  // scratch of find_clusters
 
   template <class Weight>
   void build(const Frame& f, double reach, Weight weight_of) {
@@ -47,18 +56,12 @@ struct CellGrid {
     }
     for (std::size_t c = 1; c <= cells; ++c) start[c] += start[c - 1];
     const std::size_t placed = start[cells];
-    x.resize(placed);
-    z.resize(placed);
-    weight.resize(placed);
-    index.resize(placed);
+    disk.resize(placed);
     std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
       if (cell[i] == cells) continue;
       const std::uint32_t k = next[cell[i]]++;
-      x[k] = f.position[i][0];
-      z[k] = f.position[i][1];
-      weight[k] = weight_of(i);
-      index[k] = static_cast<std::uint32_t>(i);
+      disk[k] = {f.position[i][0], f.position[i][1], weight_of(i), static_cast<std::uint32_t>(i)};
     }
   }
 
@@ -100,6 +103,27 @@ struct CellGrid {
     }
   }
 };
+
+bool on_two_threads(const CellGrid& grid, std::size_t from) { return grid.disk.size() >= from && grid.gy >= 4; }
+
+// Calls rows(first row, end row, part) over the grid's rows of cells: at once
+// (part 0), or in two halves on two threads (parts 0 and 1, the first on a
+// thread of its own). A forward-half scan of a row also reaches the next
+// row, so each part writes to outputs of its own; the caller merges them in
+// part order, which makes the result the same whatever the threads' timing.
+// (Everything a part uses comes in through `rows`: a thread_local named in
+// it would be the other thread's own.)
+template <class Rows>
+void over_rows(const CellGrid& grid, bool two_threads, Rows rows) {
+  if (!two_threads) {
+    rows(0, grid.gy, 0);
+    return;
+  }
+  const int half = grid.gy / 2;
+  std::thread first([&] { rows(0, half, 0); });
+  rows(half, grid.gy, 1);
+  first.join();
+}
 
 void check_reach(const Frame& f, double reach, const char* what) {
   if (!(reach > 0 && std::isfinite(reach)))
@@ -157,7 +181,7 @@ void kinetic_energies(const Frame& f, std::vector<double>& out) {
   }
 }
 
-void local_area_fractions(const Frame& f, double radius, std::vector<double>& out) {
+void local_area_fractions(const Frame& f, double radius, std::vector<double>& out, std::size_t two_threads_from_disks) {
   check_reach(f, radius, "neighbourhood");
   // Kept from frame to frame (per thread: one renderer per thread): a movie's
   // frames of 10^6 disks would otherwise page-fault tens of MB back in each.
@@ -170,31 +194,40 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
   const double r2 = radius * radius;
   // Each pair once (the forward half of the neighbourhood), adding to both
   // disks' sums, in the grid's order; each disk counts itself.
-  std::vector<double>& sum = grid.sum;
-  sum.assign(grid.weight.begin(), grid.weight.end());
-  for (int cy = 0; cy < grid.gy; ++cy)
-    for (int cx = 0; cx < grid.gx; ++cx) {
-      const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(grid.gx) + static_cast<std::size_t>(cx);
-      for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
-        const double xi = grid.x[k], zi = grid.z[k], wi = grid.weight[k];
-        double own = 0;
-        grid.forward(cx, cy, [&](std::uint32_t first, std::uint32_t last, double sx, double sz, bool same) {
-          const double ox = sx - xi, oz = sz - zi;
-          // Branch-free, so that the compiler vectorises the run.
-          for (std::uint32_t j = same ? k + 1 : first; j < last; ++j) {
-            const double dx = grid.x[j] + ox, dz = grid.z[j] + oz;
-            const bool near = dx * dx + dz * dz < r2;
-            own += near ? grid.weight[j] : 0.0;
-            sum[j] += near ? wi : 0.0;
-          }
-        });
-        sum[k] += own;
+  CellGrid& g = grid;
+  std::vector<double>& sum = g.sum;
+  sum.resize(g.disk.size());
+  for (std::size_t k = 0; k < sum.size(); ++k) sum[k] = g.disk[k].weight;
+  const bool two = on_two_threads(g, two_threads_from_disks);
+  if (two) g.other_sum.assign(g.disk.size(), 0.0);
+  over_rows(g, two, [&g, r2](int row0, int row1, int part) {
+    std::vector<double>& into = part == 0 ? g.sum : g.other_sum;
+    for (int cy = row0; cy < row1; ++cy)
+      for (int cx = 0; cx < g.gx; ++cx) {
+        const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.gx) + static_cast<std::size_t>(cx);
+        for (std::uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
+          const double xi = g.disk[k].x, zi = g.disk[k].z, wi = g.disk[k].weight;
+          double own = 0;
+          g.forward(cx, cy, [&](std::uint32_t first, std::uint32_t last, double sx, double sz, bool same) {
+            const double ox = sx - xi, oz = sz - zi;
+            // Branch-free: whether a disk is near is a coin toss.
+            for (std::uint32_t j = same ? k + 1 : first; j < last; ++j) {
+              const double dx = g.disk[j].x + ox, dz = g.disk[j].z + oz;
+              const bool near = dx * dx + dz * dz < r2;
+              own += near ? g.disk[j].weight : 0.0;
+              into[j] += near ? wi : 0.0;
+            }
+          });
+          into[k] += own;
+        }
       }
-    }
-  for (std::size_t k = 0; k < sum.size(); ++k) out[grid.index[k]] = sum[k] / r2;
+  });
+  if (two)
+    for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += g.other_sum[k];
+  for (std::size_t k = 0; k < sum.size(); ++k) out[grid.disk[k].index] = sum[k] / r2;
 }
 
-void find_clusters(const Frame& f, double gap, Clusters& out) {
+void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_threads_from_disks) {
   double largest = 0;
   for (double a : f.species_radius) largest = std::max(largest, a);
   check_reach(f, 2 * largest + gap, "cluster gap plus two largest radii");
@@ -202,24 +235,32 @@ void find_clusters(const Frame& f, double gap, Clusters& out) {
   thread_local CellGrid grid;  // kept, as in local_area_fractions
   grid.build(f, 2 * largest + gap, [&](std::size_t i) { return f.radius(i); });
   const std::size_t n = f.size();
+  // The contacts, each pair once (in the disk's own cell the disks after it,
+  // and the forward half of the cells around), then their union: the groups
+  // do not depend on the order of the unions.
+  CellGrid& g = grid;
+  const bool two = on_two_threads(g, two_threads_from_disks);
+  over_rows(g, two, [&g, gap](int row0, int row1, int part) {
+    auto& edges = g.edges[part];
+    edges.clear();
+    for (int cy = row0; cy < row1; ++cy)
+      for (int cx = 0; cx < g.gx; ++cx) {
+        const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.gx) + static_cast<std::size_t>(cx);
+        for (std::uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
+          const double xi = g.disk[k].x, zi = g.disk[k].z, ai = g.disk[k].weight + gap;
+          g.forward(cx, cy, [&](std::uint32_t first, std::uint32_t last, double sx, double sz, bool own) {
+            for (std::uint32_t j = own ? k + 1 : first; j < last; ++j) {
+              const double dx = g.disk[j].x + sx - xi, dz = g.disk[j].z + sz - zi, reach = ai + g.disk[j].weight;
+              if (dx * dx + dz * dz < reach * reach) edges.emplace_back(g.disk[k].index, g.disk[j].index);
+            }
+          });
+        }
+      }
+  });
   thread_local UnionFind sets;
   sets.reset(n);
-  for (int cy = 0; cy < grid.gy; ++cy)
-    for (int cx = 0; cx < grid.gx; ++cx) {
-      const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(grid.gx) + static_cast<std::size_t>(cx);
-      for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
-        const double xi = grid.x[k], zi = grid.z[k], ai = grid.weight[k] + gap;
-        const std::uint32_t i = grid.index[k];
-        // Each pair once: in the disk's own cell the disks after it, and the
-        // forward half of the cells around (uniting is idempotent besides).
-        grid.forward(cx, cy, [&](std::uint32_t first, std::uint32_t last, double sx, double sz, bool own) {
-          for (std::uint32_t j = own ? k + 1 : first; j < last; ++j) {
-            const double dx = grid.x[j] + sx - xi, dz = grid.z[j] + sz - zi, reach = ai + grid.weight[j];
-            if (dx * dx + dz * dz < reach * reach) sets.unite(i, grid.index[j]);
-          }
-        });
-      }
-    }
+  for (int part = 0; part < (two ? 2 : 1); ++part)
+    for (const auto& [i, j] : g.edges[part]) sets.unite(i, j);
   out.group.assign(n, -1);
   out.size.clear();
   thread_local std::vector<std::int32_t> id_of_root;

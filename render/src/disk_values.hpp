@@ -17,10 +17,18 @@ void speeds(const Frame& frame, std::vector<double>& out);
 // m |v|^2 / 2 per disk (mass-unit (m/s)^2). Throws RenderError when the
 // frame has no velocities or no masses.
 void kinetic_energies(const Frame& frame, std::vector<double>& out);
+// Frames of this many disks or more have their neighbour pairs found on two
+// threads (at 10^6 disks the pairs took 130 of the 140 ms of the local area
+// fractions); smaller ones on the calling thread, where a thread would cost
+// more than it saves. The functions below take it as a last argument, which
+// the tests set to 0 to check the two-thread path on small frames.
+inline constexpr std::size_t two_threads_from = 50000;
+
 // Per disk i: the area of the disks whose centres lie within `radius` (m) of
 // its centre, itself included, over the circle's area pi radius^2
 // (periodic). `radius` must be below half the box's smaller side.
-void local_area_fractions(const Frame& frame, double radius, std::vector<double>& out);
+void local_area_fractions(const Frame& frame, double radius, std::vector<double>& out,
+                          std::size_t two_threads_from_disks = two_threads_from);
 
 // Groups of disks connected by contacts, a contact being a centre distance
 // below a_i + a_j + gap (periodic), found by union-find.
@@ -28,7 +36,7 @@ struct Clusters {
   std::vector<std::int32_t> group;  // per disk: its group, 0 .. groups - 1, numbered by first disk
   std::vector<std::int32_t> size;   // per group: its number of disks
 };
-void find_clusters(const Frame& frame, double gap, Clusters& out);
+void find_clusters(const Frame& frame, double gap, Clusters& out, std::size_t two_threads_from_disks = two_threads_from);
 
 // Labels that stay with clusters from frame to frame: each group of two or
 // more disks takes the label of the previous frame's cluster it shares most

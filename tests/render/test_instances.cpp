@@ -106,12 +106,14 @@ TEST(Instances, SpeciesWithoutAColourGetTheDefault) {
 
 // The cell-grid quantities against brute force over every pair (minimum
 // image) on random frames: local area fractions to 1e-12, clusters the same
-// partition of the disks.
+// partition of the disks; on the calling thread (trials 0-3) and with the
+// rows of cells in two halves on two threads (4-7, as for large frames).
 TEST(DiskValues, LocalAreaFractionAndClustersAgreeWithEveryPair) {
   std::mt19937_64 rng(7);
-  for (int trial = 0; trial < 4; ++trial) {
+  for (int trial = 0; trial < 8; ++trial) {
+    const std::size_t two_threads_from = trial < 4 ? render::detail::two_threads_from : 0;
     Frame f;
-    f.box = {1.0 + 0.3 * trial, 1.0};
+    f.box = {1.0 + 0.3 * (trial % 4), 1.0};
     f.species_radius = {0.01, 0.02};
     std::uniform_real_distribution<double> ux(0, f.box[0]), uz(0, f.box[1]);
     for (int i = 0; i < 600; ++i) {
@@ -126,9 +128,9 @@ TEST(DiskValues, LocalAreaFractionAndClustersAgreeWithEveryPair) {
     };
     const double R = 0.07, gap = 0.012;
     std::vector<double> laf;
-    render::detail::local_area_fractions(f, R, laf);
+    render::detail::local_area_fractions(f, R, laf, two_threads_from);
     render::detail::Clusters clusters;
-    render::detail::find_clusters(f, gap, clusters);
+    render::detail::find_clusters(f, gap, clusters, two_threads_from);
     std::vector<std::size_t> parent(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) parent[i] = i;
     const auto root = [&](std::size_t i) {
