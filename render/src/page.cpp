@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 #include "granmovie/render/overlay.hpp"
@@ -17,17 +18,21 @@ constexpr Rgb white{255, 255, 255};
 constexpr const char* density_name = "density (1 = uniform)";
 constexpr const char* temperature_name = "temperature (mass-unit (m/s)²)";
 
+// One row of the rectangle pixel by pixel, the others copied from it: the
+// margins are filled every frame, and beside a 1024 px box the profiles
+// panel's is some 0.7 Mpx.
 void fill(Image& image, Rect r, Rgb c) {
   const int x0 = std::max(0, r.x), x1 = std::min(image.width, r.x + r.width);
   const int y0 = std::max(0, r.y), y1 = std::min(image.height, r.y + r.height);
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
-      std::uint8_t* p = image.pixel(x, y);
-      p[0] = c.r;
-      p[1] = c.g;
-      p[2] = c.b;
-      p[3] = 255;
-    }
+  if (x0 >= x1 || y0 >= y1) return;
+  for (int x = x0; x < x1; ++x) {
+    std::uint8_t* p = image.pixel(x, y0);
+    p[0] = c.r;
+    p[1] = c.g;
+    p[2] = c.b;
+    p[3] = 255;
+  }
+  for (int y = y0 + 1; y < y1; ++y) std::memcpy(image.pixel(x0, y), image.pixel(x0, y0), static_cast<std::size_t>(x1 - x0) * 4);
 }
 
 // Blends colour c with coverage a (0..1) over pixel (x, y), if inside `clip`.
@@ -37,7 +42,9 @@ void blend(Image& image, const Rect& clip, int x, int y, Rgb c, double a) {
   a = std::min(a, 1.0);
   std::uint8_t* p = image.pixel(x, y);
   const std::uint8_t rgb[3] = {c.r, c.g, c.b};
-  for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(p[k] * (1 - a) + rgb[k] * a));
+  // + 0.5 and truncation: the value is never negative (std::lround, a call
+  // into libm per channel, was a tenth of the panel's cost).
+  for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(p[k] * (1 - a) + rgb[k] * a + 0.5);
 }
 
 // Text turned a quarter turn anticlockwise (reading upwards), its top-left
@@ -242,10 +249,14 @@ void PageDecorator::draw(Image& page, const PageLayout& layout, const RenderStyl
                          const DiskInstances& disks, HistoryState* history) {
   const bool inside_caption = style.overlay != Overlay::None && style.overlay_position != OverlayPosition::Margin;
   if (layout.width == layout.box.width && layout.height == layout.box.height && !inside_caption) return;
-  // The margins, white: above the box, beside it, below it.
+  // The margins, white: above the box, beside it, below it; but not where the
+  // colour bar (beside the box) and the panel (beside it and below) are
+  // drawn, as images of their whole areas.
+  const int beside_end = !layout.colorbar.empty() ? layout.colorbar.x : !layout.panel.empty() ? layout.panel.x : layout.width;
+  const int below_end = !layout.panel.empty() ? layout.panel.x : layout.width;
   fill(page, {0, 0, layout.width, layout.box.y}, white);
-  fill(page, {layout.box.width, layout.box.y, layout.width - layout.box.width, layout.box.height}, white);
-  fill(page, {0, layout.box.y + layout.box.height, layout.width, layout.height - layout.box.y - layout.box.height}, white);
+  fill(page, {layout.box.width, layout.box.y, beside_end - layout.box.width, layout.box.height}, white);
+  fill(page, {0, layout.box.y + layout.box.height, below_end, layout.height - layout.box.y - layout.box.height}, white);
   if (!layout.colorbar.empty()) draw_colorbar(page, layout, style, disks.range);
   if (!layout.panel.empty()) draw_panel(page, layout, style, frame, history);
   draw_caption(page, layout, style, frame);
