@@ -34,34 +34,66 @@ struct CellGrid {
   std::vector<double> sum, other_sum;  // per placed disk (scratch of local_area_fractions)
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges[2];  // scratch of find_clusters
 
+  std::vector<std::uint32_t> next[2];  // per cell: counts, then the next place, of each half of the disks
+
+  // With two_threads, the disks' two halves are counted and placed on two
+  // threads, the first half's disks before the second's in each cell: the
+  // same order as on one thread (the disks' own, in each cell).
   template <class Weight>
-  void build(const Frame& f, double reach, Weight weight_of) {
+  void build(const Frame& f, double reach, Weight weight_of, bool two_threads) {
     width = f.box[0];
     height = f.box[1];
     gx = std::max(1, static_cast<int>(std::floor(width / reach)));
     gy = std::max(1, static_cast<int>(std::floor(height / reach)));
     const std::size_t n = f.size(), cells = static_cast<std::size_t>(gx) * static_cast<std::size_t>(gy);
     cell.resize(n);
-    start.assign(cells + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double px = f.position[i][0], pz = f.position[i][1];
-      if (!std::isfinite(px) || !std::isfinite(pz)) {
-        cell[i] = static_cast<std::uint32_t>(cells);  // not placed: a damaged file
-        continue;
+    const std::size_t half = two_threads ? n / 2 : n;
+    const auto count = [this, &f, cells](std::size_t first, std::size_t last, std::vector<std::uint32_t>& counts) {
+      counts.assign(cells, 0);
+      for (std::size_t i = first; i < last; ++i) {
+        const double px = f.position[i][0], pz = f.position[i][1];
+        if (!std::isfinite(px) || !std::isfinite(pz)) {
+          cell[i] = static_cast<std::uint32_t>(cells);  // not placed: a damaged file
+          continue;
+        }
+        const int cx = std::clamp(static_cast<int>(px / width * gx), 0, gx - 1);
+        const int cy = std::clamp(static_cast<int>(pz / height * gy), 0, gy - 1);
+        cell[i] = static_cast<std::uint32_t>(cy * gx + cx);
+        ++counts[cell[i]];
       }
-      const int cx = std::clamp(static_cast<int>(px / width * gx), 0, gx - 1);
-      const int cy = std::clamp(static_cast<int>(pz / height * gy), 0, gy - 1);
-      cell[i] = static_cast<std::uint32_t>(cy * gx + cx);
-      ++start[cell[i] + 1];
+    };
+    const auto place = [this, &f, cells, &weight_of](std::size_t first, std::size_t last, std::vector<std::uint32_t>& at) {
+      for (std::size_t i = first; i < last; ++i) {
+        if (cell[i] == cells) continue;
+        const std::uint32_t k = at[cell[i]]++;
+        disk[k] = {f.position[i][0], f.position[i][1], weight_of(i), static_cast<std::uint32_t>(i)};
+      }
+    };
+    if (two_threads) {
+      std::thread helper([&] { count(0, half, next[0]); });
+      count(half, n, next[1]);
+      helper.join();
+    } else {
+      count(0, n, next[0]);
+      next[1].assign(cells, 0);
     }
-    for (std::size_t c = 1; c <= cells; ++c) start[c] += start[c - 1];
-    const std::size_t placed = start[cells];
+    start.resize(cells + 1);
+    std::uint32_t placed = 0;
+    for (std::size_t c = 0; c < cells; ++c) {
+      start[c] = placed;
+      const std::uint32_t first = next[0][c], second = next[1][c];
+      next[0][c] = placed;
+      next[1][c] = placed + first;
+      placed += first + second;
+    }
+    start[cells] = placed;
     disk.resize(placed);
-    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (cell[i] == cells) continue;
-      const std::uint32_t k = next[cell[i]]++;
-      disk[k] = {f.position[i][0], f.position[i][1], weight_of(i), static_cast<std::uint32_t>(i)};
+    if (two_threads) {
+      std::thread helper([&] { place(0, half, next[0]); });
+      place(half, n, next[1]);
+      helper.join();
+    } else {
+      place(0, n, next[0]);
     }
   }
 
@@ -186,10 +218,13 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
   // Kept from frame to frame (per thread: one renderer per thread): a movie's
   // frames of 10^6 disks would otherwise page-fault tens of MB back in each.
   thread_local CellGrid grid;
-  grid.build(f, radius, [&](std::size_t i) {
-    const double a = f.radius(i);
-    return a * a;  // pi cancels against the circle's pi R^2
-  });
+  grid.build(
+      f, radius,
+      [&f](std::size_t i) {
+        const double a = f.radius(i);
+        return a * a;  // pi cancels against the circle's pi R^2
+      },
+      f.size() >= two_threads_from_disks);
   out.assign(f.size(), std::numeric_limits<double>::quiet_NaN());
   const double r2 = radius * radius;
   // Each pair once (the forward half of the neighbourhood), adding to both
@@ -233,7 +268,7 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
   check_reach(f, 2 * largest + gap, "cluster gap plus two largest radii");
   if (!(gap > 0)) throw RenderError("renderer: the cluster gap must be a positive distance");
   thread_local CellGrid grid;  // kept, as in local_area_fractions
-  grid.build(f, 2 * largest + gap, [&](std::size_t i) { return f.radius(i); });
+  grid.build(f, 2 * largest + gap, [&f](std::size_t i) { return f.radius(i); }, f.size() >= two_threads_from_disks);
   const std::size_t n = f.size();
   // The contacts, each pair once (in the disk's own cell the disks after it,
   // and the forward half of the cells around), then their union: the groups

@@ -37,11 +37,7 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
   std::filesystem::path temporary = path;
   temporary += ".new";
   {
-    Handle file = file_handle(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), context,
-                              "cannot create " + temporary.string());
-    write_attribute(file, "format", std::string("granmovie-checkpoint"), context);
-    write_attribute(file, "format_version", static_cast<long long>(checkpoint_format_version), context);
-    write_attribute(file, "program_version", program_version(), context);
+    Handle file = create_file(temporary, "granmovie-checkpoint", checkpoint_format_version, context);
     write_attribute(file, "scene", c.scene, context);
     write_attribute(file, "frames", static_cast<long long>(c.frames), context);
     write_attribute(file, "resumes", static_cast<long long>(c.resumes), context);

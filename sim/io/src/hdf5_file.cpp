@@ -4,8 +4,19 @@
 #include <limits>
 
 #include "granmovie/io/error.hpp"
+#include "granmovie/io/run_writer.hpp"
 
 namespace granmovie::io::detail {
+
+Handle create_file(const std::filesystem::path& path, const std::string& format, long long format_version,
+                   const std::string& context) {
+  Handle file = file_handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), context,
+                            "cannot create " + path.string());
+  write_attribute(file, "format", format, context);
+  write_attribute(file, "format_version", format_version, context);
+  write_attribute(file, "program_version", program_version(), context);
+  return file;
+}
 
 Handle make_group(hid_t parent, const std::string& name, const std::string& context) {
   return group_handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), context,

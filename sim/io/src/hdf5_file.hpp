@@ -3,6 +3,7 @@
 // attributes written and read in one call each. Private to granmovie::io.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,12 @@ template <class T> hid_t native_type();
 template <> inline hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
 template <> inline hid_t native_type<std::int32_t>() { return H5T_NATIVE_INT32; }
 template <> inline hid_t native_type<std::int64_t>() { return H5T_NATIVE_INT64; }
+
+// A new HDF5 file at `path` (truncated if there was one), with the header
+// every file of the program starts with: the attributes format, format_version
+// and program_version.
+Handle create_file(const std::filesystem::path& path, const std::string& format, long long format_version,
+                   const std::string& context);
 
 Handle make_group(hid_t parent, const std::string& name, const std::string& context);
 

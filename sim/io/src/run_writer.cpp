@@ -87,11 +87,7 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
   auto& s = *impl_;
   s.set_paths(path);
   s.particles = species.size();
-  s.file = file_handle(H5Fcreate(s.partial_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), s.context,
-                       "cannot create " + s.partial_path.string());
-  write_attribute(s.file, "format", std::string("granmovie-run"), s.context);
-  write_attribute(s.file, "format_version", static_cast<long long>(format_version), s.context);
-  write_attribute(s.file, "program_version", program_version(), s.context);
+  s.file = create_file(s.partial_path, "granmovie-run", format_version, s.context);
   write_attribute(s.file, "scene", file.text, s.context);
   write_attribute(s.file, "complete", 0LL, s.context);
 

@@ -158,11 +158,7 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const std::vector<scene::S
   std::filesystem::path partial = out;
   partial += ".partial";
   {
-    Handle file = file_handle(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), context,
-                              "cannot create " + partial.string());
-    write_attribute(file, "format", std::string("granmovie-sweep"), context);
-    write_attribute(file, "format_version", static_cast<long long>(sweep_format_version), context);
-    write_attribute(file, "program_version", program_version(), context);
+    Handle file = create_file(partial, "granmovie-sweep", sweep_format_version, context);
     write_attribute(file, "sweep", sweep.text, context);
     write_attribute(file, "complete", static_cast<long long>(merge.complete == merge.runs ? 1 : 0), context);
     Handle points = make_group(file, "points", context);
