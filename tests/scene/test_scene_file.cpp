@@ -99,6 +99,14 @@ TEST(SceneFile, ImpossibleValues) {
   EXPECT_NE(m.find("scene.toml:19: profiles.bins: expected an integer in [1, 100000], got 0"), std::string::npos) << m;
   m = error_of(base + "[frames]\ninterval = 5.0\n");
   EXPECT_NE(m.find("frames.interval: expected a positive time no longer than run.duration (s), got 5"), std::string::npos) << m;
+  // A snapshot in the warm-up would have no frame: refused, not skipped.
+  s = base;
+  s.replace(s.find("duration = 1.0"), 14, "duration = 1.0\nwarmup = 0.5");
+  m = error_of(s + "[frames]\ninterval = 0.1\n[output]\nsnapshot = \"s.png\"\nsnapshot_times = [0.7, 0.2]\n");
+  EXPECT_NE(m.find("output.snapshot_times: expected a time in [warmup, warmup + duration] = [0.5, 1.5] (s), when frames "
+                   "are recorded, got 0.2"),
+            std::string::npos)
+      << m;
 }
 
 TEST(SceneFile, ReservoirOutsideTheBox) {

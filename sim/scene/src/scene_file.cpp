@@ -258,9 +258,13 @@ void read_output(TableReader& top, const Scene& scene, OutputSpec& out, render::
   if (const toml::node* n = r.node("snapshot_times")) {
     const toml::array* a = n->as_array();
     if (!a) r.fail_at(n, "snapshot_times", "expected an array of times (s), got " + type_name(*n));
+    // Frames are recorded after the warm-up only: a time in it has no frame.
+    const std::string recorded = "a time in [warmup, warmup + duration] = [" + format_number(scene.warmup) + ", " +
+                                 format_number(scene.end_time()) + "] (s), when frames are recorded";
     for (const toml::node& e : *a)
-      out.snapshot_times.push_back(r.number_of(e, "snapshot_times", "a time in [0, warmup + duration] (s)",
-                                               [&](double v) { return v >= 0 && v <= scene.end_time(); }));
+      out.snapshot_times.push_back(r.number_of(e, "snapshot_times", recorded, [&](double v) {
+        return v >= scene.warmup && v <= scene.end_time();
+      }));
   }
   out.movie = r.string("movie", "a file name").value_or("");
   auto& movie = out.movie_options;
