@@ -107,6 +107,25 @@ timeout -k 5 300 "$bin" sweep "$work/long.toml" -o "$work/stopped" -j 2 --quiet 
 stat -c '%n %i %Y' $(cut -d' ' -f1 "$work/before.txt") | cmp -s - "$work/before.txt" || fail "the resume touched complete runs"
 same_datasets "$work/ref/sweep.h5" "$work/stopped/sweep.h5" || fail "the resumed sweep differs from the one never stopped"
 
+# A run killed from outside (as by the OOM killer) is a failure named as such,
+# not a stop of the sweep: the other runs are made, the merge is written.
+timeout -k 5 300 "$bin" sweep "$work/long.toml" -o "$work/killed" -j 2 > "$work/killed.txt" 2>&1 &
+pid=$!
+sweep_pid="" child=""
+for _ in $(seq 400); do
+  sweep_pid=$(pgrep -P $pid | head -n 1)
+  [ -n "$sweep_pid" ] && child=$(pgrep -P "$sweep_pid" | head -n 1)
+  [ -n "$child" ] && break
+  sleep 0.025
+done
+[ -n "$child" ] || fail "no run of the sweep to kill"
+kill -KILL "$child"; wait $pid; code=$?
+[ $code -eq 2 ] || fail "a sweep whose run was killed exited $code: $(cat "$work/killed.txt")"
+grep -q "the run was ended by signal 9 (Killed), not by the sweep" "$work/killed.txt" ||
+  fail "the killed run is not named: $(cat "$work/killed.txt")"
+grep -q "made 5 of 6" "$work/killed.txt" || fail "the summary miscounts: $(cat "$work/killed.txt")"
+[ -e "$work/killed/sweep.h5" ] || fail "the sweep with a killed run wrote no sweep.h5"
+
 # Shards make their own runs only; --merge makes none and merges what exists.
 for k in 0 1 2; do
   timeout -k 5 120 "$bin" sweep "$work/sweep.toml" -o "$work/shards" --shard $k/3 -j 1 --quiet || fail "shard $k exited $?"

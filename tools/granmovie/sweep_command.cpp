@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <csignal>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -39,11 +40,14 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
 }
 
 int exit_code_of(const SweepPlan& plan, const SweepResults& results, const std::vector<std::size_t>& todo, bool quiet) {
-  std::vector<std::size_t> failed, collapsed, stopped;
+  // A run that ends by a signal (128 + its number) was stopped when the
+  // sweep passed one on; otherwise it was killed from outside (the OOM
+  // killer's SIGKILL) or crashed, and that is a failure, said as such.
+  std::vector<std::size_t> failed, collapsed, stopped, killed;
   for (std::size_t r : todo) {
     const int code = results.runs[r].code;
     if (code == 0 || code < 0) continue;
-    (code == 3 ? collapsed : code >= 128 ? stopped : failed).push_back(r);
+    (code == 3 ? collapsed : code < 128 ? failed : stop_signal() ? stopped : killed).push_back(r);
   }
   auto list = [&](const std::vector<std::size_t>& runs) {
     std::string text;
@@ -52,16 +56,23 @@ int exit_code_of(const SweepPlan& plan, const SweepResults& results, const std::
     if (runs.size() > 5) text += ", ...";
     return text;
   };
-  if (!failed.empty()) report("sweep", std::to_string(failed.size()) + " runs failed; see " + list(failed));
+  const auto runs = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); };
+  if (!failed.empty()) report("sweep", runs(failed.size()) + " failed; see " + list(failed));
+  for (std::size_t r : killed) {
+    const int signal = results.runs[r].code - 128;
+    const char* name = signal > 0 && signal < NSIG ? strsignal(signal) : nullptr;
+    report("sweep", (plan.runs[r].folder / "log.txt").string() + ": the run was ended by signal " +
+                        std::to_string(signal) + (name ? std::string(" (") + name + ")" : std::string()) +
+                        ", not by the sweep (out of memory? a crash?); run the same command again to make it anew");
+  }
   if (!collapsed.empty())
-    report("sweep", std::to_string(collapsed.size()) + " runs collapsed inelastically (set [collisions] tc); see " +
-                        list(collapsed));
+    report("sweep", runs(collapsed.size()) + " collapsed inelastically (set [collisions] tc); see " + list(collapsed));
   if (!stopped.empty() || stop_signal()) {
     report("sweep", "stopped; run the same command again to make the " + std::to_string(stopped.size()) +
                         " unfinished runs and those not started (the complete ones are kept)");
     return 128 + (stop_signal() ? stop_signal() : SIGTERM);
   }
-  if (!failed.empty()) return 2;
+  if (!failed.empty() || !killed.empty()) return 2;
   if (!collapsed.empty()) return 3;
   (void)quiet;
   return 0;
@@ -70,10 +81,15 @@ int exit_code_of(const SweepPlan& plan, const SweepResults& results, const std::
 std::string summary(const SweepPlan& plan, const std::vector<std::size_t>& todo, const SweepResults& results,
                     const io::SweepMerge* merge) {
   std::int64_t collisions = 0;
-  for (std::size_t r : todo) collisions += results.runs[r].collisions;
+  std::size_t made = 0;  // of the runs to do, those that ended (complete, or collapsed)
+  for (std::size_t r : todo) {
+    collisions += results.runs[r].collisions;
+    if (results.runs[r].code == 0 || results.runs[r].code == 3) ++made;
+  }
   std::ostringstream out;
   out << "sweep: " << plan.runs.size() << " runs (" << plan.runs.size() - todo.size() << " complete before), made "
-      << todo.size() << " on " << results.workers << " workers in " << human_seconds(results.wall_seconds) << ", "
+      << made << (made == todo.size() ? "" : " of " + std::to_string(todo.size())) << " on " << results.workers
+      << " workers in " << human_seconds(results.wall_seconds) << ", "
       << human_count(results.wall_seconds > 0 ? static_cast<double>(collisions) / results.wall_seconds : 0)
       << "collisions/s";
   if (results.dispatched > 0)
