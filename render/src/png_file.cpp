@@ -347,12 +347,21 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
     }
     w.rows = rows.data();
   }
+  // The reason of a failed write is errno's (libpng's own message for it is
+  // just "Write Error"): kept from the first call that failed.
+  errno = 0;
   const bool written = write_with_libpng(w);
+  int reason = written ? 0 : errno;
   const bool flushed = written && std::fflush(file.get()) == 0;
+  if (written && !flushed) reason = errno;
   const bool closed = std::fclose(file.release()) == 0;
+  if (written && flushed && !closed) reason = errno;
   if (!written || !flushed || !closed) {
     if (!in_place) std::filesystem::remove(temporary, error);
-    throw RenderError(path.string() + ": " + (written ? "write failed (disk full?)" : std::string("libpng: ") + w.message));
+    const std::string why = reason != 0 ? std::error_code(reason, std::generic_category()).message() : std::string();
+    if (written || reason != 0)
+      throw RenderError(path.string() + ": cannot write: " + (why.empty() ? "the write failed" : why));
+    throw RenderError(path.string() + ": libpng: " + w.message);
   }
   if (in_place) return;
   std::filesystem::rename(temporary, target, error);

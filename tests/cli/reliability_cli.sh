@@ -119,6 +119,14 @@ mkdir "$work/fullm"
 ( ulimit -f 20000; trap '' XFSZ; timeout -k 5 60 "$bin" run "$S" -o "$work/fullm" --quiet --set frames.interval=1e-5 \
     --set limits.frames=1e6 --set output.movie=m.mp4 ) 2>/dev/null
 [ ! -e "$work/fullm/m.mp4" ] && [ ! -e "$work/fullm/run.h5" ] || fail "a full disk left complete-looking files"
+# A PNG that cannot be written says why, from errno (libpng's own message is
+# "Write Error"); past the size limit the program itself ignores SIGXFSZ.
+expect 2 "/dev/full: cannot write: No space left on device" -- "$bin" render "$work/r/run.h5" -o /dev/full
+mkdir "$work/fullpng"
+( ulimit -f 100; timeout -k 5 60 "$bin" render "$work/r/run.h5" -o "$work/fullpng/x.png" ) 2>"$work/fullpng.log"; code=$?
+[ $code -eq 2 ] || fail "a PNG past the size limit exited $code: $(cat "$work/fullpng.log")"
+grep -q "x.png: cannot write: File too large" "$work/fullpng.log" || fail "size limit message: $(cat "$work/fullpng.log")"
+[ -z "$(ls -A "$work/fullpng")" ] || fail "a PNG past the size limit left files: $(ls "$work/fullpng")"
 # A collapse (exit 3) leaves partial files only.
 expect 3 "inelastic collapse" -- "$bin" run "$S" -o "$work/col" --set collisions.restitution=0.3 --set run.duration=5 \
   --set output.movie=m.mp4

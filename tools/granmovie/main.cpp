@@ -3,6 +3,7 @@
 // the one place errors are printed: "granmovie COMMAND: message" (or
 // "granmovie: message" before a command is known), exit 2.
 
+#include <csignal>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -61,6 +62,10 @@ int unknown_command(const std::string& name, const std::vector<Registered>& comm
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file grown past the size limit (ulimit -f) then fails its write with
+  // EFBIG, which every writer reports and cleans up after, instead of the
+  // signal ending the program with its files half written.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"granmovie: event-driven granular gases, off-screen figures and movies", "granmovie"};
   app.set_version_flag("--version", "granmovie " + granmovie::io::program_version(), "Print the version and exit");
   app.require_subcommand(1);
