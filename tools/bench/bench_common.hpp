@@ -1,19 +1,29 @@
 #pragma once
 // Helpers shared by the benchmarks: timing, a supersampled reference image.
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 
 #include "granmovie/render/image.hpp"
 
 namespace granmovie::bench {
 
-// Mean wall milliseconds of f over `repeat` calls, after one untimed call.
+// Median wall milliseconds of f over `repeat` calls, after one untimed call.
+// The median, not the mean: on a shared machine a few calls are slowed by
+// other work (the mean of 20 moved by up to 1.5x between runs).
 template <class F>
 double milliseconds(int repeat, F f) {
   f();  // warm-up: shader compilation, buffer allocation
-  const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < repeat; ++k) f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / repeat;
+  std::vector<double> ms;
+  for (int k = 0; k < std::max(1, repeat); ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  const std::size_t n = ms.size();
+  return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
 }
 
 // Averages each f x f block of pixels: with `big` drawn f times larger with
