@@ -62,7 +62,11 @@ void check_movie_options(const std::filesystem::path& path, const MovieOptions& 
   const auto& containers = movie_containers();
   if (std::find(containers.begin(), containers.end(), ext) == containers.end())
     throw RenderError(path.string() + ": unknown movie container \"" + ext + "\" (expected .mp4, .mkv, .mov or .gif)");
-  if (!(o.fps > 0 && o.fps <= max_fps)) throw RenderError("fps must be in (0, 240], got " + std::to_string(o.fps));
+  if (!(o.fps > 0 && o.fps <= max_fps)) {
+    char got[32];
+    std::snprintf(got, sizeof got, "%g", o.fps);
+    throw RenderError("fps must be in (0, 240], got " + std::string(got));
+  }
   if (o.crf < 0 || o.crf > max_crf) throw RenderError("crf must be in [0, 51], got " + std::to_string(o.crf));
   const auto& p = movie_presets();
   if (std::find(p.begin(), p.end(), o.preset) == p.end()) {

@@ -142,7 +142,7 @@ bad() {  # bad NAME PATTERN TOML...
   msg=$(timeout -k 5 60 "$bin" sweep "$work/$name.toml" -o "$work/$name" 2>&1); code=$?
   [ $code -eq 2 ] || fail "$name exited $code: $msg"
   echo "$msg" | grep -q -- "$pattern" || fail "$name: message lacks '$pattern': $msg"
-  [ ! -e "$work/$name/sweep.h5" ] && [ -z "$(ls -A "$work/$name/runs" 2>/dev/null)" ] || fail "$name wrote files"
+  [ ! -e "$work/$name" ] || fail "$name left $work/$name behind"
 }
 bad unknown_key "point 0 (collisions.restitucion=0.5): .*collisions.restitucion: unknown key" \
   'scene = "base.toml"' 'seeds = 2' '[axes]' '"collisions.restitucion" = [0.5]'

@@ -115,12 +115,13 @@ int sweep(const SweepOptions& o) {
   SweepPlan plan;
   std::vector<std::size_t> todo;
   try {
+    // The plan first: a sweep file with an error leaves no folder behind.
+    plan = make_sweep_plan(o.sweep, dir);
     if (manager) {
       std::error_code error;
       std::filesystem::create_directories(dir / "runs", error);
       if (error) throw UsageError("cannot create the output folder " + (dir / "runs").string() + ": " + error.message());
     }
-    plan = make_sweep_plan(o.sweep, dir);
     todo = o.merge_only ? std::vector<std::size_t>{} : runs_to_make(plan, shard, shards);
   } catch (const std::exception& e) {
     if (!session) throw;
