@@ -17,6 +17,10 @@
 // The rate is sustained: measured over a window of W collisions per particle
 // (default 20) after C per particle (default 1) have gone by, set-up not
 // counted; --after 10 --window 20 is "from 10 to 30 collisions per particle".
+// Per collision it also prints what the other events of the window were: cell
+// crossings, reservoir line crossings and stale predictions (the cost of an
+// event is mostly its scan of neighbours, so these say where a change of the
+// cells or the lines moves the rate).
 
 #include <malloc.h>
 #include <time.h>
