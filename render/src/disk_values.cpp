@@ -14,6 +14,20 @@
 namespace granmovie::render::detail {
 namespace {
 
+// Calls part(0) and part(1), the first on a thread of its own, or, without
+// two, part(0) alone. (Everything a part uses comes in through `part`: a
+// thread_local named in it would be the other thread's own.)
+template <class Part>
+void in_two_parts(bool two, Part part) {
+  if (!two) {
+    part(0);
+    return;
+  }
+  std::thread first([&] { part(0); });
+  part(1);
+  first.join();
+}
+
 // The disks sorted by cell of a periodic grid whose cells are no smaller than
 // `reach` (m), each as one record (coordinates, a per-disk weight, the disk's
 // index): a disk's neighbours within reach lie in its cell and the 8 around
@@ -69,14 +83,12 @@ struct CellGrid {
         disk[k] = {f.position[i][0], f.position[i][1], weight_of(i), static_cast<std::uint32_t>(i)};
       }
     };
-    if (two_threads) {
-      std::thread helper([&] { count(0, half, next[0]); });
-      count(half, n, next[1]);
-      helper.join();
-    } else {
-      count(0, n, next[0]);
-      next[1].assign(cells, 0);
-    }
+    const auto range = [half, n](int part) { return part == 0 ? std::pair<std::size_t, std::size_t>{0, half}
+                                                              : std::pair<std::size_t, std::size_t>{half, n}; };
+    if (!two_threads) next[1].assign(cells, 0);
+    in_two_parts(two_threads, [&](int part) {
+      count(range(part).first, range(part).second, next[static_cast<std::size_t>(part)]);
+    });
     start.resize(cells + 1);
     std::uint32_t placed = 0;
     for (std::size_t c = 0; c < cells; ++c) {
@@ -88,13 +100,9 @@ struct CellGrid {
     }
     start[cells] = placed;
     disk.resize(placed);
-    if (two_threads) {
-      std::thread helper([&] { place(0, half, next[0]); });
-      place(half, n, next[1]);
-      helper.join();
-    } else {
-      place(0, n, next[0]);
-    }
+    in_two_parts(two_threads, [&](int part) {
+      place(range(part).first, range(part).second, next[static_cast<std::size_t>(part)]);
+    });
   }
 
   // Calls visit(first, last, shift_x, shift_z) for the cell (cx, cy) and the 8
@@ -136,25 +144,18 @@ struct CellGrid {
   }
 };
 
-bool on_two_threads(const CellGrid& grid, std::size_t from) { return grid.disk.size() >= from && grid.gy >= 4; }
-
 // Calls rows(first row, end row, part) over the grid's rows of cells: at once
-// (part 0), or in two halves on two threads (parts 0 and 1, the first on a
-// thread of its own). A forward-half scan of a row also reaches the next
-// row, so each part writes to outputs of its own; the caller merges them in
-// part order, which makes the result the same whatever the threads' timing.
-// (Everything a part uses comes in through `rows`: a thread_local named in
-// it would be the other thread's own.)
+// (part 0), or, with two, in two halves on two threads (parts 0 and 1) when
+// the grid has the rows for it (rows_in_two). A forward-half scan of a row
+// also reaches the next row, so each part writes to outputs of its own; the
+// caller merges them in part order, which makes the result the same whatever
+// the threads' timing.
+bool rows_in_two(const CellGrid& grid, bool two) { return two && grid.gy >= 4; }
+
 template <class Rows>
-void over_rows(const CellGrid& grid, bool two_threads, Rows rows) {
-  if (!two_threads) {
-    rows(0, grid.gy, 0);
-    return;
-  }
-  const int half = grid.gy / 2;
-  std::thread first([&] { rows(0, half, 0); });
-  rows(half, grid.gy, 1);
-  first.join();
+void over_rows(const CellGrid& grid, bool two, Rows rows) {
+  const int half = rows_in_two(grid, two) ? grid.gy / 2 : grid.gy;
+  in_two_parts(rows_in_two(grid, two), [&](int part) { part == 0 ? rows(0, half, 0) : rows(half, grid.gy, 1); });
 }
 
 void check_reach(const Frame& f, double reach, const char* what) {
@@ -218,13 +219,14 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
   // Kept from frame to frame (per thread: one renderer per thread): a movie's
   // frames of 10^6 disks would otherwise page-fault tens of MB back in each.
   thread_local CellGrid grid;
+  const bool two = f.size() >= two_threads_from_disks;
   grid.build(
       f, radius,
       [&f](std::size_t i) {
         const double a = f.radius(i);
         return a * a;  // pi cancels against the circle's pi R^2
       },
-      f.size() >= two_threads_from_disks);
+      two);
   out.assign(f.size(), std::numeric_limits<double>::quiet_NaN());
   const double r2 = radius * radius;
   // Each pair once (the forward half of the neighbourhood), adding to both
@@ -233,8 +235,7 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
   std::vector<double>& sum = g.sum;
   sum.resize(g.disk.size());
   for (std::size_t k = 0; k < sum.size(); ++k) sum[k] = g.disk[k].weight;
-  const bool two = on_two_threads(g, two_threads_from_disks);
-  if (two) g.other_sum.assign(g.disk.size(), 0.0);
+  if (rows_in_two(g, two)) g.other_sum.assign(g.disk.size(), 0.0);
   over_rows(g, two, [&g, r2](int row0, int row1, int part) {
     std::vector<double>& into = part == 0 ? g.sum : g.other_sum;
     for (int cy = row0; cy < row1; ++cy)
@@ -257,7 +258,7 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
         }
       }
   });
-  if (two)
+  if (rows_in_two(g, two))
     for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += g.other_sum[k];
   for (std::size_t k = 0; k < sum.size(); ++k) out[grid.disk[k].index] = sum[k] / r2;
 }
@@ -268,13 +269,13 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
   check_reach(f, 2 * largest + gap, "cluster gap plus two largest radii");
   if (!(gap > 0)) throw RenderError("renderer: the cluster gap must be a positive distance");
   thread_local CellGrid grid;  // kept, as in local_area_fractions
-  grid.build(f, 2 * largest + gap, [&f](std::size_t i) { return f.radius(i); }, f.size() >= two_threads_from_disks);
+  const bool two = f.size() >= two_threads_from_disks;
+  grid.build(f, 2 * largest + gap, [&f](std::size_t i) { return f.radius(i); }, two);
   const std::size_t n = f.size();
   // The contacts, each pair once (in the disk's own cell the disks after it,
   // and the forward half of the cells around), then their union: the groups
   // do not depend on the order of the unions.
   CellGrid& g = grid;
-  const bool two = on_two_threads(g, two_threads_from_disks);
   over_rows(g, two, [&g, gap](int row0, int row1, int part) {
     auto& edges = g.edges[part];
     edges.clear();
@@ -294,7 +295,7 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
   });
   thread_local UnionFind sets;
   sets.reset(n);
-  for (int part = 0; part < (two ? 2 : 1); ++part)
+  for (int part = 0; part < (rows_in_two(g, two) ? 2 : 1); ++part)
     for (const auto& [i, j] : g.edges[part]) sets.unite(i, j);
   out.group.assign(n, -1);
   out.size.clear();
