@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -68,6 +69,33 @@ class CellGrid {
       const std::int32_t z = wrap_z(c.z + dz);
       for (int dx : offsets_x()) f(index(wrap_x(c.x + dx), z));
     }
+  }
+
+  // The members of the cells (x, z), x in xs and z in zs, row by row, copied
+  // to `out`, which has room for gather_room(cells) ints; returns how many.
+  // One pass for a whole neighbourhood: in a dilute gas a cell holds about
+  // one disk, and a scan per cell would pay its set-up each time.
+  std::size_t gather_room(std::size_t cells) const { return cells * static_cast<std::size_t>(capacity_) + 4; }
+  std::size_t gather(std::span<const std::int32_t> xs, std::span<const std::int32_t> zs,
+                     std::int32_t* __restrict out) const {
+    const std::int32_t* const records = records_.data();
+    const std::size_t stride = stride_, row = static_cast<std::size_t>(nx_) * stride_;
+    const bool blocks = capacity_ >= 4;
+    std::size_t count = 0;
+    for (const std::int32_t z : zs)
+      for (const std::int32_t x : xs) {
+        const std::int32_t* record = records + static_cast<std::size_t>(z) * row + static_cast<std::size_t>(x) * stride;
+        const auto members = static_cast<std::size_t>(record[0]);
+        // Up to 4 members as one 16-byte copy (the rest of it lies within the
+        // record, and within `out`'s room), not a call to memcpy.
+        if (blocks && members <= 4) {
+          std::memcpy(out + count, record + 1, 4 * sizeof(std::int32_t));
+        } else {
+          for (std::size_t k = 0; k < members; ++k) out[count + k] = record[1 + k];
+        }
+        count += members;
+      }
+    return count;
   }
 
   // Membership. insert returns the member's slot in its cell; remove moves the

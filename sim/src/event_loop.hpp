@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "cell_grid.hpp"
@@ -92,8 +93,15 @@ struct EventLoop {
 
   void remove(std::size_t i);
 
-  // Best contact of particle i (at now) with the members of a cell.
-  void scan_cell(std::size_t i, std::int32_t cell, double& best, std::int32_t& partner) const;
+  // Best contact of particle i (at now) with the candidates, with the members
+  // of the cells (x, z) for x in xs and z in zs, or with those of the cells
+  // around c; best and partner are kept unless a candidate comes strictly
+  // earlier.
+  void scan(std::size_t i, std::span<const std::int32_t> candidates, double& best, std::int32_t& partner) const;
+  void scan_cells(std::size_t i, std::span<const std::int32_t> xs, std::span<const std::int32_t> zs, double& best,
+                  std::int32_t& partner);
+  void scan_neighbourhood(std::size_t i, CellGrid::Cell c, double& best, std::int32_t& partner);
+  std::vector<std::int32_t> candidates;  // scratch for scan_cells
 
   void set_collision(std::size_t i, double dt, std::int32_t partner);
 
