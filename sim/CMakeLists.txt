@@ -5,6 +5,7 @@ add_library(granmovie_sim SHARED
   src/cell_grid.cpp
   src/checkpoint.cpp
   src/collapse_detector.cpp
+  src/contact_times.cpp
   src/event_queue.cpp
   src/initial_state.cpp
   src/profile_accumulator.cpp

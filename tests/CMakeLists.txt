@@ -6,6 +6,9 @@ granmovie_add_test(test_sim
   SOURCES sim/test_collision.cpp sim/test_event_queue.cpp sim/test_thermostat.cpp sim/test_simulation.cpp
           sim/test_checkpoint.cpp
   LIBS granmovie::sim)
+# White-box: the vector kernel of the predictions, against contact_time.
+granmovie_add_test(test_contact_times SOURCES sim/test_contact_times.cpp LIBS granmovie::sim)
+target_include_directories(test_contact_times PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 granmovie_add_test(test_sim_validation
   SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp sim/test_renumber.cpp
   LIBS granmovie::sim LABELS validation)

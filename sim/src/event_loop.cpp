@@ -6,12 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <span>
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
 
 #include "granmovie/sim/error.hpp"
 #include "granmovie/sim/collision.hpp"
+#include "contact_times.hpp"
 
 namespace granmovie::sim {
 
@@ -77,69 +75,20 @@ void EventLoop::remove(std::size_t i) {
   if (moved >= 0) p.kin[static_cast<std::size_t>(moved)].slot = p.kin[i].slot;
 }
 
-// Best contact of particle i (at now) with the given candidates.
-//
-// On x86-64, two candidates at a time and without a branch: contact_time's
-// early exits are taken or not at random (half the pairs recede, most of the
-// rest miss), and each wrong guess threw away the loads of the candidates
-// after it. The two lanes do contact_time's arithmetic in its order, and SSE2
-// rounds as scalar code does, so the times are the same bits; only the choice
-// of the earliest, in member order, is scalar. Elsewhere, contact_time itself.
-void EventLoop::scan(std::size_t i, std::span<const std::int32_t> members, double& best,
-                     std::int32_t& partner) const {
-  const Kinematics& a = p.kin[i];
-  const auto consider = [&](double t, std::int32_t j) {
-    if (!(t < best) || static_cast<std::size_t>(j) == i) return;
-    if (t == 0.0 && p.is_last_contact(i, j)) return;  // rounding right after their own collision
+// Best contact of particle i (at now) with the given candidates: their
+// contact times all at once (contact_times.hpp), then the earliest, the first
+// in their order among equal times.
+void EventLoop::scan(std::size_t i, std::span<const std::int32_t> members, double& best, std::int32_t& partner) {
+  if (times.size() < members.size()) times.resize(members.size());
+  contact_times(p.kin[i], p.kin.data(), members, now, box, times.data());
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const double t = times[k];
+    if (!(t < best)) continue;
+    const std::int32_t j = members[k];
+    if (static_cast<std::size_t>(j) == i) continue;
+    if (t == 0.0 && p.is_last_contact(i, j)) continue;  // rounding right after their own collision
     best = t;
     partner = j;
-  };
-  std::size_t k = 0;
-#ifdef __SSE2__
-  const __m128d now2 = _mm_set1_pd(now), zero = _mm_setzero_pd(), none = _mm_set1_pd(never);
-  const __m128d ax = _mm_set1_pd(a.r.x()), az = _mm_set1_pd(a.r.y());
-  const __m128d avx = _mm_set1_pd(a.v.x()), avz = _mm_set1_pd(a.v.y()), ar = _mm_set1_pd(a.radius);
-  const __m128d w = _mm_set1_pd(box.width), h = _mm_set1_pd(box.height);
-  const __m128d half_w = _mm_set1_pd(0.5 * box.width), half_h = _mm_set1_pd(0.5 * box.height);
-  const auto select = [](__m128d mask, __m128d yes, __m128d no) {
-    return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no));
-  };
-  // PeriodicBox::minimum_image
-  const auto nearest = [&](__m128d d, __m128d length, __m128d half) {
-    return select(_mm_cmpgt_pd(d, half), _mm_sub_pd(d, length),
-                  select(_mm_cmplt_pd(d, _mm_sub_pd(zero, half)), _mm_add_pd(d, length), d));
-  };
-  for (; k + 2 <= members.size(); k += 2) {
-    const Kinematics& b0 = p.kin[static_cast<std::size_t>(members[k])];
-    const Kinematics& b1 = p.kin[static_cast<std::size_t>(members[k + 1])];
-    // Lanes: (b0, b1). Kinematics keeps r, v and (t, radius) as pairs of doubles.
-    const __m128d r0 = _mm_load_pd(b0.r.data()), r1 = _mm_load_pd(b1.r.data());
-    const __m128d v0 = _mm_load_pd(b0.v.data()), v1 = _mm_load_pd(b1.v.data());
-    const __m128d t0 = _mm_load_pd(&b0.t), t1 = _mm_load_pd(&b1.t);
-    const __m128d vx = _mm_unpacklo_pd(v0, v1), vz = _mm_unpackhi_pd(v0, v1);
-    const __m128d dt = _mm_sub_pd(now2, _mm_unpacklo_pd(t0, t1));
-    const __m128d rx = _mm_add_pd(_mm_unpacklo_pd(r0, r1), _mm_mul_pd(vx, dt));
-    const __m128d rz = _mm_add_pd(_mm_unpackhi_pd(r0, r1), _mm_mul_pd(vz, dt));
-    const __m128d drx = nearest(_mm_sub_pd(ax, rx), w, half_w), drz = nearest(_mm_sub_pd(az, rz), h, half_h);
-    const __m128d dvx = _mm_sub_pd(avx, vx), dvz = _mm_sub_pd(avz, vz);
-    const __m128d sigma = _mm_add_pd(ar, _mm_unpackhi_pd(t0, t1));
-    // contact_time
-    const __m128d b = _mm_add_pd(_mm_mul_pd(drx, dvx), _mm_mul_pd(drz, dvz));
-    const __m128d gap = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(drx, drx), _mm_mul_pd(drz, drz)), _mm_mul_pd(sigma, sigma));
-    const __m128d dv2 = _mm_add_pd(_mm_mul_pd(dvx, dvx), _mm_mul_pd(dvz, dvz));
-    const __m128d disc = _mm_sub_pd(_mm_mul_pd(b, b), _mm_mul_pd(dv2, gap));
-    const __m128d time = _mm_div_pd(gap, _mm_add_pd(_mm_sub_pd(zero, b), _mm_sqrt_pd(_mm_max_pd(disc, zero))));
-    const __m128d approaching = _mm_cmplt_pd(b, zero), apart = _mm_cmpgt_pd(gap, zero);
-    const __m128d t = select(approaching, select(apart, select(_mm_cmpgt_pd(disc, zero), time, none), zero), none);
-    consider(_mm_cvtsd_f64(t), members[k]);
-    consider(_mm_cvtsd_f64(_mm_unpackhi_pd(t, t)), members[k + 1]);
-  }
-#endif
-  for (; k < members.size(); ++k) {
-    const std::int32_t j = members[k];
-    const Kinematics& b = p.kin[static_cast<std::size_t>(j)];
-    const Vector2d dr = box.minimum_image(a.r - (b.r + b.v * (now - b.t)));
-    consider(contact_time(dr, a.v - b.v, a.radius + b.radius), j);
   }
 }
 

@@ -97,11 +97,12 @@ struct EventLoop {
   // of the cells (x, z) for x in xs and z in zs, or with those of the cells
   // around c; best and partner are kept unless a candidate comes strictly
   // earlier.
-  void scan(std::size_t i, std::span<const std::int32_t> candidates, double& best, std::int32_t& partner) const;
+  void scan(std::size_t i, std::span<const std::int32_t> candidates, double& best, std::int32_t& partner);
   void scan_cells(std::size_t i, std::span<const std::int32_t> xs, std::span<const std::int32_t> zs, double& best,
                   std::int32_t& partner);
   void scan_neighbourhood(std::size_t i, CellGrid::Cell c, double& best, std::int32_t& partner);
   std::vector<std::int32_t> candidates;  // scratch for scan_cells
+  std::vector<double> times;             // scratch for scan
 
   void set_collision(std::size_t i, double dt, std::int32_t partner);
 
