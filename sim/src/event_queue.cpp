@@ -32,6 +32,13 @@ std::int64_t EventQueue::bucket_of(double t) const {
 void EventQueue::update(std::size_t slot, double time) {
   assert(slot < slot_.size());
   const auto s = static_cast<std::uint32_t>(slot);
+  // The new bucket's head is a likely cache miss at large N: asked for now,
+  // it arrives while remove() unlinks the slot from its old place.
+  if (time < infinity) {
+    const std::int64_t b = bucket_of(time);
+    if (b > current_ && b < current_ + static_cast<std::int64_t>(buckets_))
+      __builtin_prefetch(&head_[static_cast<std::size_t>(b & static_cast<std::int64_t>(buckets_ - 1))]);
+  }
   remove(s);
   slot_[slot].time = time;
   insert(s);
