@@ -17,6 +17,10 @@ add_library(granmovie_sim SHARED
   src/simulation.cpp)
 granmovie_public_headers(granmovie_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granmovie_sim PUBLIC granmovie::frame Eigen3::Eigen PRIVATE granmovie::warnings)
+# No fused multiply-adds, even in a build for a newer processor (-march):
+# contact_times' vector lanes and contact_time must round alike, and a run's
+# bits should not depend on the flags it was built with.
+target_compile_options(granmovie_sim PRIVATE -ffp-contract=off)
 granmovie_library(granmovie_sim sim)
 
 add_subdirectory(scene)
