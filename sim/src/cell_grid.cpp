@@ -11,7 +11,7 @@ namespace granmovie::sim {
 CellGrid::CellGrid(const PeriodicBox& box, double min_side, std::size_t particles, double smallest_radius) {
   nx_ = std::max(1, static_cast<int>(std::min(box.width / min_side, 1e9)));
   nz_ = std::max(1, static_cast<int>(std::min(box.height / min_side, 1e9)));
-  const double max_cells = 4.0 * static_cast<double>(particles) + 64.0;
+  const double max_cells = 1.25 * static_cast<double>(particles) + 64.0;
   while (static_cast<double>(nx_) * nz_ > max_cells && (nx_ > 3 || nz_ > 3)) {
     if (nx_ > 3) nx_ = std::max(3, nx_ / 2);
     if (nz_ > 3 && static_cast<double>(nx_) * nz_ > max_cells) nz_ = std::max(3, nz_ / 2);

@@ -4,10 +4,14 @@
 //
 // Cells are no smaller than a given side (the largest contact distance), so
 // every disk within contact reach of a point lies in the point's cell or in
-// one of the 8 around it. Their number is capped at a few per particle: in a
-// dilute gas in a large box the cells then hold several disks each, which
+// one of the 8 around it. Their number is capped at 1.25 per particle (plus
+// 64): in a dilute gas the cells then hold about one disk or more, which
 // costs nothing in correctness, and memory grows with N, never with the box
-// area. Each cell is a fixed-size record [count, members...], so a scan reads
+// area. Fewer, fuller cells also mean fewer crossings, and a crossing (an
+// event) costs more than the candidates a fuller cell adds to a scan
+// (contact_times.hpp): the one-size gas at area fraction 0.2 ran 1.2x faster
+// with this cap than with 4 cells per particle, and the paper's mixture,
+// whose cells hold 0.8 disks, is not capped at all. Each cell is a fixed-size record [count, members...], so a scan reads
 // one contiguous record; a record that fills up doubles every record's
 // capacity (rare: the first capacity comes from a packing bound).
 //
@@ -33,7 +37,7 @@ class CellGrid {
   };
 
   CellGrid() = default;
-  // Cells at least `min_side` (m) wide and high, at most about 4 per particle.
+  // Cells at least `min_side` (m) wide and high, at most about 1.25 per particle.
   // `smallest_radius` (m) bounds how many disjoint disks a cell can hold.
   CellGrid(const PeriodicBox& box, double min_side, std::size_t particles, double smallest_radius);
 

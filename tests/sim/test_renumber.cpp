@@ -28,10 +28,11 @@ TEST(Renumber, ParticlesKeepTheirIdentityAndTheDynamicsStaysExact) {
   Frame before = simulation.frame();
   double t0 = simulation.time();
   int renumberings = 0;
-  // Frames a little apart across several renumberings: every disk, by its
-  // number, moved no further than its speed allows.
+  // Frames a little apart across several renumberings (one every 16 events
+  // per particle): every disk, by its number, moved no further than its
+  // speed allows.
   for (int step = 0; step < 8; ++step) {
-    simulation.run_until(simulation.time() + 4e-3);
+    simulation.run_until(simulation.time() + 6e-3);
     const Frame after = simulation.frame();
     ASSERT_EQ(after.species, before.species);
     const double dt = simulation.time() - t0;
