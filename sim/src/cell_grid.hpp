@@ -62,6 +62,17 @@ class CellGrid {
   // fewer than 3 cells that way, so that no cell is visited twice).
   std::span<const int> offsets_x() const { return {off_x_.data(), static_cast<std::size_t>(n_off_x_)}; }
   std::span<const int> offsets_z() const { return {off_z_.data(), static_cast<std::size_t>(n_off_z_)}; }
+  // The distinct columns (rows) within one of column x (row z), wrapped, in
+  // the order of offsets_x (offsets_z); returns how many (3, or fewer in a
+  // grid that narrow).
+  std::size_t columns_around(std::int32_t x, std::array<std::int32_t, 3>& out) const {
+    for (std::size_t k = 0; k < static_cast<std::size_t>(n_off_x_); ++k) out[k] = wrap_x(x + off_x_[k]);
+    return static_cast<std::size_t>(n_off_x_);
+  }
+  std::size_t rows_around(std::int32_t z, std::array<std::int32_t, 3>& out) const {
+    for (std::size_t k = 0; k < static_cast<std::size_t>(n_off_z_); ++k) out[k] = wrap_z(z + off_z_[k]);
+    return static_cast<std::size_t>(n_off_z_);
+  }
   // At least 3 cells both ways: a move to the next cell brings exactly one new
   // row (or column) of 3 cells into the neighbourhood.
   bool full_stencil() const { return nx_ >= 3 && nz_ >= 3; }

@@ -101,22 +101,10 @@ void EventLoop::scan_cells(std::size_t i, std::span<const std::int32_t> xs, std:
   scan(i, {candidates.data(), cells.gather(xs, zs, candidates.data())}, best, partner);
 }
 
-// The distinct cell columns (or rows) within one of `at`: 3, or fewer in a
-// grid that narrow.
-static std::size_t around(std::int32_t at, std::span<const int> offsets, std::int32_t count,
-                          std::array<std::int32_t, 3>& out) {
-  for (std::size_t k = 0; k < offsets.size(); ++k) {
-    const std::int32_t v = at + offsets[k];
-    out[k] = v < 0 ? v + count : (v >= count ? v - count : v);
-  }
-  return offsets.size();
-}
-
 void EventLoop::scan_neighbourhood(std::size_t i, CellGrid::Cell c, double& best, std::int32_t& partner) {
   std::array<std::int32_t, 3> xs, zs;
-  const std::size_t nxs = around(c.x, cells.offsets_x(), cells.nx(), xs);
-  const std::size_t nzs = around(c.z, cells.offsets_z(), cells.nz(), zs);
-  scan_cells(i, {xs.data(), nxs}, {zs.data(), nzs}, best, partner);
+  const std::size_t columns = cells.columns_around(c.x, xs), rows = cells.rows_around(c.z, zs);
+  scan_cells(i, {xs.data(), columns}, {zs.data(), rows}, best, partner);
 }
 
 void EventLoop::set_collision(std::size_t i, double dt, std::int32_t partner) {
