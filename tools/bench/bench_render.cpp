@@ -5,16 +5,18 @@
 // default: level 6 with adaptive filters). Prints a table; asserts nothing.
 // With --looks: instead, the cost of each colour mode, the colour bar and the
 // profiles panel against the plain frame (colour by species, no margins) at
-// 1,296 and 10^6 disks, as frames of one sequence (a FrameHistory, as in a
-// movie), each with its ratio to the plain frame of the same run: the looks
-// drawn in turn, --repeat rounds, each look's least time kept.
+// 1,296 and 10^6 disks (or --disks), as frames of one sequence (a
+// FrameHistory, as in a movie), each with its ratio to the plain frame of the
+// same run: the looks drawn in turn, --repeat rounds of a few frames of each,
+// each look's least time kept.
 //
-//   build/bin/bench_render [--repeat K] [--looks]
+//   build/bin/bench_render [--repeat K] [--looks [--disks N,N,...]]
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <numbers>
@@ -59,7 +61,7 @@ Frame random_frame(std::int64_t n) {
 }
 
 // ms per frame of each look, and its ratio to the plain frame's.
-void looks(render::Renderer& renderer, int repeat) {
+void looks(render::Renderer& renderer, int repeat, const std::vector<std::int64_t>& sizes) {
   struct Look {
     const char* name;
     render::RenderStyle style;
@@ -92,21 +94,27 @@ void looks(render::Renderer& renderer, int repeat) {
     list.push_back({"species + panel with temperature", s});
   }
   // On a shared machine: the looks taken in turn, round after round, and each
-  // look's fastest frame kept (the least disturbed by other work).
-  std::printf("| disks | look | ms per frame (least of %d rounds) | ratio to plain |\n|---:|---|---:|---:|\n", repeat);
-  for (std::int64_t n : {1296LL, 1000000LL}) {
+  // look's fastest frame kept (the least disturbed by other work). Each turn
+  // is a run of frames of one look, as a movie draws them, and its first frame
+  // is not counted: it finds the caches full of the look before, which a
+  // movie's frames never do.
+  constexpr int run_of_frames = 4;
+  std::printf("| disks | look | ms per frame (least of %d rounds of %d frames) | ratio to plain |\n|---:|---|---:|---:|\n",
+              repeat, run_of_frames - 1);
+  for (std::int64_t n : sizes) {
     Frame frame = random_frame(n);
     std::vector<render::FrameHistory> histories(list.size());
     std::vector<double> least(list.size(), 1e300);
     std::vector<render::Image> images(list.size());  // one per look: no look reallocates another's pages
     for (int round = 0; round <= repeat; ++round)  // round 0 warms up
-      for (std::size_t k = 0; k < list.size(); ++k) {
-        frame.time += 0.02;  // a new frame of the sequence: the history takes each in
-        const auto start = std::chrono::steady_clock::now();
-        renderer.render(frame, list[k].style, images[k], &histories[k]);
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        if (round > 0) least[k] = std::min(least[k], ms);
-      }
+      for (std::size_t k = 0; k < list.size(); ++k)
+        for (int f = 0; f < run_of_frames; ++f) {
+          frame.time += 0.02;  // a new frame of the sequence: the history takes each in
+          const auto start = std::chrono::steady_clock::now();
+          renderer.render(frame, list[k].style, images[k], &histories[k]);
+          const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+          if (round > 0 && f > 0) least[k] = std::min(least[k], ms);
+        }
     for (std::size_t k = 0; k < list.size(); ++k)
       std::printf("| %lld | %s | %.1f | %.2f |\n", static_cast<long long>(n), list[k].name, least[k], least[k] / least[0]);
     std::fflush(stdout);
@@ -118,17 +126,33 @@ void looks(render::Renderer& renderer, int repeat) {
 int main(int argc, char** argv) {
   int repeat = 10;
   bool by_look = false;
+  std::vector<std::int64_t> look_sizes{1296, 1000000};
+  const auto usage = [] {
+    std::fprintf(stderr, "usage: bench_render [--repeat K] [--looks [--disks N,N,...]]\n");
+    return 2;
+  };
   for (int k = 1; k < argc; ++k) {
-    if (!std::strcmp(argv[k], "--repeat") && k + 1 < argc) repeat = std::atoi(argv[++k]);
-    else if (!std::strcmp(argv[k], "--looks")) by_look = true;
-    else {
-      std::fprintf(stderr, "usage: bench_render [--repeat K] [--looks]\n");
-      return 2;
+    if (!std::strcmp(argv[k], "--repeat") && k + 1 < argc) {
+      repeat = std::atoi(argv[++k]);
+    } else if (!std::strcmp(argv[k], "--looks")) {
+      by_look = true;
+    } else if (!std::strcmp(argv[k], "--disks") && k + 1 < argc) {
+      look_sizes.clear();
+      for (const char* p = argv[++k]; *p;) {
+        char* end = nullptr;
+        const long long n = std::strtoll(p, &end, 10);
+        if (end == p || n < 1 || (*end && *end != ',')) return usage();
+        look_sizes.push_back(n);
+        p = *end ? end + 1 : end;
+      }
+    } else {
+      return usage();
     }
   }
+  if (repeat < 1) return usage();
   render::Renderer renderer;
   if (by_look) {
-    looks(renderer, repeat);
+    looks(renderer, repeat, look_sizes);
     return 0;
   }
   render::RenderStyle style;  // 1024 x 1024
