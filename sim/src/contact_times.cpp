@@ -55,7 +55,7 @@ std::size_t contact_times_sse2(const Kinematics& a, const Kinematics* kin, std::
     const __m128d drx = nearest(_mm_sub_pd(ax, rx), w, half_w), drz = nearest(_mm_sub_pd(az, rz), h, half_h);
     const __m128d dvx = _mm_sub_pd(avx, vx), dvz = _mm_sub_pd(avz, vz);
     const __m128d sigma = _mm_add_pd(ar, _mm_unpackhi_pd(t0, t1));
-    // contact_time, every branch taken in every lane and the lanes' own chosen
+    // contact_time: every branch taken in every lane, then each lane's outcome chosen
     const __m128d b = _mm_add_pd(_mm_mul_pd(drx, dvx), _mm_mul_pd(drz, dvz));
     const __m128d gap = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(drx, drx), _mm_mul_pd(drz, drz)), _mm_mul_pd(sigma, sigma));
     const __m128d dv2 = _mm_add_pd(_mm_mul_pd(dvx, dvx), _mm_mul_pd(dvz, dvz));
