@@ -1,6 +1,7 @@
 #include "disk_values.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -29,21 +30,19 @@ void in_two_parts(bool two, Part part) {
 }
 
 // The disks sorted by cell of a periodic grid whose cells are no smaller than
-// `reach` (m), each as one record (coordinates, a per-disk weight, the disk's
-// index): a disk's neighbours within reach lie in its cell and the 8 around
-// it, each visited as a contiguous run. A counting sort: two passes. One
-// record rather than four arrays, because the sort's second pass writes to a
-// random place per disk: at 10^6 disks its cache misses were most of the
-// cost of finding clusters.
+// `reach` (m), as arrays (coordinates, a per-disk weight, the disk's index):
+// a disk's neighbours within reach lie in its cell and the 8 around it, each
+// visited as a contiguous run. A counting sort: two passes. Arrays, so that
+// the scans read 4 disks at once; each is padded with `pad` zeros, so that a
+// scan may read a whole vector past a run's end (and mask what it read).
 struct CellGrid {
+  static constexpr std::size_t pad = 4;
   int gx = 1, gy = 1;
   double width = 0, height = 0;
   std::vector<std::uint32_t> start;  // per cell (row-major) and one past the last
-  struct Disk {
-    double x, z, weight;
-    std::uint32_t index;
-  };
-  std::vector<Disk> disk;
+  std::vector<double> x, z, weight;  // per placed disk, in cell order, then `pad` zeros
+  std::vector<std::uint32_t> index;  // per placed disk: its index in the frame
+  std::size_t placed() const { return index.size(); }
   std::vector<std::uint32_t> cell;  // per disk (scratch)
   std::vector<double> sum, other_sum;  // per placed disk (scratch of local_area_fractions)
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges[2];  // scratch of find_clusters
@@ -57,12 +56,17 @@ struct CellGrid {
   void build(const Frame& f, double reach, Weight weight_of, bool two_threads) {
     width = f.box[0];
     height = f.box[1];
-    gx = std::max(1, static_cast<int>(std::floor(width / reach)));
-    gy = std::max(1, static_cast<int>(std::floor(height / reach)));
-    const std::size_t n = f.size(), cells = static_cast<std::size_t>(gx) * static_cast<std::size_t>(gy);
+    const std::size_t n = f.size();
+    // Cells of about 3 disks at the least: smaller ones cost a run per disk
+    // and more cells to sort into, for few disks fewer to compare.
+    const double side = std::max(reach, std::sqrt(3 * width * height / static_cast<double>(std::max<std::size_t>(n, 1))));
+    gx = std::max(1, static_cast<int>(std::floor(width / side)));
+    gy = std::max(1, static_cast<int>(std::floor(height / side)));
+    const std::size_t cells = static_cast<std::size_t>(gx) * static_cast<std::size_t>(gy);
+    const double per_x = gx / width, per_z = gy / height;
     cell.resize(n);
     const std::size_t half = two_threads ? n / 2 : n;
-    const auto count = [this, &f, cells](std::size_t first, std::size_t last, std::vector<std::uint32_t>& counts) {
+    const auto count = [this, &f, cells, per_x, per_z](std::size_t first, std::size_t last, std::vector<std::uint32_t>& counts) {
       counts.assign(cells, 0);
       for (std::size_t i = first; i < last; ++i) {
         const double px = f.position[i][0], pz = f.position[i][1];
@@ -70,8 +74,8 @@ struct CellGrid {
           cell[i] = static_cast<std::uint32_t>(cells);  // not placed: a damaged file
           continue;
         }
-        const int cx = std::clamp(static_cast<int>(px / width * gx), 0, gx - 1);
-        const int cy = std::clamp(static_cast<int>(pz / height * gy), 0, gy - 1);
+        const int cx = std::clamp(static_cast<int>(px * per_x), 0, gx - 1);
+        const int cy = std::clamp(static_cast<int>(pz * per_z), 0, gy - 1);
         cell[i] = static_cast<std::uint32_t>(cy * gx + cx);
         ++counts[cell[i]];
       }
@@ -80,7 +84,10 @@ struct CellGrid {
       for (std::size_t i = first; i < last; ++i) {
         if (cell[i] == cells) continue;
         const std::uint32_t k = at[cell[i]]++;
-        disk[k] = {f.position[i][0], f.position[i][1], weight_of(i), static_cast<std::uint32_t>(i)};
+        x[k] = f.position[i][0];
+        z[k] = f.position[i][1];
+        weight[k] = weight_of(i);
+        index[k] = static_cast<std::uint32_t>(i);
       }
     };
     const auto range = [half, n](int part) { return part == 0 ? std::pair<std::size_t, std::size_t>{0, half}
@@ -99,48 +106,51 @@ struct CellGrid {
       placed += first + second;
     }
     start[cells] = placed;
-    disk.resize(placed);
+    for (auto* a : {&x, &z, &weight}) {
+      a->resize(placed + pad);
+      std::fill(a->end() - pad, a->end(), 0.0);
+    }
+    index.resize(placed);
     in_two_parts(two_threads, [&](int part) {
       place(range(part).first, range(part).second, next[static_cast<std::size_t>(part)]);
     });
   }
 
-  // Calls visit(first, last, shift_x, shift_z) for the cell (cx, cy) and the 8
-  // around it, with the periodic shift (m) that brings each next to it.
-  template <class Visit>
-  void around(int cx, int cy, Visit visit) const {
-    for (int dy = -1; dy <= 1; ++dy) {
-      int ny = cy + dy;
-      double sz = 0;
-      if (ny < 0) ny += gy, sz = -height;
-      else if (ny >= gy) ny -= gy, sz = height;
-      for (int dx = -1; dx <= 1; ++dx) {
-        int nx = cx + dx;
-        double sx = 0;
-        if (nx < 0) nx += gx, sx = -width;
-        else if (nx >= gx) nx -= gx, sx = width;
-        const std::size_t c = static_cast<std::size_t>(ny) * static_cast<std::size_t>(gx) + static_cast<std::size_t>(nx);
-        visit(start[c], start[c + 1], sx, sz);
-      }
+  // A run of sorted disks, [first, last), and the periodic shift (m) that
+  // brings them next to the cell they are scanned from.
+  struct Run {
+    std::uint32_t first, last;
+    double shift_x, shift_z;
+  };
+  // The disks that follow disk k (of cell (cx, cy)) in the forward half of
+  // its neighbourhood, as runs into `runs`; returns how many (2 or 5). The
+  // forward half: the disks after k in its cell and the 4 cells (1, 0),
+  // (-1, 1), (0, 1), (1, 1) from it. Over all disks every pair within reach
+  // is met once (with gx or gy = 2, twice through the two shifts, at most one
+  // of which brings the disks within reach). Away from the grid's edges they
+  // are two runs, its cell with the next and the three cells of the row
+  // above: two loops long enough to pay for themselves, where one per cell
+  // held about 3 disks and its end was mispredicted once a cell.
+  int forward(int cx, int cy, std::uint32_t k, Run runs[5]) const {
+    const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(gx) + static_cast<std::size_t>(cx);
+    if (cx >= 1 && cx + 1 < gx && cy + 1 < gy) {
+      const std::size_t above = c + static_cast<std::size_t>(gx);
+      runs[0] = {k + 1, start[c + 2], 0, 0};
+      runs[1] = {start[above - 1], start[above + 2], 0, 0};
+      return 2;
     }
-  }
-
-  // The same over half the neighbourhood: the cell itself and the 4 cells
-  // (1, 0), (-1, 1), (0, 1), (1, 1) from it. Over all cells every pair of
-  // neighbouring cells is met once (with gx or gy = 2, twice through the two
-  // shifts, at most one of which brings the disks within reach).
-  template <class Visit>
-  void forward(int cx, int cy, Visit visit) const {
-    static constexpr int offsets[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-    for (const auto& o : offsets) {
-      int nx = cx + o[0], ny = cy + o[1];
+    runs[0] = {k + 1, start[c + 1], 0, 0};
+    static constexpr int offsets[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+    for (int r = 0; r < 4; ++r) {
+      int nx = cx + offsets[r][0], ny = cy + offsets[r][1];
       double sx = 0, sz = 0;
       if (nx < 0) nx += gx, sx = -width;
       else if (nx >= gx) nx -= gx, sx = width;
       if (ny >= gy) ny -= gy, sz = height;
-      const std::size_t c = static_cast<std::size_t>(ny) * static_cast<std::size_t>(gx) + static_cast<std::size_t>(nx);
-      visit(start[c], start[c + 1], sx, sz, o[0] == 0 && o[1] == 0);
+      const std::size_t d = static_cast<std::size_t>(ny) * static_cast<std::size_t>(gx) + static_cast<std::size_t>(nx);
+      runs[r + 1] = {start[d], start[d + 1], sx, sz};
     }
+    return 5;
   }
 };
 
@@ -174,7 +184,7 @@ void check_velocities(const Frame& f, const char* mode) {
 }
 
 struct UnionFind {
-  std::vector<std::uint32_t> parent;
+  std::vector<std::uint32_t> parent;  // a disk's parent is never after it
   void reset(std::size_t n) {
     parent.resize(n);
     for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::uint32_t>(i);
@@ -189,6 +199,76 @@ struct UnionFind {
     if (a != b) parent[std::max(a, b)] = std::min(a, b);
   }
 };
+
+// Vectors of 4 doubles and their lane masks (GCC's vector extensions, which
+// clang shares: two SSE2 registers each, or one AVX2 register in the clones
+// built for it). No function takes or returns one: under the default target
+// that would pass them in memory (GCC warns of it, clang refuses), so the
+// arrays are read and written through references of a vector type aligned
+// as its doubles are (a vector type may alias its element type).
+using f64x4 = double __attribute__((vector_size(32)));
+using i64x4 = std::int64_t __attribute__((vector_size(32)));
+using f64x4_in_array = double __attribute__((vector_size(32), aligned(alignof(double))));
+const f64x4_in_array& four(const double* p) { return *reinterpret_cast<const f64x4_in_array*>(p); }
+f64x4_in_array& four(double* p) { return *reinterpret_cast<f64x4_in_array*>(p); }
+constexpr i64x4 lane_of = {0, 1, 2, 3};  // a vector's lanes, as offsets from its first disk
+
+// The local area fractions' pairs of the cells in rows [row0, row1): for each
+// disk k and each disk j after it (forward half) within sqrt(r2), the weight
+// of j is added to into[k] and that of k to into[j]. Branch-free, 4 disks j
+// at a time (whether a disk is near is a coin toss). Cloned for AVX2, which
+// the processor's dispatch picks where it has it.
+__attribute__((target_clones("avx2", "default"))) void add_near_weights(const CellGrid& g, int row0, int row1, double r2,
+                                                                        double* into) {
+  for (int cy = row0; cy < row1; ++cy)
+    for (int cx = 0; cx < g.gx; ++cx) {
+      const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.gx) + static_cast<std::size_t>(cx);
+      for (std::uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
+        const f64x4 wk = f64x4{} + g.weight[k];
+        f64x4 own = {};
+        CellGrid::Run runs[5];
+        for (int r = 0, count = g.forward(cx, cy, k, runs); r < count; ++r) {
+          const auto [first, last, sx, sz] = runs[r];
+          const double ox = sx - g.x[k], oz = sz - g.z[k];
+          for (std::uint32_t j = first; j < last; j += 4) {
+            const f64x4 dx = four(&g.x[j]) + ox, dz = four(&g.z[j]) + oz;
+            const i64x4 near = (dx * dx + dz * dz < r2) & (std::int64_t{j} + lane_of < std::int64_t{last});
+            own += reinterpret_cast<f64x4>(reinterpret_cast<i64x4>(four(&g.weight[j])) & near);
+            four(into + j) += reinterpret_cast<f64x4>(reinterpret_cast<i64x4>(wk) & near);
+          }
+        }
+        into[k] += (own[0] + own[1]) + (own[2] + own[3]);
+      }
+    }
+}
+
+// The contacts of the cells in rows [row0, row1), as pairs of frame indices:
+// disks k and j (j after k, forward half) whose centres are nearer than
+// a_k + a_j + gap (the weights are the radii). 4 disks j at a time, as above.
+__attribute__((target_clones("avx2", "default"))) void find_contacts(
+    const CellGrid& g, int row0, int row1, double gap, std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
+  edges.clear();
+  for (int cy = row0; cy < row1; ++cy)
+    for (int cx = 0; cx < g.gx; ++cx) {
+      const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.gx) + static_cast<std::size_t>(cx);
+      for (std::uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
+        const double ak = g.weight[k] + gap;
+        CellGrid::Run runs[5];
+        for (int r = 0, count = g.forward(cx, cy, k, runs); r < count; ++r) {
+          const auto [first, last, sx, sz] = runs[r];
+          const double ox = sx - g.x[k], oz = sz - g.z[k];
+          for (std::uint32_t j = first; j < last; j += 4) {
+            const f64x4 dx = four(&g.x[j]) + ox, dz = four(&g.z[j]) + oz, reach = four(&g.weight[j]) + ak;
+            const i64x4 touch = (dx * dx + dz * dz < reach * reach) & (std::int64_t{j} + lane_of < std::int64_t{last});
+            // One branch per 4 disks, most often not taken.
+            unsigned lanes = (touch[0] & 1) | (touch[1] & 2) | (touch[2] & 4) | (touch[3] & 8);
+            for (; lanes != 0; lanes &= lanes - 1)
+              edges.emplace_back(g.index[k], g.index[j + static_cast<std::uint32_t>(std::countr_zero(lanes))]);
+          }
+        }
+      }
+    }
+}
 
 }  // namespace
 
@@ -232,35 +312,16 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
   // Each pair once (the forward half of the neighbourhood), adding to both
   // disks' sums, in the grid's order; each disk counts itself.
   CellGrid& g = grid;
-  std::vector<double>& sum = g.sum;
-  sum.resize(g.disk.size());
-  for (std::size_t k = 0; k < sum.size(); ++k) sum[k] = g.disk[k].weight;
-  if (rows_in_two(g, two)) g.other_sum.assign(g.disk.size(), 0.0);
+  const std::size_t placed = g.placed();
+  g.sum.resize(placed + CellGrid::pad);
+  std::copy(g.weight.begin(), g.weight.end(), g.sum.begin());
+  if (rows_in_two(g, two)) g.other_sum.assign(placed + CellGrid::pad, 0.0);
   over_rows(g, two, [&g, r2](int row0, int row1, int part) {
-    std::vector<double>& into = part == 0 ? g.sum : g.other_sum;
-    for (int cy = row0; cy < row1; ++cy)
-      for (int cx = 0; cx < g.gx; ++cx) {
-        const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.gx) + static_cast<std::size_t>(cx);
-        for (std::uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
-          const double xi = g.disk[k].x, zi = g.disk[k].z, wi = g.disk[k].weight;
-          double own = 0;
-          g.forward(cx, cy, [&](std::uint32_t first, std::uint32_t last, double sx, double sz, bool same) {
-            const double ox = sx - xi, oz = sz - zi;
-            // Branch-free: whether a disk is near is a coin toss.
-            for (std::uint32_t j = same ? k + 1 : first; j < last; ++j) {
-              const double dx = g.disk[j].x + ox, dz = g.disk[j].z + oz;
-              const bool near = dx * dx + dz * dz < r2;
-              own += near ? g.disk[j].weight : 0.0;
-              into[j] += near ? wi : 0.0;
-            }
-          });
-          into[k] += own;
-        }
-      }
+    add_near_weights(g, row0, row1, r2, (part == 0 ? g.sum : g.other_sum).data());
   });
   if (rows_in_two(g, two))
-    for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += g.other_sum[k];
-  for (std::size_t k = 0; k < sum.size(); ++k) out[grid.disk[k].index] = sum[k] / r2;
+    for (std::size_t k = 0; k < placed; ++k) g.sum[k] += g.other_sum[k];
+  for (std::size_t k = 0; k < placed; ++k) out[g.index[k]] = g.sum[k] / r2;
 }
 
 void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_threads_from_disks) {
@@ -276,40 +337,26 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
   // and the forward half of the cells around), then their union: the groups
   // do not depend on the order of the unions.
   CellGrid& g = grid;
-  over_rows(g, two, [&g, gap](int row0, int row1, int part) {
-    auto& edges = g.edges[part];
-    edges.clear();
-    for (int cy = row0; cy < row1; ++cy)
-      for (int cx = 0; cx < g.gx; ++cx) {
-        const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.gx) + static_cast<std::size_t>(cx);
-        for (std::uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
-          const double xi = g.disk[k].x, zi = g.disk[k].z, ai = g.disk[k].weight + gap;
-          g.forward(cx, cy, [&](std::uint32_t first, std::uint32_t last, double sx, double sz, bool own) {
-            for (std::uint32_t j = own ? k + 1 : first; j < last; ++j) {
-              const double dx = g.disk[j].x + sx - xi, dz = g.disk[j].z + sz - zi, reach = ai + g.disk[j].weight;
-              if (dx * dx + dz * dz < reach * reach) edges.emplace_back(g.disk[k].index, g.disk[j].index);
-            }
-          });
-        }
-      }
-  });
+  over_rows(g, two, [&g, gap](int row0, int row1, int part) { find_contacts(g, row0, row1, gap, g.edges[part]); });
   thread_local UnionFind sets;
   sets.reset(n);
   for (int part = 0; part < (rows_in_two(g, two) ? 2 : 1); ++part)
     for (const auto& [i, j] : g.edges[part]) sets.unite(i, j);
-  out.group.assign(n, -1);
-  out.size.clear();
-  thread_local std::vector<std::int32_t> id_of_root;
-  id_of_root.assign(n, -1);
+  // A set's root is its least disk (unite keeps the lesser root, finds only
+  // shorten paths), so every disk's parent comes before it. In ascending
+  // order a disk is then a new group when it is its own parent, else in its
+  // parent's group, known already: groups numbered by first disk, in one
+  // pass without a find.
+  out.group.resize(n);
+  std::int32_t groups = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t root = sets.find(static_cast<std::uint32_t>(i));
-    if (id_of_root[root] < 0) {
-      id_of_root[root] = static_cast<std::int32_t>(out.size.size());
-      out.size.push_back(0);
-    }
-    out.group[i] = id_of_root[root];
-    ++out.size[static_cast<std::size_t>(out.group[i])];
+    const std::uint32_t parent = sets.parent[i];
+    const bool root = parent == i;
+    out.group[i] = root ? groups : out.group[parent];
+    groups += root;
   }
+  out.size.assign(static_cast<std::size_t>(groups), 0);
+  for (std::size_t i = 0; i < n; ++i) ++out.size[static_cast<std::size_t>(out.group[i])];
 }
 
 void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, std::int64_t& next_label) {

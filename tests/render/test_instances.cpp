@@ -106,17 +106,21 @@ TEST(Instances, SpeciesWithoutAColourGetTheDefault) {
 
 // The cell-grid quantities against brute force over every pair (minimum
 // image) on random frames: local area fractions to 1e-12, clusters the same
-// partition of the disks; on the calling thread (trials 0-3) and with the
-// rows of cells in two halves on two threads (4-7, as for large frames).
+// partition of the disks, numbered by first disk, with their sizes; on the
+// calling thread (trials 0-3) and with the rows of cells in two halves on two
+// threads (4-7, as for large frames). Trials 8-11 are boxes of 2 to 4 cells
+// a side, where every cell is at an edge of the grid or next to one.
 TEST(DiskValues, LocalAreaFractionAndClustersAgreeWithEveryPair) {
   std::mt19937_64 rng(7);
-  for (int trial = 0; trial < 8; ++trial) {
-    const std::size_t two_threads_from = trial < 4 ? render::detail::two_threads_from : 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const std::size_t two_threads_from = trial < 4 || trial >= 10 ? render::detail::two_threads_from : 0;
+    const bool small = trial >= 8;
     Frame f;
-    f.box = {1.0 + 0.3 * (trial % 4), 1.0};
+    f.box = small ? std::array<double, 2>{0.15 + 0.07 * (trial % 2), 0.15 + 0.14 * ((trial / 2) % 2)}
+                  : std::array<double, 2>{1.0 + 0.3 * (trial % 4), 1.0};
     f.species_radius = {0.01, 0.02};
     std::uniform_real_distribution<double> ux(0, f.box[0]), uz(0, f.box[1]);
-    for (int i = 0; i < 600; ++i) {
+    for (int i = 0; i < (small ? 60 : 600); ++i) {
       f.position.push_back({ux(rng), uz(rng)});
       f.species.push_back(i % 5 == 0 ? 1 : 0);
     }
@@ -148,11 +152,22 @@ TEST(DiskValues, LocalAreaFractionAndClustersAgreeWithEveryPair) {
     }
     // The same partition: disks share a group exactly when they share a root.
     std::size_t largest = 0;
+    std::int32_t groups_seen = 0;
+    std::vector<std::int32_t> members(clusters.size.size(), 0);
     for (std::size_t i = 0; i < f.size(); ++i) {
-      largest = std::max<std::size_t>(largest, static_cast<std::size_t>(clusters.size[static_cast<std::size_t>(clusters.group[i])]));
+      const std::int32_t g = clusters.group[i];
+      ASSERT_TRUE(g >= 0 && g < static_cast<std::int32_t>(clusters.size.size())) << "trial " << trial << ", disk " << i;
+      // Numbered by first disk: a disk's group is one seen before or the next.
+      ASSERT_LE(g, groups_seen) << "trial " << trial << ", disk " << i;
+      if (g == groups_seen) ++groups_seen;
+      ++members[static_cast<std::size_t>(g)];
+      largest = std::max<std::size_t>(largest, static_cast<std::size_t>(clusters.size[static_cast<std::size_t>(g)]));
       for (std::size_t j = i + 1; j < f.size(); ++j)
         ASSERT_EQ(clusters.group[i] == clusters.group[j], root(i) == root(j)) << "trial " << trial << ", disks " << i << ", " << j;
     }
-    EXPECT_GT(largest, 3u) << "no cluster of more than 3: the test shows little";
+    EXPECT_EQ(members, clusters.size) << "trial " << trial;
+    if (!small) {
+      EXPECT_GT(largest, 3u) << "no cluster of more than 3: the test shows little";
+    }
   }
 }
