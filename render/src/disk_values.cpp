@@ -1,7 +1,6 @@
 #include "disk_values.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -80,14 +79,10 @@ struct CellGrid {
         ++counts[cell[i]];
       }
     };
-    const auto place = [this, &f, cells, &weight_of](std::size_t first, std::size_t last, std::vector<std::uint32_t>& at) {
+    const auto place = [this, cells](std::size_t first, std::size_t last, std::vector<std::uint32_t>& at) {
       for (std::size_t i = first; i < last; ++i) {
         if (cell[i] == cells) continue;
-        const std::uint32_t k = at[cell[i]]++;
-        x[k] = f.position[i][0];
-        z[k] = f.position[i][1];
-        weight[k] = weight_of(i);
-        index[k] = static_cast<std::uint32_t>(i);
+        index[at[cell[i]]++] = static_cast<std::uint32_t>(i);
       }
     };
     const auto range = [half, n](int part) { return part == 0 ? std::pair<std::size_t, std::size_t>{0, half}
@@ -113,6 +108,15 @@ struct CellGrid {
     index.resize(placed);
     in_two_parts(two_threads, [&](int part) {
       place(range(part).first, range(part).second, next[static_cast<std::size_t>(part)]);
+    });
+    in_two_parts(two_threads, [&](int part) {
+      const std::size_t from = part == 0 ? 0 : placed / 2, to = part == 0 && two_threads ? placed / 2 : placed;
+      for (std::size_t k = from; k < to; ++k) {
+        const std::size_t i = index[k];
+        x[k] = f.position[i][0];
+        z[k] = f.position[i][1];
+        weight[k] = weight_of(i);
+      }
     });
   }
 
@@ -248,22 +252,26 @@ __attribute__((target_clones("avx2", "default"))) void add_near_weights(const Ce
 __attribute__((target_clones("avx2", "default"))) void find_contacts(
     const CellGrid& g, int row0, int row1, double gap, std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
   edges.clear();
+  // The arrays through pointers of their own: the edges' vector could alias
+  // the grid's for all the compiler knows, and it would reload them per disk.
+  const double *x = g.x.data(), *z = g.z.data(), *radius = g.weight.data();
+  const std::uint32_t* index = g.index.data();
   for (int cy = row0; cy < row1; ++cy)
     for (int cx = 0; cx < g.gx; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.gx) + static_cast<std::size_t>(cx);
-      for (std::uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
-        const double ak = g.weight[k] + gap;
+      for (std::uint32_t k = g.start[c], end = g.start[c + 1]; k < end; ++k) {
+        const double ak = radius[k] + gap, xk = x[k], zk = z[k];
         CellGrid::Run runs[5];
         for (int r = 0, count = g.forward(cx, cy, k, runs); r < count; ++r) {
           const auto [first, last, sx, sz] = runs[r];
-          const double ox = sx - g.x[k], oz = sz - g.z[k];
+          const double ox = sx - xk, oz = sz - zk;
           for (std::uint32_t j = first; j < last; j += 4) {
-            const f64x4 dx = four(&g.x[j]) + ox, dz = four(&g.z[j]) + oz, reach = four(&g.weight[j]) + ak;
+            const f64x4 dx = four(x + j) + ox, dz = four(z + j) + oz, reach = four(radius + j) + ak;
             const i64x4 touch = (dx * dx + dz * dz < reach * reach) & (std::int64_t{j} + lane_of < std::int64_t{last});
             // One branch per 4 disks, most often not taken.
-            unsigned lanes = (touch[0] & 1) | (touch[1] & 2) | (touch[2] & 4) | (touch[3] & 8);
-            for (; lanes != 0; lanes &= lanes - 1)
-              edges.emplace_back(g.index[k], g.index[j + static_cast<std::uint32_t>(std::countr_zero(lanes))]);
+            if ((touch[0] | touch[1] | touch[2] | touch[3]) == 0) continue;
+            for (std::uint32_t l = 0; l < 4; ++l)
+              if (touch[l]) edges.emplace_back(index[k], index[j + l]);
           }
         }
       }
@@ -313,15 +321,21 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
   // disks' sums, in the grid's order; each disk counts itself.
   CellGrid& g = grid;
   const std::size_t placed = g.placed();
+  const bool halves = rows_in_two(g, two);
   g.sum.resize(placed + CellGrid::pad);
-  std::copy(g.weight.begin(), g.weight.end(), g.sum.begin());
-  if (rows_in_two(g, two)) g.other_sum.assign(placed + CellGrid::pad, 0.0);
+  if (halves) g.other_sum.resize(placed + CellGrid::pad);
   over_rows(g, two, [&g, r2](int row0, int row1, int part) {
-    add_near_weights(g, row0, row1, r2, (part == 0 ? g.sum : g.other_sum).data());
+    // Each part starts its own sums (on its own thread): the disks' own
+    // weights, or zeros.
+    std::vector<double>& into = part == 0 ? g.sum : g.other_sum;
+    if (part == 0) std::copy(g.weight.begin(), g.weight.end(), into.begin());
+    else std::fill(into.begin(), into.end(), 0.0);
+    add_near_weights(g, row0, row1, r2, into.data());
   });
-  if (rows_in_two(g, two))
-    for (std::size_t k = 0; k < placed; ++k) g.sum[k] += g.other_sum[k];
-  for (std::size_t k = 0; k < placed; ++k) out[g.index[k]] = g.sum[k] / r2;
+  in_two_parts(halves, [&g, &out, r2, placed, halves](int part) {
+    const std::size_t from = part == 0 ? 0 : placed / 2, to = part == 0 && halves ? placed / 2 : placed;
+    for (std::size_t k = from; k < to; ++k) out[g.index[k]] = (halves ? g.sum[k] + g.other_sum[k] : g.sum[k]) / r2;
+  });
 }
 
 void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_threads_from_disks) {
