@@ -164,11 +164,16 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
     lut[static_cast<std::size_t>(k)] = {c.r, c.g, c.b, 255};
   }
   const ColorScale scale = style.color_scale();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = color_position(values[i], range, scale);
-    const double clamped = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);
-    colors_[i] = lut[static_cast<std::size_t>(std::min(255.0, std::floor(256.0 * clamped)))];
-  }
+  // In two halves on two threads for large frames, as the values are.
+  const bool two = n >= two_threads_from;
+  in_two_parts(two, [&, scale](int part) {
+    const std::size_t from = part == 0 ? 0 : n / 2, to = part == 0 && two ? n / 2 : n;
+    for (std::size_t i = from; i < to; ++i) {
+      const double t = color_position(values[i], range, scale);
+      const double clamped = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);
+      colors_[i] = lut[static_cast<std::size_t>(std::min(255.0, std::floor(256.0 * clamped)))];
+    }
+  });
 }
 
 void DiskInstances::build(const Frame& frame, const RenderStyle& style, float max_point_size, HistoryState* history) {

@@ -5,7 +5,6 @@
 #include <limits>
 #include <numbers>
 #include <string>
-#include <thread>
 #include <utility>
 #include <tuple>
 
@@ -13,20 +12,6 @@
 
 namespace granmovie::render::detail {
 namespace {
-
-// Calls part(0) and part(1), the first on a thread of its own, or, without
-// two, part(0) alone. (Everything a part uses comes in through `part`: a
-// thread_local named in it would be the other thread's own.)
-template <class Part>
-void in_two_parts(bool two, Part part) {
-  if (!two) {
-    part(0);
-    return;
-  }
-  std::thread first([&] { part(0); });
-  part(1);
-  first.join();
-}
 
 // The disks sorted by cell of a periodic grid whose cells are no smaller than
 // `reach` (m), as arrays (coordinates, a per-disk weight, the disk's index):

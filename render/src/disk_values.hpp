@@ -6,6 +6,7 @@
 // costs O(N) (9 cells per disk) at any density.
 
 #include <cstdint>
+#include <thread>
 #include <vector>
 
 #include "granmovie/frame.hpp"
@@ -23,6 +24,20 @@ void kinetic_energies(const Frame& frame, std::vector<double>& out);
 // more than it saves. The functions below take it as a last argument, which
 // the tests set to 0 to check the two-thread path on small frames.
 inline constexpr std::size_t two_threads_from = 50000;
+
+// Calls part(0) and part(1), the first on a thread of its own, or, without
+// two, part(0) alone. (Everything a part uses comes in through `part`: a
+// thread_local named in it would be the other thread's own.)
+template <class Part>
+void in_two_parts(bool two, Part part) {
+  if (!two) {
+    part(0);
+    return;
+  }
+  std::thread first([&] { part(0); });
+  part(1);
+  first.join();
+}
 
 // Per disk i: the area of the disks whose centres lie within `radius` (m) of
 // its centre, itself included, over the circle's area pi radius^2
