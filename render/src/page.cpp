@@ -35,16 +35,20 @@ void fill(Image& image, Rect r, Rgb c) {
   for (int y = y0 + 1; y < y1; ++y) std::memcpy(image.pixel(x0, y), image.pixel(x0, y0), static_cast<std::size_t>(x1 - x0) * 4);
 }
 
+// Colour c with coverage a (0..1] over the pixel at p, in 8-bit fixed point
+// (the page's curves are some 30,000 such pixels a frame).
+inline void blend_pixel(std::uint8_t* p, Rgb c, double a) {
+  const int over = static_cast<int>(std::min(a, 1.0) * 256 + 0.5), under = 256 - over;
+  p[0] = static_cast<std::uint8_t>((p[0] * under + c.r * over + 128) >> 8);
+  p[1] = static_cast<std::uint8_t>((p[1] * under + c.g * over + 128) >> 8);
+  p[2] = static_cast<std::uint8_t>((p[2] * under + c.b * over + 128) >> 8);
+}
+
 // Blends colour c with coverage a (0..1) over pixel (x, y), if inside `clip`.
 void blend(Image& image, const Rect& clip, int x, int y, Rgb c, double a) {
   if (a <= 0 || x < clip.x || y < clip.y || x >= clip.x + clip.width || y >= clip.y + clip.height) return;
   if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
-  a = std::min(a, 1.0);
-  std::uint8_t* p = image.pixel(x, y);
-  const std::uint8_t rgb[3] = {c.r, c.g, c.b};
-  // + 0.5 and truncation: the value is never negative (std::lround, a call
-  // into libm per channel, was a tenth of the panel's cost).
-  for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(p[k] * (1 - a) + rgb[k] * a + 0.5);
+  blend_pixel(image.pixel(x, y), c, a);
 }
 
 // Text turned a quarter turn anticlockwise (reading upwards), its top-left
@@ -98,16 +102,24 @@ std::string tick_label(double v, int decimals) {
 // the panel are functions of height, so rows are what they are made of.
 void draw_curve(Image& image, const Rect& clip, const std::vector<std::array<double, 2>>& points, double width, Rgb c) {
   const double half = 0.5 * width;
+  // The clip within the image, checked once a row rather than once a pixel.
+  const int left = std::max(clip.x, 0), right = std::min(clip.x + clip.width, image.width);
+  const int top = std::max(clip.y, 0), bottom = std::min(clip.y + clip.height, image.height);
   for (std::size_t k = 0; k + 1 < points.size(); ++k) {
     const auto [x0, y0] = points[k];
     const auto [x1, y1] = points[k + 1];
     if (!std::isfinite(x0) || !std::isfinite(x1) || !(y1 > y0)) continue;
     const auto x_at = [&](double y) { return x0 + (x1 - x0) * std::clamp((y - y0) / (y1 - y0), 0.0, 1.0); };
     for (int row = static_cast<int>(std::ceil(y0 - 0.5)); row + 0.5 < y1; ++row) {
+      if (row < top || row >= bottom) continue;
       const double a = x_at(row), b = x_at(row + 1.0);
       const double lo = std::min(a, b) - half, hi = std::max(a, b) + half;
-      for (int x = static_cast<int>(std::floor(lo)); x < static_cast<int>(std::ceil(hi)); ++x)
-        blend(image, clip, x, row, c, std::min(hi, x + 1.0) - std::max(lo, static_cast<double>(x)));
+      const int first = std::max(left, static_cast<int>(std::floor(lo))), end = std::min(right, static_cast<int>(std::ceil(hi)));
+      std::uint8_t* p = first < end ? image.pixel(first, row) : nullptr;
+      for (int x = first; x < end; ++x, p += 4) {
+        const double coverage = std::min(hi, x + 1.0) - std::max(lo, static_cast<double>(x));
+        if (coverage > 0) blend_pixel(p, c, coverage);
+      }
     }
   }
 }
