@@ -9,8 +9,12 @@
 // FrameHistory, as in a movie), each with its ratio to the plain frame of the
 // same run: the looks drawn in turn, --repeat rounds of a few frames of each,
 // each look's least time kept.
+// With --values: the per-disk values behind the local area fraction and the
+// clusters alone (no GL), on one thread and on two, with the frame's disks
+// in random order and in a spatial order (by bands of the box 1/1000 high,
+// as a simulation's renumbered disks are near one another).
 //
-//   build/bin/bench_render [--repeat K] [--looks [--disks N,N,...]]
+//   build/bin/bench_render [--repeat K] [--looks | --values] [--disks N,N,...]
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +27,7 @@
 #include <vector>
 
 #include "bench_common.hpp"
+#include "disk_values.hpp"
 #include "granmovie/render/frame_history.hpp"
 #include "granmovie/render/image_compare.hpp"
 #include "granmovie/render/png_file.hpp"
@@ -121,14 +126,55 @@ void looks(render::Renderer& renderer, int repeat, const std::vector<std::int64_
   }
 }
 
+// ms (least of `repeat`) of the local area fractions and the clusters at
+// their default reach (4 largest radii; a tenth of the smallest radius).
+void values(int repeat, const std::vector<std::int64_t>& sizes) {
+  std::printf("| disks | order | threads | local area fractions (ms) | clusters (ms) |\n|---:|---|---:|---:|---:|\n");
+  for (std::int64_t n : sizes) {
+    const Frame random = random_frame(n);
+    Frame spatial = random;
+    std::vector<std::size_t> order(random.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    const auto band = [&](std::size_t i) { return static_cast<int>(random.position[i][1] * 1000); };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return band(a) != band(b) ? band(a) < band(b) : random.position[a][0] < random.position[b][0];
+    });
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      spatial.position[k] = random.position[order[k]];
+      spatial.species[k] = random.species[order[k]];
+      spatial.velocity[k] = random.velocity[order[k]];
+    }
+    const double largest = random.species_radius[1], smallest = random.species_radius[0];
+    for (const auto& [frame, name] : {std::pair<const Frame*, const char*>{&random, "random"}, {&spatial, "spatial"}})
+      for (int threads : {1, 2}) {
+        const std::size_t from = threads == 1 ? ~std::size_t{0} : 0;
+        std::vector<double> fractions;
+        render::detail::Clusters clusters;
+        double laf = 1e300, cl = 1e300;
+        for (int k = 0; k <= repeat; ++k) {  // k = 0 warms up
+          const auto t0 = std::chrono::steady_clock::now();
+          render::detail::local_area_fractions(*frame, 4 * largest, fractions, from);
+          const auto t1 = std::chrono::steady_clock::now();
+          render::detail::find_clusters(*frame, 0.1 * smallest, clusters, from);
+          const auto t2 = std::chrono::steady_clock::now();
+          if (k == 0) continue;
+          laf = std::min(laf, std::chrono::duration<double, std::milli>(t1 - t0).count());
+          cl = std::min(cl, std::chrono::duration<double, std::milli>(t2 - t1).count());
+        }
+        std::printf("| %lld | %s | %d | %.2f | %.2f |\n", static_cast<long long>(n), name, threads, laf, cl);
+        std::fflush(stdout);
+      }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int repeat = 10;
-  bool by_look = false;
+  bool by_look = false, by_value = false;
   std::vector<std::int64_t> look_sizes{1296, 1000000};
   const auto usage = [] {
-    std::fprintf(stderr, "usage: bench_render [--repeat K] [--looks [--disks N,N,...]]\n");
+    std::fprintf(stderr, "usage: bench_render [--repeat K] [--looks | --values] [--disks N,N,...]\n");
     return 2;
   };
   for (int k = 1; k < argc; ++k) {
@@ -136,6 +182,8 @@ int main(int argc, char** argv) {
       repeat = std::atoi(argv[++k]);
     } else if (!std::strcmp(argv[k], "--looks")) {
       by_look = true;
+    } else if (!std::strcmp(argv[k], "--values")) {
+      by_value = true;
     } else if (!std::strcmp(argv[k], "--disks") && k + 1 < argc) {
       look_sizes.clear();
       for (const char* p = argv[++k]; *p;) {
@@ -149,7 +197,11 @@ int main(int argc, char** argv) {
       return usage();
     }
   }
-  if (repeat < 1) return usage();
+  if (repeat < 1 || (by_look && by_value)) return usage();
+  if (by_value) {
+    values(repeat, look_sizes);
+    return 0;
+  }
   render::Renderer renderer;
   if (by_look) {
     looks(renderer, repeat, look_sizes);
