@@ -58,8 +58,10 @@ struct CellGrid {
           cell[i] = static_cast<std::uint32_t>(cells);  // not placed: a damaged file
           continue;
         }
-        const int cx = std::clamp(static_cast<int>(px * per_x), 0, gx - 1);
-        const int cy = std::clamp(static_cast<int>(pz * per_z), 0, gy - 1);
+        // Clamped before the cast: a damaged file's position far outside the
+        // box would overflow an int.
+        const int cx = static_cast<int>(std::clamp(px * per_x, 0.0, gx - 1.0));
+        const int cy = static_cast<int>(std::clamp(pz * per_z, 0.0, gy - 1.0));
         cell[i] = static_cast<std::uint32_t>(cy * gx + cx);
         ++counts[cell[i]];
       }
@@ -115,8 +117,10 @@ struct CellGrid {
   // its neighbourhood, as runs into `runs`; returns how many (2 or 5). The
   // forward half: the disks after k in its cell and the 4 cells (1, 0),
   // (-1, 1), (0, 1), (1, 1) from it. Over all disks every pair within reach
-  // is met once (with gx or gy = 2, twice through the two shifts, at most one
-  // of which brings the disks within reach). Away from the grid's edges they
+  // is met once. With gx or gy = 2 a pair may be met twice, and with 1 a cell
+  // meets itself (k included), through different shifts; the reach being
+  // below half the box, at most one shift brings the two within it, and never
+  // a disk within reach of itself. Away from the grid's edges they
   // are two runs, its cell with the next and the three cells of the row
   // above: two loops long enough to pay for themselves, where one per cell
   // held about 3 disks and its end was mispredicted once a cell.

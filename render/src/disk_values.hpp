@@ -6,6 +6,7 @@
 // costs O(N) (9 cells per disk) at any density.
 
 #include <cstdint>
+#include <exception>
 #include <thread>
 #include <vector>
 
@@ -18,8 +19,8 @@ void speeds(const Frame& frame, std::vector<double>& out);
 // m |v|^2 / 2 per disk (mass-unit (m/s)^2). Throws RenderError when the
 // frame has no velocities or no masses.
 void kinetic_energies(const Frame& frame, std::vector<double>& out);
-// Frames of this many disks or more have their neighbour pairs found on two
-// threads (at 10^6 disks the pairs took 130 of the 140 ms of the local area
+// Frames of this many disks or more have their values computed on two
+// threads (the sort, the neighbour pairs and the colours made from them) (at 10^6 disks the pairs took 130 of the 140 ms of the local area
 // fractions); smaller ones on the calling thread, where a thread would cost
 // more than it saves. The functions below take it as a last argument, which
 // the tests set to 0 to check the two-thread path on small frames.
@@ -27,16 +28,31 @@ inline constexpr std::size_t two_threads_from = 50000;
 
 // Calls part(0) and part(1), the first on a thread of its own, or, without
 // two, part(0) alone. (Everything a part uses comes in through `part`: a
-// thread_local named in it would be the other thread's own.)
+// thread_local named in it would be the other thread's own.) An exception
+// of either part (an allocation that fails) is thrown here once both are
+// done, rather than ending the program.
 template <class Part>
 void in_two_parts(bool two, Part part) {
   if (!two) {
     part(0);
     return;
   }
-  std::thread first([&] { part(0); });
-  part(1);
+  std::exception_ptr first_failed, second_failed;
+  std::thread first([&] {
+    try {
+      part(0);
+    } catch (...) {
+      first_failed = std::current_exception();
+    }
+  });
+  try {
+    part(1);
+  } catch (...) {
+    second_failed = std::current_exception();
+  }
   first.join();
+  if (first_failed) std::rethrow_exception(first_failed);
+  if (second_failed) std::rethrow_exception(second_failed);
 }
 
 // Per disk i: the area of the disks whose centres lie within `radius` (m) of

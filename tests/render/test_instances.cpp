@@ -108,19 +108,26 @@ TEST(Instances, SpeciesWithoutAColourGetTheDefault) {
 // image) on random frames: local area fractions to 1e-12, clusters the same
 // partition of the disks, numbered by first disk, with their sizes; on the
 // calling thread (trials 0-3) and with the rows of cells in two halves on two
-// threads (4-7, as for large frames). Trials 8-11 are boxes of 2 to 4 cells
-// a side, where every cell is at an edge of the grid or next to one.
+// threads (4-7, as for large frames). Trials 8-11 are boxes of 2 to 5 cells
+// a side, where every cell is at an edge of the grid or next to one (10-11
+// with their rows on two threads); 12 and 13 hold so few disks that the
+// cells (of 3 disks at the least) are one a side: 1 x 1, and 1 x 4 with its
+// rows on two threads.
 TEST(DiskValues, LocalAreaFractionAndClustersAgreeWithEveryPair) {
   std::mt19937_64 rng(7);
-  for (int trial = 0; trial < 12; ++trial) {
-    const std::size_t two_threads_from = trial < 4 || trial >= 10 ? render::detail::two_threads_from : 0;
+  for (int trial = 0; trial < 14; ++trial) {
+    const bool two = (trial >= 4 && trial < 8) || trial == 10 || trial == 11 || trial == 13;
+    const std::size_t two_threads_from = two ? 0 : render::detail::two_threads_from;
     const bool small = trial >= 8;
     Frame f;
-    f.box = small ? std::array<double, 2>{0.15 + 0.07 * (trial % 2), 0.15 + 0.14 * ((trial / 2) % 2)}
-                  : std::array<double, 2>{1.0 + 0.3 * (trial % 4), 1.0};
+    f.box = trial == 12   ? std::array<double, 2>{0.15, 0.15}
+            : trial == 13 ? std::array<double, 2>{0.15, 0.9}
+            : small       ? std::array<double, 2>{0.15 + 0.07 * (trial % 2), 0.15 + 0.14 * ((trial / 2) % 2)}
+                          : std::array<double, 2>{1.0 + 0.3 * (trial % 4), 1.0};
     f.species_radius = {0.01, 0.02};
     std::uniform_real_distribution<double> ux(0, f.box[0]), uz(0, f.box[1]);
-    for (int i = 0; i < (small ? 60 : 600); ++i) {
+    const int disks = trial == 12 ? 5 : trial == 13 ? 10 : small ? 60 : 600;
+    for (int i = 0; i < disks; ++i) {
       f.position.push_back({ux(rng), uz(rng)});
       f.species.push_back(i % 5 == 0 ? 1 : 0);
     }
