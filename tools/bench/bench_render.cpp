@@ -9,12 +9,13 @@
 // FrameHistory, as in a movie), each with its ratio to the plain frame of the
 // same run: the looks drawn in turn, --repeat rounds of a few frames of each,
 // each look's least time kept.
+// The disks are in random order, or with --order z along a Z-order curve, as
+// a simulation's runs store them.
 // With --values: the per-disk values behind the local area fraction and the
 // clusters alone (no GL), on one thread and on two, with the frame's disks
-// in random order and in a spatial order (by bands of the box 1/1000 high,
-// as a simulation's renumbered disks are near one another).
+// in random order and along a Z-order curve.
 //
-//   build/bin/bench_render [--repeat K] [--looks | --values] [--disks N,N,...]
+//   build/bin/bench_render [--repeat K] [--looks [--order random|z] | --values] [--disks N,N,...]
 
 #include <algorithm>
 #include <chrono>
@@ -28,6 +29,7 @@
 
 #include "bench_common.hpp"
 #include "disk_values.hpp"
+#include "spatial_order.hpp"
 #include "granmovie/render/frame_history.hpp"
 #include "granmovie/render/image_compare.hpp"
 #include "granmovie/render/png_file.hpp"
@@ -65,8 +67,27 @@ Frame random_frame(std::int64_t n) {
   return f;
 }
 
+// The frame's disks renumbered along a Z-order curve over a 2^16 x 2^16
+// grid of the box, as a simulation numbers them (and renumbers them at large
+// N): disks near in space near in the file.
+Frame in_z_order(const Frame& f) {
+  std::vector<std::pair<std::uint64_t, std::size_t>> keys(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const auto cell = [](double u) { return static_cast<std::uint32_t>(std::clamp(u * 65536.0, 0.0, 65535.0)); };
+    keys[i] = {sim::morton(cell(f.position[i][0] / f.box[0]), cell(f.position[i][1] / f.box[1])), i};
+  }
+  std::sort(keys.begin(), keys.end());
+  Frame g = f;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    g.position[k] = f.position[keys[k].second];
+    g.species[k] = f.species[keys[k].second];
+    g.velocity[k] = f.velocity[keys[k].second];
+  }
+  return g;
+}
+
 // ms per frame of each look, and its ratio to the plain frame's.
-void looks(render::Renderer& renderer, int repeat, const std::vector<std::int64_t>& sizes) {
+void looks(render::Renderer& renderer, int repeat, const std::vector<std::int64_t>& sizes, bool z_order) {
   struct Look {
     const char* name;
     render::RenderStyle style;
@@ -107,7 +128,7 @@ void looks(render::Renderer& renderer, int repeat, const std::vector<std::int64_
   std::printf("| disks | look | ms per frame (least of %d rounds of %d frames) | ratio to plain |\n|---:|---|---:|---:|\n",
               repeat, run_of_frames - 1);
   for (std::int64_t n : sizes) {
-    Frame frame = random_frame(n);
+    Frame frame = z_order ? in_z_order(random_frame(n)) : random_frame(n);
     std::vector<render::FrameHistory> histories(list.size());
     std::vector<double> least(list.size(), 1e300);
     std::vector<render::Image> images(list.size());  // one per look: no look reallocates another's pages
@@ -131,21 +152,9 @@ void looks(render::Renderer& renderer, int repeat, const std::vector<std::int64_
 void values(int repeat, const std::vector<std::int64_t>& sizes) {
   std::printf("| disks | order | threads | local area fractions (ms) | clusters (ms) |\n|---:|---|---:|---:|---:|\n");
   for (std::int64_t n : sizes) {
-    const Frame random = random_frame(n);
-    Frame spatial = random;
-    std::vector<std::size_t> order(random.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    const auto band = [&](std::size_t i) { return static_cast<int>(random.position[i][1] * 1000); };
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return band(a) != band(b) ? band(a) < band(b) : random.position[a][0] < random.position[b][0];
-    });
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      spatial.position[k] = random.position[order[k]];
-      spatial.species[k] = random.species[order[k]];
-      spatial.velocity[k] = random.velocity[order[k]];
-    }
+    const Frame random = random_frame(n), spatial = in_z_order(random);
     const double largest = random.species_radius[1], smallest = random.species_radius[0];
-    for (const auto& [frame, name] : {std::pair<const Frame*, const char*>{&random, "random"}, {&spatial, "spatial"}})
+    for (const auto& [frame, name] : {std::pair<const Frame*, const char*>{&random, "random"}, {&spatial, "Z-order"}})
       for (int threads : {1, 2}) {
         const std::size_t from = threads == 1 ? ~std::size_t{0} : 0;
         std::vector<double> fractions;
@@ -171,10 +180,10 @@ void values(int repeat, const std::vector<std::int64_t>& sizes) {
 
 int main(int argc, char** argv) {
   int repeat = 10;
-  bool by_look = false, by_value = false;
+  bool by_look = false, by_value = false, z_order = false;
   std::vector<std::int64_t> look_sizes{1296, 1000000};
   const auto usage = [] {
-    std::fprintf(stderr, "usage: bench_render [--repeat K] [--looks | --values] [--disks N,N,...]\n");
+    std::fprintf(stderr, "usage: bench_render [--repeat K] [--looks [--order random|z] | --values] [--disks N,N,...]\n");
     return 2;
   };
   for (int k = 1; k < argc; ++k) {
@@ -184,6 +193,10 @@ int main(int argc, char** argv) {
       by_look = true;
     } else if (!std::strcmp(argv[k], "--values")) {
       by_value = true;
+    } else if (!std::strcmp(argv[k], "--order") && k + 1 < argc) {
+      const char* order = argv[++k];
+      if (std::strcmp(order, "random") && std::strcmp(order, "z")) return usage();
+      z_order = !std::strcmp(order, "z");
     } else if (!std::strcmp(argv[k], "--disks") && k + 1 < argc) {
       look_sizes.clear();
       for (const char* p = argv[++k]; *p;) {
@@ -204,7 +217,7 @@ int main(int argc, char** argv) {
   }
   render::Renderer renderer;
   if (by_look) {
-    looks(renderer, repeat, look_sizes);
+    looks(renderer, repeat, look_sizes, z_order);
     return 0;
   }
   render::RenderStyle style;  // 1024 x 1024
