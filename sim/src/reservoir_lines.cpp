@@ -25,6 +25,12 @@ ReservoirLines::ReservoirLines(const Scene& scene, const std::vector<double>& z)
     if (hi - lo > 0.5 * height_) lines_.push_back({PeriodicBox::wrap(0.5 * (lo + hi), height_), -1});
   }
   std::sort(lines_.begin(), lines_.end(), [](const Line& a, const Line& b) { return a.z < b.z; });
+  for (std::size_t b = 0; b < lines_.size(); ++b) {
+    const double lo = lines_[b].z;
+    const double hi = b + 1 < lines_.size() ? lines_[b + 1].z : lines_.front().z + height_;
+    const double half = 0.5 * (hi - lo);
+    band_shape_.push_back({lo + half, half});
+  }
   band_.resize(z.size());
   for (std::size_t i = 0; i < z.size(); ++i) band_[i] = band_of(z[i]);
 }
@@ -34,17 +40,6 @@ std::int32_t ReservoirLines::band_of(double z) const {
   auto it = std::upper_bound(lines_.begin(), lines_.end(), z, [](double value, const Line& l) { return value < l.z; });
   if (it == lines_.begin()) return static_cast<std::int32_t>(lines_.size() - 1);
   return static_cast<std::int32_t>(it - lines_.begin() - 1);
-}
-
-double ReservoirLines::time_to_exit(std::size_t particle, double z, double vz) const {
-  // Height relative to the centre of the band, unambiguous under wrapping
-  // because no band is longer than half the box.
-  const auto b = static_cast<std::size_t>(band_[particle]);
-  const double lo = lines_[b].z;
-  const double hi = b + 1 < lines_.size() ? lines_[b + 1].z : lines_.front().z + height_;
-  const double half = 0.5 * (hi - lo);
-  const double rel = PeriodicBox::minimum_image(z - (lo + half), height_);
-  return vz > 0 ? (half - rel) / vz : (rel + half) / -vz;
 }
 
 std::optional<Eigen::Vector2d> ReservoirLines::cross(std::size_t particle, bool up, const Eigen::Vector2d& v,

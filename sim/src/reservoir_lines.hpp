@@ -18,6 +18,7 @@
 
 #include "granmovie/sim/random.hpp"
 #include "granmovie/sim/scene.hpp"
+#include "periodic_box.hpp"
 
 namespace granmovie::sim {
 
@@ -31,7 +32,14 @@ class ReservoirLines {
   std::int32_t band(std::size_t particle) const { return band_[particle]; }
 
   // Time (s) until a particle at height z moving at vz != 0 leaves its band.
-  double time_to_exit(std::size_t particle, double z, double vz) const;
+  // Inline: every prediction of a crossing asks it.
+  double time_to_exit(std::size_t particle, double z, double vz) const {
+    // Height relative to the centre of the band, unambiguous under wrapping
+    // because no band is longer than half the box.
+    const Band& b = band_shape_[static_cast<std::size_t>(band_[particle])];
+    const double rel = PeriodicBox::minimum_image(z - b.centre, height_);
+    return vz > 0 ? (b.half - rel) / vz : (rel + b.half) / -vz;
+  }
 
   // Particle i leaves its band through its upper (up) or lower line, with
   // velocity v. A passive line changes only its band and returns nothing; a
@@ -67,6 +75,10 @@ class ReservoirLines {
   std::vector<double> collision_band_;  // m, per reservoir
   double height_ = 0;                   // m
   std::vector<Line> lines_;             // sorted by z
+  struct Band {
+    double centre, half;  // m: the middle of band b (lines b and b + 1) and half its height
+  };
+  std::vector<Band> band_shape_;        // per band
   std::vector<std::int32_t> band_;      // per particle: band b lies between lines b and b + 1 (wrapping)
 };
 
