@@ -133,6 +133,13 @@ done
 [ ! -e "$work/shards/sweep.h5" ] || fail "a shard wrote sweep.h5"
 timeout -k 5 60 "$bin" sweep "$work/sweep.toml" -o "$work/shards" --merge --quiet || fail "--merge exited $?"
 same_datasets "$work/j1/sweep.h5" "$work/shards/sweep.h5" || fail "three shards and a merge differ from one sweep"
+# A merge that cannot be written (here a file size limit of 4 KB; a full disk
+# alike) fails with exit 2 and leaves neither sweep.h5 nor its .partial.
+rm "$work/shards/sweep.h5"
+msg=$( (ulimit -f 4; timeout -k 5 60 "$bin" sweep "$work/sweep.toml" -o "$work/shards" --merge --quiet) 2>&1); code=$?
+[ $code -eq 2 ] || fail "a merge past the file size limit exited $code: $msg"
+echo "$msg" | grep -q "sweep.h5" || fail "message does not name sweep.h5: $msg"
+[ ! -e "$work/shards/sweep.h5" ] && [ ! -e "$work/shards/sweep.h5.partial" ] || fail "a failed merge left a file: $(ls "$work/shards")"
 
 # Bad input: exit 2, a message naming the problem, nothing written.
 bad() {  # bad NAME PATTERN TOML...

@@ -8,12 +8,14 @@
 #include <charconv>
 #include <csignal>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <thread>
 
 #include "commands.hpp"
+#include "granmovie/io/error.hpp"
 #include "granmovie/io/sweep_merge.hpp"
 #include "sweep_runner.hpp"
 #include "terminal.hpp"
@@ -39,7 +41,17 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
   return {k, n};
 }
 
-int exit_code_of(const SweepPlan& plan, const SweepResults& results, const std::vector<std::size_t>& todo, bool quiet) {
+// What a full device explains, said where it does: its free space when below
+// a megabyte. (The runs' logs on it are then empty, and their reasons lost.)
+std::string full_device_note(const std::filesystem::path& dir) {
+  std::error_code error;
+  const std::filesystem::space_info space = std::filesystem::space(dir, error);
+  if (error || space.available >= (std::uintmax_t{1} << 20)) return "";
+  return " (the device of " + dir.string() + " has " + std::to_string(space.available) + " bytes free: is it full?)";
+}
+
+int exit_code_of(const SweepPlan& plan, const SweepResults& results, const std::vector<std::size_t>& todo,
+                 const std::filesystem::path& dir) {
   // A run that ends by a signal (128 + its number) was stopped when the
   // sweep passed one on; otherwise it was killed from outside (the OOM
   // killer's SIGKILL) or crashed, and that is a failure, said as such.
@@ -57,7 +69,7 @@ int exit_code_of(const SweepPlan& plan, const SweepResults& results, const std::
     return text;
   };
   const auto runs = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); };
-  if (!failed.empty()) report("sweep", runs(failed.size()) + " failed; see " + list(failed));
+  if (!failed.empty()) report("sweep", runs(failed.size()) + " failed; see " + list(failed) + full_device_note(dir));
   for (std::size_t r : killed) {
     const int signal = results.runs[r].code - 128;
     const char* name = signal > 0 && signal < NSIG ? strsignal(signal) : nullptr;
@@ -74,7 +86,6 @@ int exit_code_of(const SweepPlan& plan, const SweepResults& results, const std::
   }
   if (!failed.empty() || !killed.empty()) return 2;
   if (!collapsed.empty()) return 3;
-  (void)quiet;
   return 0;
 }
 
@@ -137,14 +148,17 @@ int sweep(const SweepOptions& o) {
       session ? run_sweep_over_mpi(*session, plan, todo, progress, stop) : run_sweep_locally(plan, todo, jobs, progress, stop);
   if (!manager) return stop ? 128 + stop_signal() : 0;
 
-  const int code = exit_code_of(plan, results, todo, o.quiet);
+  const int code = exit_code_of(plan, results, todo, dir);
   // A shard makes only its runs; the merge (--merge, or a sweep without
   // shards) reads every run there is. A stopped sweep writes no merge.
   std::unique_ptr<io::SweepMerge> merge;
-  if (code < 128 && (shards == 1 || o.merge_only))
-    merge = std::make_unique<io::SweepMerge>(
-        io::merge_sweep(plan.sweep, plan.point_scenes, plan.run_files(), dir / "sweep.h5", results.workers,
-                        results.wall_seconds));
+  if (code < 128 && (shards == 1 || o.merge_only)) try {
+      merge = std::make_unique<io::SweepMerge>(
+          io::merge_sweep(plan.sweep, plan.point_scenes, plan.run_files(), dir / "sweep.h5", results.workers,
+                          results.wall_seconds));
+    } catch (const io::IoError& e) {
+      throw io::IoError(e.what() + full_device_note(dir));
+    }
   if (!o.quiet) {
     std::cout << summary(plan, todo, results, merge.get()) << '\n';
     if (shards > 1 && !o.merge_only)

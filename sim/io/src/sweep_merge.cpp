@@ -157,6 +157,16 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const std::vector<scene::S
   const std::string context = out.string();
   std::filesystem::path partial = out;
   partial += ".partial";
+  // A merge that cannot be finished (a full disk, a file size limit) leaves
+  // no part of itself behind.
+  struct RemoveUnlessRenamed {
+    const std::filesystem::path& path;
+    bool renamed = false;
+    ~RemoveUnlessRenamed() {
+      std::error_code ignored;
+      if (!renamed) std::filesystem::remove(path, ignored);
+    }
+  } cleanup{partial};
   {
     Handle file = create_file(partial, "granmovie-sweep", sweep_format_version, context);
     write_attribute(file, "sweep", sweep.text, context);
@@ -209,6 +219,7 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const std::vector<scene::S
   std::error_code error;
   std::filesystem::rename(partial, out, error);
   if (error) throw IoError(context + ": cannot rename " + partial.string() + ": " + error.message());
+  cleanup.renamed = true;
   merge.written = out;
   return merge;
 }
