@@ -4,7 +4,7 @@
 // table; asserts nothing.
 //
 //   build/bin/bench_sim [--gas one-size|mixture|both] [--sizes 1296,12960,...]
-//                       [--after C] [--window W]
+//                       [--after C] [--window W] [--repeat K]
 //
 // Gases (no frames, no samples: the engine alone):
 //   one-size  elastic disks of one size at area fraction 0.2 in a unit box;
@@ -21,6 +21,11 @@
 // crossings, reservoir line crossings and stale predictions (the cost of an
 // event is mostly its scan of neighbours, so these say where a change of the
 // cells or the lines moves the rate).
+// With --repeat K the whole list is measured K times over, interleaved (every
+// gas and size once, then again), and a second table gives per gas and size
+// the median of the K rates, the slowest and fastest, and the median's ratio
+// to that of the first size: on a machine whose speed drifts, the medians of
+// interleaved runs are what the targets are read from.
 
 #include <malloc.h>
 #include <time.h>
@@ -139,8 +144,15 @@ void print(const char* gas, std::int64_t n, const Measurement& m) {
 
 }  // namespace
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
 int main(int argc, char** argv) {
   double after = 1, window = 20;
+  int repeat = 1;
   std::vector<std::int64_t> sizes{1296, 12960, 129600, 1000000};
   std::string gas = "both";
   for (int a = 1; a < argc; ++a) {
@@ -148,12 +160,14 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[a], "--window") && a + 1 < argc) window = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--per-particle") && a + 1 < argc) window = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--gas") && a + 1 < argc) gas = argv[++a];
+    else if (!std::strcmp(argv[a], "--repeat") && a + 1 < argc) repeat = std::atoi(argv[++a]);
     else if (!std::strcmp(argv[a], "--sizes") && a + 1 < argc) {
       sizes.clear();
       for (char* tok = std::strtok(argv[++a], ","); tok; tok = std::strtok(nullptr, ",")) sizes.push_back(std::atoll(tok));
     } else {
       std::fprintf(stderr,
-                   "usage: bench_sim [--gas one-size|mixture|both] [--sizes N,N,...] [--after C] [--window W]\n");
+                   "usage: bench_sim [--gas one-size|mixture|both] [--sizes N,N,...] [--after C] [--window W] "
+                   "[--repeat K]\n");
       return 2;
     }
   }
@@ -161,11 +175,38 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_sim: --gas must be one-size, mixture or both\n");
     return 2;
   }
+  if (repeat < 1) {
+    std::fprintf(stderr, "bench_sim: --repeat must be 1 or more\n");
+    return 2;
+  }
   std::printf("collisions per particle: %g before, %g measured\n\n", after, window);
   std::printf("| gas | N | collisions/s | collisions/CPU-s | events/s | per collision: cell / line crossings / stale "
               "| bytes/particle |\n|---|---:|---:|---:|---:|---:|---:|\n");
+  struct Case {
+    const char* gas;
+    std::int64_t n;
+    bool mixed;
+    std::vector<double> rates;
+  };
+  std::vector<Case> cases;
   for (auto n : sizes) {
-    if (gas != "mixture") print("one size, area fraction 0.2", n, measure(one_size(n), after, window));
-    if (gas != "one-size") print("paper mixture, r = 0.9", n, measure(mixture(n), after, window));
+    if (gas != "mixture") cases.push_back({"one size, area fraction 0.2", n, false, {}});
+    if (gas != "one-size") cases.push_back({"paper mixture, r = 0.9", n, true, {}});
+  }
+  for (int round = 0; round < repeat; ++round)
+    for (Case& c : cases) {
+      const Measurement m = measure(c.mixed ? mixture(c.n) : one_size(c.n), after, window);
+      print(c.gas, c.n, m);
+      c.rates.push_back(m.collisions_per_second);
+    }
+  if (repeat == 1) return 0;
+  std::printf("\n| gas | N | median collisions/s (%d runs) | slowest | fastest | median / median at N = %lld |\n"
+              "|---|---:|---:|---:|---:|---:|\n",
+              repeat, static_cast<long long>(sizes.front()));
+  for (const Case& c : cases) {
+    const auto first = std::find_if(cases.begin(), cases.end(), [&](const Case& d) { return d.mixed == c.mixed; });
+    std::printf("| %s | %lld | %.3g | %.3g | %.3g | %.2f |\n", c.gas, static_cast<long long>(c.n), median(c.rates),
+                *std::min_element(c.rates.begin(), c.rates.end()), *std::max_element(c.rates.begin(), c.rates.end()),
+                median(c.rates) / median(first->rates));
   }
 }
