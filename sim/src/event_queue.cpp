@@ -24,8 +24,12 @@ EventQueue::EventQueue(std::size_t slots) {
 }
 
 std::int64_t EventQueue::bucket_of(double t) const {
-  const double b = std::floor((t - base_) * inverse_width_);
+  const double b = (t - base_) * inverse_width_;
+  // Truncated, not floored (std::floor is a dozen instructions without
+  // SSE4.1): the two differ only below the base, where a slot belongs to the
+  // current bucket's heap either way, and so -1 stands for every such time.
   // Far-future times saturate (they live in the overflow list anyway).
+  if (!(b >= 0)) return -1;
   return b < 4e18 ? static_cast<std::int64_t>(b) : std::numeric_limits<std::int64_t>::max() / 2;
 }
 
@@ -34,22 +38,23 @@ void EventQueue::update(std::size_t slot, double time) {
   const auto s = static_cast<std::uint32_t>(slot);
   // The new bucket's head is a likely cache miss at large N: asked for now,
   // it arrives while remove() unlinks the slot from its old place.
-  if (time < infinity) {
-    const std::int64_t b = bucket_of(time);
-    if (b > current_ && b < current_ + static_cast<std::int64_t>(buckets_))
-      __builtin_prefetch(&head_[static_cast<std::size_t>(b & static_cast<std::int64_t>(buckets_ - 1))]);
-  }
+  const std::int64_t b = time < infinity ? bucket_of(time) : 0;
+  if (time < infinity && b > current_ && b < current_ + static_cast<std::int64_t>(buckets_))
+    __builtin_prefetch(&head_[static_cast<std::size_t>(b & static_cast<std::int64_t>(buckets_ - 1))]);
   remove(s);
   slot_[slot].time = time;
-  insert(s);
+  insert(s, b);
 }
 
 void EventQueue::insert(std::uint32_t slot) {
+  insert(slot, slot_[slot].time < infinity ? bucket_of(slot_[slot].time) : 0);
+}
+
+void EventQueue::insert(std::uint32_t slot, std::int64_t b) {
   if (!(slot_[slot].time < infinity)) {
     slot_[slot].where = none;
     return;
   }
-  const std::int64_t b = bucket_of(slot_[slot].time);
   if (b <= current_) {
     heap_push(slot);
   } else if (b < current_ + static_cast<std::int64_t>(buckets_)) {

@@ -42,6 +42,7 @@ class EventQueue {
   static constexpr std::int32_t in_heap = -2;  // due in the current bucket
   std::int64_t bucket_of(double t) const;
   void insert(std::uint32_t slot);
+  void insert(std::uint32_t slot, std::int64_t bucket);  // bucket_of(its time), known
   void remove(std::uint32_t slot);
   void list_push(std::int32_t list, std::uint32_t slot);
   void list_remove(std::uint32_t slot);
