@@ -392,8 +392,9 @@ RunStatus EventLoop::run(double until, const RunCallbacks& callbacks) {
   reschedule(Scheduled::End);
   RunStatus status = RunStatus::Completed;
   while (true) {
+    // With nothing pending every slot's time is infinite, slot 0's too.
     const std::size_t s = queue.top();
-    const double t = queue.top_time();
+    const double t = queue.time(s);
     if (!(t < never)) break;  // nothing left at all (cannot happen: End is always due)
     now = t;
     ++stats.events;
