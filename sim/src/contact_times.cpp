@@ -133,10 +133,30 @@ const bool has_avx2 = [] {
 
 void contact_times(const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates, double now,
                    const PeriodicBox& box, double* times) {
+#if defined(__x86_64__)
+  if (has_avx2) {
+    const std::size_t done = contact_times_avx2(a, kin, candidates, now, box, times);
+    // The last 1 to 3 pairs as one more vector of four, whose missing lanes
+    // repeat the last candidate and are dropped: lanes do not mix, so the
+    // kept ones are the same bits.
+    if (const std::size_t rest = candidates.size() - done; rest > 0) {
+      std::int32_t four[4];
+      double four_times[4];
+      for (std::size_t l = 0; l < 4; ++l) four[l] = candidates[done + (l < rest ? l : rest - 1)];
+      contact_times_avx2(a, kin, {four, 4}, now, box, four_times);
+      for (std::size_t l = 0; l < rest; ++l) times[done + l] = four_times[l];
+    }
+    return;
+  }
+#endif
+  contact_times_without_avx2(a, kin, candidates, now, box, times);
+}
+
+void contact_times_without_avx2(const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates,
+                                double now, const PeriodicBox& box, double* times) {
   std::size_t done = 0;
 #if defined(__x86_64__)
-  if (has_avx2) done = contact_times_avx2(a, kin, candidates, now, box, times);
-  done += contact_times_sse2(a, kin, candidates.subspan(done), now, box, times + done);
+  done = contact_times_sse2(a, kin, candidates, now, box, times);
 #endif
   contact_times_scalar(a, kin, candidates, now, box, times, done);
 }

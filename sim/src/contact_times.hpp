@@ -7,8 +7,8 @@
 // recede, most of the rest miss), and every wrong guess threw away the loads
 // of the candidates after it; in the lanes of a vector register every pair
 // takes the same path. On x86-64, with AVX2 where the processor has it
-// (four pairs at once) and SSE2 otherwise (two); elsewhere, contact_time
-// itself. The lanes do contact_time's arithmetic in its order, and vector
+// (four pairs at once, the last 1 to 3 as one more four) and SSE2 otherwise
+// (two); elsewhere, contact_time itself. The lanes do contact_time's arithmetic in its order, and vector
 // adds, multiplies, divides and square roots round as scalar ones do (no
 // multiply-add is fused), so the times are the same bits on every machine.
 
@@ -26,5 +26,9 @@ namespace granmovie::sim {
 // candidates.size() values.
 void contact_times(const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates, double now,
                    const PeriodicBox& box, double* times);
+// The same as a processor without AVX2 computes it (two lanes, then one):
+// what contact_times runs there, and what the tests check on every machine.
+void contact_times_without_avx2(const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates,
+                                double now, const PeriodicBox& box, double* times);
 
 }  // namespace granmovie::sim

@@ -2,8 +2,9 @@
 // prediction, against contact_time, bit for bit: the event loop's results
 // stay the same bits as with the scalar loop it replaced. Batches of every
 // length from 0 to 13 exercise the four-lane loop (AVX2, on processors that
-// have it), the two-lane loop (SSE2, which does the pairs the four-lane loop
-// leaves) and the scalar tail; the cases cover receding, missing, touching,
+// have it) and its last, partly filled four, and, as processors without AVX2
+// compute them (contact_times_without_avx2), the two-lane loop (SSE2) and the
+// scalar tail; the cases cover receding, missing, touching,
 // overlapping and resting pairs, pairs across the periodic edges, and
 // candidates whose local clocks lag.
 #include <gtest/gtest.h>
@@ -36,12 +37,16 @@ double reference(const Kinematics& a, const Kinematics& b, double now, const Per
 
 void expect_same_bits(const Kinematics& a, const std::vector<Kinematics>& kin, const std::vector<std::int32_t>& ids,
                       double now, const PeriodicBox& box) {
-  std::vector<double> times(ids.size(), -1.0);
-  contact_times(a, kin.data(), ids, now, box, times.data());
-  for (std::size_t k = 0; k < ids.size(); ++k) {
-    const double expected = reference(a, kin[static_cast<std::size_t>(ids[k])], now, box);
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(times[k]), std::bit_cast<std::uint64_t>(expected))
-        << "candidate " << k << " of " << ids.size() << ": " << times[k] << " against " << expected;
+  // contact_times as this processor runs it, and as one without AVX2 does.
+  for (const auto run : {contact_times, contact_times_without_avx2}) {
+    std::vector<double> times(ids.size(), -1.0);
+    run(a, kin.data(), ids, now, box, times.data());
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const double expected = reference(a, kin[static_cast<std::size_t>(ids[k])], now, box);
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(times[k]), std::bit_cast<std::uint64_t>(expected))
+          << (run == contact_times ? "" : "without AVX2: ") << "candidate " << k << " of " << ids.size() << ": "
+          << times[k] << " against " << expected;
+    }
   }
 }
 
