@@ -205,7 +205,7 @@ int main(int argc, char** argv) {
               repeat, static_cast<long long>(sizes.front()));
   for (const Case& c : cases) {
     const auto first = std::find_if(cases.begin(), cases.end(), [&](const Case& d) { return d.mixed == c.mixed; });
-    std::printf("| %s | %lld | %.3g | %.3g | %.3g | %.2f |\n", c.gas, static_cast<long long>(c.n), median(c.rates),
+    std::printf("| %s | %lld | %.4g | %.4g | %.4g | %.3f |\n", c.gas, static_cast<long long>(c.n), median(c.rates),
                 *std::min_element(c.rates.begin(), c.rates.end()), *std::max_element(c.rates.begin(), c.rates.end()),
                 median(c.rates) / median(first->rates));
   }
