@@ -139,6 +139,7 @@ rm "$work/shards/sweep.h5"
 msg=$( (ulimit -f 4; timeout -k 5 60 "$bin" sweep "$work/sweep.toml" -o "$work/shards" --merge --quiet) 2>&1); code=$?
 [ $code -eq 2 ] || fail "a merge past the file size limit exited $code: $msg"
 echo "$msg" | grep -q "sweep.h5" || fail "message does not name sweep.h5: $msg"
+echo "$msg" | grep -q "File too large" || fail "message does not give the system's reason: $msg"
 [ ! -e "$work/shards/sweep.h5" ] && [ ! -e "$work/shards/sweep.h5.partial" ] || fail "a failed merge left a file: $(ls "$work/shards")"
 
 # Bad input: exit 2, a message naming the problem, nothing written.

@@ -1,25 +1,40 @@
 #include "hdf5_handle.hpp"
 
 #include <mutex>
+#include <string>
 
 #include "granmovie/io/error.hpp"
 
 namespace granmovie::io::detail {
 namespace {
 
-// The innermost message of HDF5's error stack: the most specific one.
+// The innermost message of HDF5's error stack (the most specific one), and
+// the system's reason where a level of the stack reports one: HDF5's file
+// driver writes "errno = 28, error message = 'No space left on device'",
+// which is what a user needs to read, several levels away from the top.
 std::string hdf5_message() {
-  std::string message;
+  struct Found {
+    std::string message, reason;
+  } found;
   H5Ewalk2(
       H5E_DEFAULT, H5E_WALK_DOWNWARD,
       [](unsigned n, const H5E_error2_t* e, void* data) -> herr_t {
-        auto* out = static_cast<std::string*>(data);
-        if (n == 0 && e->desc) *out = e->desc;
+        auto* out = static_cast<Found*>(data);
+        if (!e->desc) return 0;
+        const std::string desc = e->desc;
+        if (n == 0) out->message = desc;
+        const std::string key = "error message = '";
+        if (const auto at = desc.find(key); at != std::string::npos && out->reason.empty()) {
+          const auto from = at + key.size(), to = desc.find('\'', from);
+          if (to != std::string::npos) out->reason = desc.substr(from, to - from);
+        }
         return 0;
       },
-      &message);
+      &found);
   H5Eclear2(H5E_DEFAULT);
-  return message.empty() ? "unknown HDF5 error" : message;
+  std::string message = found.message.empty() ? "unknown HDF5 error" : found.message;
+  if (!found.reason.empty() && message.find(found.reason) == std::string::npos) message += " (" + found.reason + ")";
+  return message;
 }
 
 }  // namespace
