@@ -167,7 +167,7 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
   // In two halves on two threads for large frames, as the values are.
   const bool two = n >= two_threads_from;
   in_two_parts(two, [&, scale](int part) {
-    const std::size_t from = part == 0 ? 0 : n / 2, to = part == 0 && two ? n / 2 : n;
+    const auto [from, to] = part_of(part, n, two);
     for (std::size_t i = from; i < to; ++i) {
       const double t = color_position(values[i], range, scale);
       const double clamped = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);

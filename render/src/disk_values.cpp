@@ -49,7 +49,6 @@ struct CellGrid {
     const std::size_t cells = static_cast<std::size_t>(gx) * static_cast<std::size_t>(gy);
     const double per_x = gx / width, per_z = gy / height;
     cell.resize(n);
-    const std::size_t half = two_threads ? n / 2 : n;
     const auto count = [this, &f, cells, per_x, per_z](std::size_t first, std::size_t last, std::vector<std::uint32_t>& counts) {
       counts.assign(cells, 0);
       for (std::size_t i = first; i < last; ++i) {
@@ -72,8 +71,7 @@ struct CellGrid {
         index[at[cell[i]]++] = static_cast<std::uint32_t>(i);
       }
     };
-    const auto range = [half, n](int part) { return part == 0 ? std::pair<std::size_t, std::size_t>{0, half}
-                                                              : std::pair<std::size_t, std::size_t>{half, n}; };
+    const auto range = [n, two_threads](int part) { return part_of(part, n, two_threads); };
     if (!two_threads) next[1].assign(cells, 0);
     in_two_parts(two_threads, [&](int part) {
       count(range(part).first, range(part).second, next[static_cast<std::size_t>(part)]);
@@ -97,7 +95,7 @@ struct CellGrid {
       place(range(part).first, range(part).second, next[static_cast<std::size_t>(part)]);
     });
     in_two_parts(two_threads, [&](int part) {
-      const std::size_t from = part == 0 ? 0 : placed / 2, to = part == 0 && two_threads ? placed / 2 : placed;
+      const auto [from, to] = part_of(part, placed, two_threads);
       for (std::size_t k = from; k < to; ++k) {
         const std::size_t i = index[k];
         x[k] = f.position[i][0];
@@ -322,7 +320,7 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
     add_near_weights(g, row0, row1, r2, into.data());
   });
   in_two_parts(halves, [&g, &out, r2, placed, halves](int part) {
-    const std::size_t from = part == 0 ? 0 : placed / 2, to = part == 0 && halves ? placed / 2 : placed;
+    const auto [from, to] = part_of(part, placed, halves);
     for (std::size_t k = from; k < to; ++k) out[g.index[k]] = (halves ? g.sum[k] + g.other_sum[k] : g.sum[k]) / r2;
   });
 }

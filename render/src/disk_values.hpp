@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <exception>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "granmovie/frame.hpp"
@@ -20,10 +21,10 @@ void speeds(const Frame& frame, std::vector<double>& out);
 // frame has no velocities or no masses.
 void kinetic_energies(const Frame& frame, std::vector<double>& out);
 // Frames of this many disks or more have their values computed on two
-// threads (the sort, the neighbour pairs and the colours made from them) (at 10^6 disks the pairs took 130 of the 140 ms of the local area
-// fractions); smaller ones on the calling thread, where a thread would cost
-// more than it saves. The functions below take it as a last argument, which
-// the tests set to 0 to check the two-thread path on small frames.
+// threads (the cell grid's sort, the neighbour pairs, and the colours made
+// from the values); smaller ones on the calling thread, where a thread would
+// cost more than it saves. The functions below take it as a last argument,
+// which the tests set to 0 to check the two-thread path on small frames.
 inline constexpr std::size_t two_threads_from = 50000;
 
 // Calls part(0) and part(1), the first on a thread of its own, or, without
@@ -53,6 +54,12 @@ void in_two_parts(bool two, Part part) {
   first.join();
   if (first_failed) std::rethrow_exception(first_failed);
   if (second_failed) std::rethrow_exception(second_failed);
+}
+
+// Part `part` of n items, [first, last), as in_two_parts(two, ...) shares
+// them out: the first half and the second, or all of them without two.
+inline std::pair<std::size_t, std::size_t> part_of(int part, std::size_t n, bool two) {
+  return part == 0 ? std::pair<std::size_t, std::size_t>{0, two ? n / 2 : n} : std::pair<std::size_t, std::size_t>{n / 2, n};
 }
 
 // Per disk i: the area of the disks whose centres lie within `radius` (m) of

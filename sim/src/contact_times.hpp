@@ -8,9 +8,10 @@
 // of the candidates after it; in the lanes of a vector register every pair
 // takes the same path. On x86-64, with AVX2 where the processor has it
 // (four pairs at once, the last 1 to 3 as one more four) and SSE2 otherwise
-// (two); elsewhere, contact_time itself. The lanes do contact_time's arithmetic in its order, and vector
-// adds, multiplies, divides and square roots round as scalar ones do (no
-// multiply-add is fused), so the times are the same bits on every machine.
+// (two); elsewhere, contact_time itself. The lanes do contact_time's
+// arithmetic in its order, and vector adds, multiplies, divides and square
+// roots round as scalar ones do (no multiply-add is fused), so the times are
+// the same bits on every machine.
 
 #include <cstdint>
 #include <span>
