@@ -110,16 +110,31 @@ void draw_curve(Image& image, const Rect& clip, const std::vector<std::array<dou
     const auto [x1, y1] = points[k + 1];
     if (!std::isfinite(x0) || !std::isfinite(x1) || !(y1 > y0)) continue;
     const auto x_at = [&](double y) { return x0 + (x1 - x0) * std::clamp((y - y0) / (y1 - y0), 0.0, 1.0); };
-    for (int row = static_cast<int>(std::ceil(y0 - 0.5)); row + 0.5 < y1; ++row) {
-      if (row < top || row >= bottom) continue;
-      const double a = x_at(row), b = x_at(row + 1.0);
+    int row = std::max(static_cast<int>(std::ceil(y0 - 0.5)), top);
+    // A row's bottom edge is the next row's top: one x_at a row.
+    for (double a = x_at(row); row + 0.5 < y1 && row < bottom; ++row) {
+      const double b = x_at(row + 1.0);
       const double lo = std::min(a, b) - half, hi = std::max(a, b) + half;
+      a = b;
       const int first = std::max(left, static_cast<int>(std::floor(lo))), end = std::min(right, static_cast<int>(std::ceil(hi)));
-      std::uint8_t* p = first < end ? image.pixel(first, row) : nullptr;
-      for (int x = first; x < end; ++x, p += 4) {
+      if (first >= end) continue;
+      // Pixels wholly inside [lo, hi] take the colour itself (what blending
+      // at coverage 1 gives, exactly); only the two ends are blended.
+      const int solid_first = std::clamp(static_cast<int>(std::ceil(lo)), first, end);
+      const int solid_end = std::clamp(static_cast<int>(std::floor(hi)), solid_first, end);
+      std::uint8_t* p = image.pixel(first, row);
+      const auto partial = [&](int x) {
         const double coverage = std::min(hi, x + 1.0) - std::max(lo, static_cast<double>(x));
         if (coverage > 0) blend_pixel(p, c, coverage);
+      };
+      int x = first;
+      for (; x < solid_first; ++x, p += 4) partial(x);
+      for (; x < solid_end; ++x, p += 4) {
+        p[0] = c.r;
+        p[1] = c.g;
+        p[2] = c.b;
       }
+      for (; x < end; ++x, p += 4) partial(x);
     }
   }
 }
