@@ -29,7 +29,8 @@ struct CellGrid {
   std::size_t placed() const { return index.size(); }
   std::vector<std::uint32_t> cell;  // per disk (scratch)
   std::vector<double> sum, other_sum;  // per placed disk (scratch of local_area_fractions)
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges[2];  // scratch of find_clusters
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> cross[2];  // scratch of find_clusters
+  std::vector<std::int32_t> group_at;                             // per placed disk (scratch of find_clusters)
 
   std::vector<std::uint32_t> next[2];  // per cell: counts, then the next place, of each half of the disks
 
@@ -174,22 +175,20 @@ void check_velocities(const Frame& f, const char* mode) {
                       (f.velocity.empty() ? "none" : std::to_string(f.velocity.size()) + " for " + std::to_string(f.size()) + " disks"));
 }
 
-struct UnionFind {
-  std::vector<std::uint32_t> parent;  // a disk's parent is never after it
-  void reset(std::size_t n) {
-    parent.resize(n);
-    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::uint32_t>(i);
-  }
-  std::uint32_t find(std::uint32_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];  // path halving
-    return i;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
+// Disjoint sets of the placed disks, by their places in the grid's order: a
+// set's root is its least member (unite links the greater root to the
+// lesser; finds only shorten paths), so a member's parent never comes after
+// it. The grid's neighbours are near in that order, and so the links a
+// union follows are near in memory.
+std::uint32_t find_root(std::uint32_t* parent, std::uint32_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];  // path halving
+  return i;
+}
+void unite(std::uint32_t* parent, std::uint32_t a, std::uint32_t b) {
+  a = find_root(parent, a);
+  b = find_root(parent, b);
+  if (a != b) parent[std::max(a, b)] = std::min(a, b);
+}
 
 // Vectors of 4 doubles and their lane masks (GCC's vector extensions, which
 // clang shares: two SSE2 registers each, or one AVX2 register in the clones
@@ -233,16 +232,19 @@ __attribute__((target_clones("avx2", "default"))) void add_near_weights(const Ce
     }
 }
 
-// The contacts of the cells in rows [row0, row1), as pairs of frame indices:
-// disks k and j (j after k, forward half) whose centres are nearer than
-// a_k + a_j + gap (the weights are the radii). 4 disks j at a time, as above.
-__attribute__((target_clones("avx2", "default"))) void find_contacts(
-    const CellGrid& g, int row0, int row1, double gap, std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
-  edges.clear();
-  // The arrays through pointers of their own: the edges' vector could alias
-  // the grid's for all the compiler knows, and it would reload them per disk.
+// The contacts of the cells in rows [row0, row1), united: disks k and j
+// (j after k, forward half) whose centres are nearer than a_k + a_j + gap
+// (the weights are the radii). A contact within [own_first, own_last), the
+// places of these rows, is united at once; one reaching past them (into the
+// next rows, another thread's) goes to `cross`, for later. 4 disks j at a
+// time, as above.
+__attribute__((target_clones("avx2", "default"))) void unite_contacts(
+    const CellGrid& g, int row0, int row1, double gap, std::uint32_t* parent, std::uint32_t own_first,
+    std::uint32_t own_last, std::vector<std::pair<std::uint32_t, std::uint32_t>>& cross) {
+  cross.clear();
+  // The arrays through pointers of their own: `cross` could alias the
+  // grid's for all the compiler knows, and it would reload them per disk.
   const double *x = g.x.data(), *z = g.z.data(), *radius = g.weight.data();
-  const std::uint32_t* index = g.index.data();
   for (int cy = row0; cy < row1; ++cy)
     for (int cx = 0; cx < g.gx; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.gx) + static_cast<std::size_t>(cx);
@@ -257,8 +259,11 @@ __attribute__((target_clones("avx2", "default"))) void find_contacts(
             const i64x4 touch = (dx * dx + dz * dz < reach * reach) & (std::int64_t{j} + lane_of < std::int64_t{last});
             // One branch per 4 disks, most often not taken.
             if ((touch[0] | touch[1] | touch[2] | touch[3]) == 0) continue;
-            for (std::uint32_t l = 0; l < 4; ++l)
-              if (touch[l]) edges.emplace_back(index[k], index[j + l]);
+            for (std::uint32_t l = 0; l < 4; ++l) {
+              if (!touch[l]) continue;
+              if (const std::uint32_t m = j + l; m >= own_first && m < own_last) unite(parent, k, m);
+              else cross.emplace_back(k, m);
+            }
           }
         }
       }
@@ -334,30 +339,58 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
   const bool two = f.size() >= two_threads_from_disks;
   grid.build(f, 2 * largest + gap, [&f](std::size_t i) { return f.radius(i); }, two);
   const std::size_t n = f.size();
-  // The contacts, each pair once (in the disk's own cell the disks after it,
-  // and the forward half of the cells around), then their union: the groups
-  // do not depend on the order of the unions.
   CellGrid& g = grid;
-  over_rows(g, two, [&g, gap](int row0, int row1, int part) { find_contacts(g, row0, row1, gap, g.edges[part]); });
-  thread_local UnionFind sets;
-  sets.reset(n);
-  for (int part = 0; part < (rows_in_two(g, two) ? 2 : 1); ++part)
-    for (const auto& [i, j] : g.edges[part]) sets.unite(i, j);
-  // A set's root is its least disk (unite keeps the lesser root, finds only
-  // shorten paths), so every disk's parent comes before it. In ascending
-  // order a disk is then a new group when it is its own parent, else in its
-  // parent's group, known already: groups numbered by first disk, in one
-  // pass without a find.
-  out.group.resize(n);
+  const std::size_t placed = g.placed();
+  // The contacts, each pair once (in the disk's own cell the disks after it,
+  // and the forward half of the cells around), united as they are found, in
+  // the grid's order: on two threads each part unites within its own rows'
+  // places, and the few contacts between the parts are united after. The
+  // groups do not depend on the order of the unions.
+  thread_local std::vector<std::uint32_t> sets;
+  sets.resize(placed);
+  std::uint32_t* parent = sets.data();
+  for (std::size_t k = 0; k < placed; ++k) parent[k] = static_cast<std::uint32_t>(k);
+  const bool halves = rows_in_two(g, two);
+  const auto split = halves ? g.start[static_cast<std::size_t>(g.gy / 2) * static_cast<std::size_t>(g.gx)]
+                            : static_cast<std::uint32_t>(placed);
+  over_rows(g, two, [&g, gap, parent, split, placed](int row0, int row1, int part) {
+    const std::uint32_t first = part == 0 ? 0 : split, last = part == 0 ? split : static_cast<std::uint32_t>(placed);
+    unite_contacts(g, row0, row1, gap, parent, first, last, g.cross[part]);
+  });
+  for (int part = 0; part < (halves ? 2 : 1); ++part)
+    for (const auto& [k, j] : g.cross[part]) unite(parent, k, j);
+  // Groups numbered in the grid's order, by first disk. A disk is a new
+  // group when it is its own parent, else in its parent's group, known
+  // already (the parent comes before it): one pass without a find, and
+  // without a branch (whether a disk starts a group is a coin toss).
+  std::vector<std::int32_t>& group_at = g.group_at;
+  group_at.resize(placed);
   std::int32_t groups = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t parent = sets.parent[i];
-    const bool root = parent == i;
-    out.group[i] = root ? groups : out.group[parent];
+  for (std::size_t k = 0; k < placed; ++k) {
+    const std::uint32_t p = parent[k];
+    const std::int32_t inherited = group_at[p];  // when k is a root: its own entry, unused
+    const bool root = p == k;
+    group_at[k] = root ? groups : inherited;
     groups += root;
   }
   out.size.assign(static_cast<std::size_t>(groups), 0);
-  for (std::size_t i = 0; i < n; ++i) ++out.size[static_cast<std::size_t>(out.group[i])];
+  for (std::size_t k = 0; k < placed; ++k) ++out.size[static_cast<std::size_t>(group_at[k])];
+  out.group.resize(n);
+  in_two_parts(two, [&g, &out, &group_at, placed, two](int part) {
+    const auto [from, to] = part_of(part, placed, two);
+    for (std::size_t k = from; k < to; ++k) out.group[g.index[k]] = group_at[k];
+  });
+  // Disks not placed (a damaged frame's positions that are not finite) are
+  // groups of one each, numbered after the others.
+  if (placed < n) {
+    std::vector<char> is_placed(n, 0);
+    for (std::size_t k = 0; k < placed; ++k) is_placed[g.index[k]] = 1;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!is_placed[i]) {
+        out.group[i] = groups++;
+        out.size.push_back(1);
+      }
+  }
 }
 
 void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, std::int64_t& next_label) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -106,7 +107,8 @@ TEST(Instances, SpeciesWithoutAColourGetTheDefault) {
 
 // The cell-grid quantities against brute force over every pair (minimum
 // image) on random frames: local area fractions to 1e-12, clusters the same
-// partition of the disks, numbered by first disk, with their sizes; on the
+// partition of the disks, numbered 0 to groups - 1 with their sizes, and
+// the same groups on one thread and on two; on the
 // calling thread (trials 0-3) and with the rows of cells in two halves on two
 // threads (4-7, as for large frames). Trials 8-11 are boxes of 2 to 5 cells
 // a side, where every cell is at an edge of the grid or next to one (10-11
@@ -140,8 +142,10 @@ TEST(DiskValues, LocalAreaFractionAndClustersAgreeWithEveryPair) {
     const double R = 0.07, gap = 0.012;
     std::vector<double> laf;
     render::detail::local_area_fractions(f, R, laf, two_threads_from);
-    render::detail::Clusters clusters;
+    render::detail::Clusters clusters, other_threads;
     render::detail::find_clusters(f, gap, clusters, two_threads_from);
+    render::detail::find_clusters(f, gap, other_threads, two ? render::detail::two_threads_from : 0);
+    EXPECT_EQ(clusters.group, other_threads.group) << "trial " << trial << ": one thread and two differ";
     std::vector<std::size_t> parent(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) parent[i] = i;
     const auto root = [&](std::size_t i) {
@@ -159,22 +163,53 @@ TEST(DiskValues, LocalAreaFractionAndClustersAgreeWithEveryPair) {
     }
     // The same partition: disks share a group exactly when they share a root.
     std::size_t largest = 0;
-    std::int32_t groups_seen = 0;
     std::vector<std::int32_t> members(clusters.size.size(), 0);
     for (std::size_t i = 0; i < f.size(); ++i) {
       const std::int32_t g = clusters.group[i];
       ASSERT_TRUE(g >= 0 && g < static_cast<std::int32_t>(clusters.size.size())) << "trial " << trial << ", disk " << i;
-      // Numbered by first disk: a disk's group is one seen before or the next.
-      ASSERT_LE(g, groups_seen) << "trial " << trial << ", disk " << i;
-      if (g == groups_seen) ++groups_seen;
       ++members[static_cast<std::size_t>(g)];
       largest = std::max<std::size_t>(largest, static_cast<std::size_t>(clusters.size[static_cast<std::size_t>(g)]));
       for (std::size_t j = i + 1; j < f.size(); ++j)
         ASSERT_EQ(clusters.group[i] == clusters.group[j], root(i) == root(j)) << "trial " << trial << ", disks " << i << ", " << j;
     }
     EXPECT_EQ(members, clusters.size) << "trial " << trial;
+    EXPECT_EQ(std::count(members.begin(), members.end(), 0), 0) << "trial " << trial << ": a group without disks";
     if (!small) {
       EXPECT_GT(largest, 3u) << "no cluster of more than 3: the test shows little";
     }
+  }
+}
+
+// A damaged frame's disks whose positions are not finite are placed in no
+// cell: their local area fraction is NaN, and each is a group of its own,
+// numbered after the others; the other disks are as without them.
+TEST(DiskValues, DisksAtPositionsNotFiniteStandAlone) {
+  Frame f = test::empty_frame(1.0, 1.0);
+  f.species_radius = {0.01, 0.02};
+  test::add_disk(f, 0.5, 0.5, 0);
+  test::add_disk(f, std::numeric_limits<double>::quiet_NaN(), 0.5, 0);
+  test::add_disk(f, 0.515, 0.5, 0);  // touches disk 0 (gap 0.005 above the radii's 0.02)
+  test::add_disk(f, 0.2, std::numeric_limits<double>::infinity(), 1);
+  test::add_disk(f, 0.9, 0.1, 1);
+  for (const std::size_t from : {std::size_t{0}, render::detail::two_threads_from}) {
+    std::vector<double> laf;
+    render::detail::local_area_fractions(f, 0.1, laf, from);
+    ASSERT_EQ(laf.size(), 5u);
+    EXPECT_TRUE(std::isnan(laf[1]) && std::isnan(laf[3]));
+    EXPECT_NEAR(laf[0], 2 * 0.01 * 0.01 / (0.1 * 0.1), 1e-12);
+    EXPECT_NEAR(laf[4], 0.02 * 0.02 / (0.1 * 0.1), 1e-12);
+    render::detail::Clusters c;
+    render::detail::find_clusters(f, 0.005, c, from);
+    ASSERT_EQ(c.group.size(), 5u);
+    ASSERT_EQ(c.size.size(), 4u);
+    EXPECT_EQ(c.group[0], c.group[2]);
+    EXPECT_EQ(c.size[static_cast<std::size_t>(c.group[0])], 2);
+    EXPECT_NE(c.group[4], c.group[0]);
+    EXPECT_EQ(c.size[static_cast<std::size_t>(c.group[4])], 1);
+    // The two not placed come last, in the frame's order.
+    EXPECT_EQ(c.group[1], 2);
+    EXPECT_EQ(c.group[3], 3);
+    EXPECT_EQ(c.size[2], 1);
+    EXPECT_EQ(c.size[3], 1);
   }
 }

@@ -25,6 +25,7 @@
 #include <cstring>
 #include <filesystem>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "bench_common.hpp"
@@ -148,9 +149,14 @@ void looks(render::Renderer& renderer, int repeat, const std::vector<std::int64_
 }
 
 // ms (least of `repeat`) of the local area fractions and the clusters at
-// their default reach (4 largest radii; a tenth of the smallest radius).
+// their default reach (4 largest radii; a tenth of the smallest radius), and
+// of the clusters at a gap of one smallest radius: in this gas, whose disks
+// seldom touch, the default gap leaves nearly every disk alone, and the wider
+// one makes the groups of a clustering gas (the union's work).
 void values(int repeat, const std::vector<std::int64_t>& sizes) {
-  std::printf("| disks | order | threads | local area fractions (ms) | clusters (ms) |\n|---:|---|---:|---:|---:|\n");
+  std::printf("| disks | order | threads | local area fractions (ms) | clusters (ms) | clusters, gap = a_small (ms) |\n"
+              "|---:|---|---:|---:|---:|---:|\n");
+  std::vector<std::string> groups;
   for (std::int64_t n : sizes) {
     const Frame random = random_frame(n), spatial = in_z_order(random);
     const double largest = random.species_radius[1], smallest = random.species_radius[0];
@@ -158,22 +164,30 @@ void values(int repeat, const std::vector<std::int64_t>& sizes) {
       for (int threads : {1, 2}) {
         const std::size_t from = threads == 1 ? ~std::size_t{0} : 0;
         std::vector<double> fractions;
-        render::detail::Clusters clusters;
-        double laf = 1e300, cl = 1e300;
+        render::detail::Clusters clusters, wide;
+        double laf = 1e300, cl = 1e300, cl_wide = 1e300;
         for (int k = 0; k <= repeat; ++k) {  // k = 0 warms up
           const auto t0 = std::chrono::steady_clock::now();
           render::detail::local_area_fractions(*frame, 4 * largest, fractions, from);
           const auto t1 = std::chrono::steady_clock::now();
           render::detail::find_clusters(*frame, 0.1 * smallest, clusters, from);
           const auto t2 = std::chrono::steady_clock::now();
+          render::detail::find_clusters(*frame, smallest, wide, from);
+          const auto t3 = std::chrono::steady_clock::now();
           if (k == 0) continue;
           laf = std::min(laf, std::chrono::duration<double, std::milli>(t1 - t0).count());
           cl = std::min(cl, std::chrono::duration<double, std::milli>(t2 - t1).count());
+          cl_wide = std::min(cl_wide, std::chrono::duration<double, std::milli>(t3 - t2).count());
         }
-        std::printf("| %lld | %s | %d | %.2f | %.2f |\n", static_cast<long long>(n), name, threads, laf, cl);
+        std::printf("| %lld | %s | %d | %.2f | %.2f | %.2f |\n", static_cast<long long>(n), name, threads, laf, cl, cl_wide);
         std::fflush(stdout);
+        if (frame == &random && threads == 1)
+          groups.push_back(std::to_string(n) + " disks: " + std::to_string(clusters.size.size()) + " groups at the default gap, " +
+                           std::to_string(wide.size.size()) + " at a_small");
       }
   }
+  for (const auto& line : groups) std::printf("\n%s", line.c_str());
+  std::printf("\n");
 }
 
 }  // namespace
