@@ -69,9 +69,12 @@ void local_area_fractions(const Frame& frame, double radius, std::vector<double>
                           std::size_t two_threads_from_disks = two_threads_from);
 
 // Groups of disks connected by contacts, a contact being a centre distance
-// below a_i + a_j + gap (periodic), found by union-find.
+// below a_i + a_j + gap (periodic), found by union-find. The groups are
+// numbered by first disk in the order of a cell grid (row by row), the same
+// on one thread and two; disks whose positions are not finite come last,
+// alone.
 struct Clusters {
-  std::vector<std::int32_t> group;  // per disk: its group, 0 .. groups - 1, numbered by first disk
+  std::vector<std::int32_t> group;  // per disk: its group, 0 .. groups - 1
   std::vector<std::int32_t> size;   // per group: its number of disks
 };
 void find_clusters(const Frame& frame, double gap, Clusters& out, std::size_t two_threads_from_disks = two_threads_from);
