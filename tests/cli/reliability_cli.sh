@@ -111,7 +111,8 @@ mkdir "$work/full"
 ( ulimit -f 20000; trap '' XFSZ; timeout -k 5 60 "$bin" run "$S" -o "$work/full" --quiet --set frames.interval=1e-5 \
     --set limits.frames=1e6 ) 2>"$work/full.log"; code=$?
 [ $code -eq 2 ] || fail "a full disk exited $code: $(cat "$work/full.log")"
-grep -q "is the disk full" "$work/full.log" || fail "full disk message: $(cat "$work/full.log")"
+# The system's reason, once (not followed by a guess at it).
+grep -q "can't write data (File too large); " "$work/full.log" || fail "full disk message: $(cat "$work/full.log")"
 frames=$($py -c "import h5py; print(h5py.File('$work/full/run.h5.partial')['frames/time'].shape[0])") ||
   fail "the partial file of a full disk is not readable"
 [ "$frames" -gt 100 ] || fail "the partial file of a full disk holds $frames frames"
