@@ -38,8 +38,10 @@ constexpr double grid_max_reach = 4.0;  // px
 // settings below against without). So the heap keeps up to 64 MB of freed
 // memory, and blocks up to 32 MB (a frame's buffers) come from the heap and
 // are reused rather than mapped and unmapped each time. Process-wide, set
-// once, before the first context; a program that sets its own (mallopt or
-// GLIBC_TUNABLES) keeps them, since it does so before making a renderer.
+// once, before the first context, unless GLIBC_TUNABLES is set (a program's
+// own tuning then stands); glibc has no way to read mallopt's settings, so
+// one a program made with mallopt before its first renderer is overridden
+// (renderer.hpp says so).
 void keep_freed_memory_for_the_next_frame() {
   static std::once_flag once;
   std::call_once(once, [] {
