@@ -91,6 +91,25 @@ for name in species7 species_neg short rank3 claims; do
   [ ! -e "$work/$name.mp4" ] || fail "movie of $name.h5 left a complete-looking movie"
 done
 expect 2 "profiles/density is not \[species, bins\]" -- "$bin" profiles "$work/profile_shape.h5" --csv "$work/p.csv"
+# A run file cut short: its first bytes are HDF5's, the rest is missing.
+cp "$work/r/run.h5" "$work/cut.h5" && truncate -s $(($(stat -c %s "$work/r/run.h5") / 2)) "$work/cut.h5"
+expect 2 "cut.h5: starts as an HDF5 file but cannot be opened (truncated or damaged?)" -- "$bin" render "$work/cut.h5" -o "$work/cut.png"
+# Damaged values are refused, never drawn wrong: a velocity, a frame time.
+damage nan_velocity "f['frames/velocity'][4, 5, 1] = np.nan"
+damage nan_time "f['frames/time'][3] = np.nan"
+damage time_back "f['frames/time'][5] = f['frames/time'][4] - 1"
+expect 2 "frames/velocity of frame 4 holds a velocity that is not finite (disk 5)" -- \
+  "$bin" render "$work/nan_velocity.h5" --frame 4 -o "$work/v.png" --set render.color_by=speed
+[ ! -e "$work/v.png" ] || fail "render of a NaN velocity wrote an image"
+expect 2 "frames/time of frame 3 is not a finite number" -- "$bin" render "$work/nan_time.h5" -o "$work/t.png"
+expect 2 "frames/time goes back at frame 5" -- "$bin" movie "$work/time_back.h5" -o "$work/t.mp4"
+# A movie that meets a damaged frame says what it leaves: the frames before, under the ".partial" name.
+damage nan_position "f['frames/position'][6, 3, 0] = np.nan"
+expect 2 "nan_position.partial.mp4 plays the 6 frames before it" -- "$bin" movie "$work/nan_position.h5" -o "$work/nan_position.mp4"
+[ -s "$work/nan_position.partial.mp4" ] && [ ! -e "$work/nan_position.mp4" ] || fail "the movie of a damaged frame left $(ls "$work" | grep nan_position)"
+damage nan_first "f['frames/position'][0, 3, 0] = np.nan"
+expect 2 "frames/position of frame 0 holds a disk outside the box (disk 3)" -- "$bin" movie "$work/nan_first.h5" -o "$work/nan_first.mp4"
+[ -z "$(ls "$work" | grep 'nan_first\.\(partial\.\)\?mp4')" ] || fail "a movie of no frame left $(ls "$work" | grep nan_first)"
 # A PNG whose header claims 20000 x 20000 pixels: refused (or compared) without gigabytes.
 $py - "$work/huge.png" <<'EOF' || fail "could not make huge.png"
 import struct, sys, zlib

@@ -21,6 +21,10 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A check for an output that is a PNG: a name ending in another extension
+// (".jpg") is refused, one without (a device such as /dev/null) is not.
+std::string png_output(const std::string& path);
+
 Command add_run_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);

@@ -1,4 +1,4 @@
-// granmovie figure RUN.h5... -o FIGURE.png [--labels L...] [--columns C] [--size PX]
+// granmovie figure RUN.h5... -o FIGURE.png [--labels L...] [--columns C] [--size PX] [--set render.key=value]...
 // The last frame of each run, side by side in a grid, each labelled (Figure 1).
 
 #include <algorithm>
@@ -16,7 +16,7 @@ namespace granmovie::tools {
 namespace {
 
 struct FigureOptions {
-  std::vector<std::string> runs, labels;
+  std::vector<std::string> runs, labels, overrides;
   std::string output;
   int columns = 2;
   int size = 512;
@@ -31,11 +31,12 @@ std::string default_label(const scene::SceneFile& scene) {
 int figure(const FigureOptions& o) {
   if (!o.labels.empty() && o.labels.size() != o.runs.size())
     throw UsageError(std::to_string(o.labels.size()) + " labels for " + std::to_string(o.runs.size()) + " runs");
+  check_look_overrides(o.overrides, false);
   render::Renderer renderer;
   std::vector<render::Image> panels;
   std::vector<std::string> labels;
   for (std::size_t k = 0; k < o.runs.size(); ++k) {
-    io::RunReader run(o.runs[k]);
+    io::RunReader run(o.runs[k], o.overrides);
     warn_if_incomplete("figure", run, o.runs[k]);
     if (run.frame_times().empty()) throw UsageError(o.runs[k] + ": " + no_frames_reason(run));
     auto style = run.scene().style;
@@ -56,10 +57,12 @@ Command add_figure_command(CLI::App& app) {
   auto o = std::make_shared<FigureOptions>();
   CLI::App* cmd = app.add_subcommand("figure", "Compose the last frames of runs into a labelled grid (Figure 1)");
   cmd->add_option("runs", o->runs, "Run files (HDF5)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", o->output, "Output PNG")->required();
+  cmd->add_option("-o,--output", o->output, "Output PNG")->required()->check(png_output);
   cmd->add_option("--labels", o->labels, "One label per run (default: r = restitution)");
   cmd->add_option("--columns", o->columns, "Panels per row")->check(CLI::Range(1, 16));
   cmd->add_option("--size", o->size, "Panel width (px)")->check(CLI::Range(16, 8192));
+  cmd->add_option("--set", o->overrides, "Override a key of every panel's look: render.*, species.NAME.color, title, "
+                  "output.layout");
   return [o] { return figure(*o); };
 }
 

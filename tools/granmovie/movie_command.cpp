@@ -1,8 +1,10 @@
 // granmovie movie RUN.h5 -o OUT.mp4 [--fps F] [--crf C] [--preset P] [--tune T] [--overlay O] [--set render.key=value]...
 // Re-renders the stored frames of a run into a movie.
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "figures.hpp"
@@ -22,7 +24,7 @@ struct MovieOptions {
 };
 
 int make_movie(const MovieOptions& o) {
-  check_look_overrides(o.overrides);
+  check_look_overrides(o.overrides, true);
   std::vector<std::string> overrides = o.overrides;
   if (o.overlay) overrides.push_back("output.overlay=\"" + *o.overlay + "\"");
   io::RunReader run(o.run, overrides);
@@ -41,7 +43,27 @@ int make_movie(const MovieOptions& o) {
   ProgressLine line(true);
   for (std::size_t k = 0; k < times.size(); ++k) {
     if (stop) break;
-    movie.add(renderer, run.frame(k));
+    try {
+      movie.add(renderer, run.frame(k));
+    } catch (const std::exception& e) {
+      // A frame that cannot be read (a damaged file) or drawn: the movie so
+      // far is closed under its ".partial" name, and the message says so.
+      line.clear();
+      const auto frames = movie.frames();
+      std::string kept;
+      try {
+        const auto partial = movie.finish_partial();
+        if (frames > 0) {
+          kept = "; " + partial.string() + " plays the " + std::to_string(frames) + " frames before it";
+        } else {
+          std::error_code ignored;
+          std::filesystem::remove(partial, ignored);  // nothing to play
+        }
+      } catch (const std::exception& also) {
+        kept = "; closing the movie so far failed too: " + std::string(also.what());
+      }
+      throw std::runtime_error(e.what() + kept);
+    }
     if (k % 16 == 0) line.show("frame " + std::to_string(k + 1) + " / " + std::to_string(times.size()));
   }
   line.clear();
@@ -65,7 +87,8 @@ Command add_movie_command(CLI::App& app) {
   cmd->add_option("--crf", o->crf, "H.264 quality, 0 (lossless) to 51 (default 18)");
   cmd->add_option("--preset", o->preset, "libx264 preset, ultrafast ... placebo (default ultrafast)");
   cmd->add_option("--tune", o->tune, "libx264 tune: none, animation, stillimage, film, ... (default: the scene's output.tune)");
-  cmd->add_option("--overlay", o->overlay, "Text on the frames: none, time, title, both (default time)");
+  cmd->add_option("--overlay", o->overlay, "Text on the frames: none, time, title, both (default: the scene's output.overlay)")
+      ->check(CLI::IsMember({"none", "time", "title", "both"}));
   cmd->add_option("--set", o->overrides, "Override a key of the look: render.*, species.NAME.color, title, output.overlay, "
                   "output.overlay_position, output.overlay_opacity, output.layout");
   return [o] { return make_movie(*o); };

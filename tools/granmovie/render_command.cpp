@@ -27,7 +27,7 @@ struct RenderOptions {
 };
 
 int render_frames(const RenderOptions& o) {
-  check_look_overrides(o.overrides);
+  check_look_overrides(o.overrides, false);
   io::RunReader run(o.run, o.overrides);
   warn_if_incomplete("render", run, o.run);
   const auto& times = run.frame_times();
@@ -90,7 +90,7 @@ Command add_render_command(CLI::App& app) {
   auto* all = cmd->add_flag("--all", o->all, "Every frame; OUT is a pattern such as snap_%04d.png");
   frame->excludes(time)->excludes(all);
   time->excludes(all);
-  cmd->add_option("-o,--output", o->output, "Output PNG (or pattern with --all)")->required();
+  cmd->add_option("-o,--output", o->output, "Output PNG (or pattern with --all)")->required()->check(png_output);
   cmd->add_option("--set", o->overrides, "Override a key of the look: render.*, species.NAME.color, title, output.layout");
   return [o] { return render_frames(*o); };
 }

@@ -1,22 +1,34 @@
 #include "run_files.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
 
 #include "commands.hpp"
 
 namespace granmovie::tools {
 
-void check_look_overrides(const std::vector<std::string>& overrides) {
+void check_look_overrides(const std::vector<std::string>& overrides, bool movie) {
   for (const auto& o : overrides) {
     const std::string key = o.substr(0, o.find('='));
-    const bool look = key.rfind("render.", 0) == 0 || key == "title" || key == "output.overlay" ||
-                      key == "output.overlay_position" || key == "output.overlay_opacity" || key == "output.layout" ||
+    const bool caption = key == "output.overlay" || key == "output.overlay_position" || key == "output.overlay_opacity";
+    const bool look = key.rfind("render.", 0) == 0 || key == "title" || key == "output.layout" || caption ||
                       (key.rfind("species.", 0) == 0 && key.size() > 6 && key.substr(key.size() - 6) == ".color");
     if (!look)
-      throw UsageError("--set " + o + ": only the look can change here (render.*, species.NAME.color, title, "
-                       "output.overlay, output.overlay_position, output.overlay_opacity, output.layout); the physics is what "
-                       "the run stored");
+      throw UsageError("--set " + o + ": only the look can change here (render.*, species.NAME.color, title, " +
+                       std::string(movie ? "output.overlay, output.overlay_position, output.overlay_opacity, " : "") +
+                       "output.layout); the physics is what the run stored");
+    if (caption && !movie)
+      throw UsageError("--set " + o + ": the caption (output.overlay*) is drawn on movie frames only (granmovie "
+                       "movie); a PNG keeps the time and title in its metadata");
   }
+}
+
+std::string png_output(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension.empty() || extension == ".png") return {};
+  return "writes PNG images: the name should end in .png, not " + std::filesystem::path(path).extension().string();
 }
 
 void warn_if_incomplete(const std::string& command, const io::RunReader& run, const std::string& path) {

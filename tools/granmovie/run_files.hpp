@@ -11,9 +11,9 @@
 namespace granmovie::tools {
 
 // Throws UsageError for a --set key that would change more than the look
-// (render.*, species.NAME.color, title, output.overlay, output.overlay_position,
-// output.overlay_opacity, output.layout).
-void check_look_overrides(const std::vector<std::string>& overrides);
+// (render.*, species.NAME.color, title, output.layout, and for a movie the
+// caption: output.overlay, output.overlay_position, output.overlay_opacity).
+void check_look_overrides(const std::vector<std::string>& overrides, bool movie);
 // "granmovie COMMAND: warning: FILE is incomplete ..." for a stopped or failed run's file.
 void warn_if_incomplete(const std::string& command, const io::RunReader& run, const std::string& path);
 // Why a run file holds no frames.

@@ -50,7 +50,8 @@ RunReader::RunReader(const std::filesystem::path& path, const std::vector<std::s
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) throw IoError(s.context + ": no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw IoError(s.context + ": not an HDF5 file");
-  s.file = file_handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), s.context, "cannot open");
+  s.file = file_handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), s.context,
+                       "starts as an HDF5 file but cannot be opened (truncated or damaged?)");
   if (H5Aexists(s.file, "format") <= 0 || read_string_attribute(s.file, "format", s.context) != "granmovie-run")
     throw IoError(s.context + ": not a granmovie run file (no format = \"granmovie-run\")");
   if (H5Aexists(s.file, "format_version") <= 0) throw IoError(s.context + ": no format_version attribute");
@@ -82,6 +83,15 @@ RunReader::RunReader(const std::filesystem::path& path, const std::vector<std::s
     const auto dims = dataset_dims(s.file, "frames/time", s.context);
     if (dims.size() != 1) throw IoError(s.context + ": frames/time is not one-dimensional");
     s.frame_times = read_dataset<double>(s.file, "frames/time", dims, s.context);
+    // Frames are written in time order; `--time` and the movies' captions
+    // rely on it.
+    for (std::size_t k = 0; k < s.frame_times.size(); ++k) {
+      if (!std::isfinite(s.frame_times[k]))
+        throw IoError(s.context + ": frames/time of frame " + std::to_string(k) + " is not a finite number");
+      if (k > 0 && s.frame_times[k] < s.frame_times[k - 1])
+        throw IoError(s.context + ": frames/time goes back at frame " + std::to_string(k) + " (" +
+                      std::to_string(s.frame_times[k]) + " s after " + std::to_string(s.frame_times[k - 1]) + " s)");
+    }
     s.check_frames("frames/position");
     s.check_frames("frames/velocity");
   }
@@ -140,9 +150,20 @@ Frame RunReader::frame(std::size_t index) const {
   };
   read_slab("frames/position", f.position);
   read_slab("frames/velocity", f.velocity);
-  for (const auto& p : f.position)
+  // A damaged file is refused, never drawn wrong: positions inside the box,
+  // velocities finite (they colour disks by speed and energy).
+  const auto where = [&](const char* name, std::size_t disk, const char* what) {
+    return IoError(s.context + ": " + name + " of frame " + std::to_string(index) + " holds " + what + " (disk " +
+                   std::to_string(disk) + ")");
+  };
+  for (std::size_t i = 0; i < f.position.size(); ++i) {
+    const auto& p = f.position[i];
     if (!(p[0] >= 0 && p[0] <= physics.width && p[1] >= 0 && p[1] <= physics.height))
-      throw IoError(s.context + ": frames/position of frame " + std::to_string(index) + " holds a disk outside the box");
+      throw where("frames/position", i, "a disk outside the box");
+  }
+  for (std::size_t i = 0; i < f.velocity.size(); ++i)
+    if (!std::isfinite(f.velocity[i][0]) || !std::isfinite(f.velocity[i][1]))
+      throw where("frames/velocity", i, "a velocity that is not finite");
   return f;
 }
 
