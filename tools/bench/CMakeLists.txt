@@ -12,3 +12,7 @@ add_executable(bench_tradeoffs_render bench_tradeoffs_render.cpp)
 target_link_libraries(bench_tradeoffs_render PRIVATE granmovie::render granmovie::io granmovie::temp_dir granmovie::warnings)
 add_executable(bench_checkpoint bench_checkpoint.cpp)
 target_link_libraries(bench_checkpoint PRIVATE granmovie::sim granmovie::scene granmovie::io granmovie::temp_dir granmovie::warnings)
+# The paper's scenes, read from the source tree wherever the benchmark is started.
+foreach(bench bench_movie bench_checkpoint)
+  target_compile_definitions(${bench} PRIVATE GRANMOVIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   std::printf("| scene | disks | state (MB) | save (ms) | write (ms) | read (ms) | restore (ms) | share of a run at 300 s |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const char* name : {"r0.99_T1", "r0.60_T1"}) {
-    const auto file = scene::load_scene_file(std::string("assets/scenes/paper/") + name + ".toml");
+    const auto file = scene::load_scene_file(std::string(GRANMOVIE_SOURCE_DIR "/assets/scenes/paper/") + name + ".toml");
     measure(name, file.physics, 2.5, repeat, dir);
   }
   for (const long long n : sizes) {

@@ -45,7 +45,7 @@ namespace {
 double seconds_since(clock_type::time_point t) { return std::chrono::duration<double>(clock_type::now() - t).count(); }
 
 sim::Scene clustering_scene(int frames) {
-  auto scene = scene::load_scene_file("assets/scenes/paper/r0.60_T1.toml").physics;
+  auto scene = scene::load_scene_file(GRANMOVIE_SOURCE_DIR "/assets/scenes/paper/r0.60_T1.toml").physics;
   scene.warmup = 1.0;
   scene.frame_interval = 0.02;
   scene.duration = 0.02 * (frames - 1);
@@ -233,7 +233,15 @@ int main(int argc, char** argv) {
   for (int k = 1; k < argc; ++k)
     if (!std::strcmp(argv[k], "--run")) return run_file_table(argc, argv);
   int frames = 60;
-  if (argc == 3 && !std::strcmp(argv[1], "--frames")) frames = std::atoi(argv[2]);
+  if (argc == 3 && !std::strcmp(argv[1], "--frames")) {
+    frames = std::atoi(argv[2]);
+  } else if (argc != 1) {
+    std::fprintf(stderr,
+                 "usage: bench_movie [--frames N]\n"
+                 "       bench_movie --run RUN.h5 [--presets a,b,...] [--crfs 18,23,...] [--tunes none,animation,...] "
+                 "[--gif-frames N]\n");
+    return 2;
+  }
   const auto scene = clustering_scene(frames);
   const granmovie::test::TempDir scratch("bench-movie");
   const auto path = scratch / "bench.mp4";
