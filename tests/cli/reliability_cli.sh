@@ -91,6 +91,24 @@ for name in species7 species_neg short rank3 claims; do
   [ ! -e "$work/$name.mp4" ] || fail "movie of $name.h5 left a complete-looking movie"
 done
 expect 2 "profiles/density is not \[species, bins\]" -- "$bin" profiles "$work/profile_shape.h5" --csv "$work/p.csv"
+# Outputs and options that would be ignored or misread are refused.
+expect 2 "should end in .png, not .jpg" -- "$bin" render "$work/r/run.h5" -o "$work/x.jpg"
+[ ! -e "$work/x.jpg" ] || fail "render wrote x.jpg"
+expect 2 "drawn on movie frames only" -- "$bin" render "$work/r/run.h5" -o "$work/x.png" --set output.overlay=both
+expect 2 "title has no part in them" -- "$bin" figure "$work/r/run.h5" -o "$work/f.png" --set title=x
+expect 2 "bogus not in" -- "$bin" movie "$work/r/run.h5" -o "$work/o.mp4" --overlay bogus
+[ ! -e "$work/x.png" ] && [ ! -e "$work/f.png" ] && [ -z "$(ls "$work" | grep '^o\.')" ] || fail "a refused command wrote a file"
+# figure --set changes every panel's look: coloured by speed (viridis), some pixels are far from
+# grey, as none of the species' black and grey figure is.
+colourful() {
+  MPLBACKEND=Agg $py -c "
+import sys, matplotlib.image as m
+a = m.imread(sys.argv[1])[..., :3]
+sys.exit(0 if (a.max(-1) - a.min(-1) > 0.25).any() else 1)" "$1"
+}
+"$bin" figure "$work/r/run.h5" "$work/r/run.h5" -o "$work/f.png" || fail "figure"
+"$bin" figure "$work/r/run.h5" "$work/r/run.h5" -o "$work/fs.png" --set render.color_by=speed || fail "figure --set"
+! colourful "$work/f.png" && colourful "$work/fs.png" || fail "figure --set render.color_by=speed did not colour the disks"
 # A run file cut short: its first bytes are HDF5's, the rest is missing.
 cp "$work/r/run.h5" "$work/cut.h5" && truncate -s $(($(stat -c %s "$work/r/run.h5") / 2)) "$work/cut.h5"
 expect 2 "cut.h5: starts as an HDF5 file but cannot be opened (truncated or damaged?)" -- "$bin" render "$work/cut.h5" -o "$work/cut.png"
@@ -131,7 +149,8 @@ mkdir "$work/full"
     --set limits.frames=1e6 ) 2>"$work/full.log"; code=$?
 [ $code -eq 2 ] || fail "a full disk exited $code: $(cat "$work/full.log")"
 # The system's reason, once (not followed by a guess at it).
-grep -q "can't write data (File too large); " "$work/full.log" || fail "full disk message: $(cat "$work/full.log")"
+grep -q "(File too large); " "$work/full.log" && ! grep -q "is the disk full" "$work/full.log" ||
+  fail "full disk message: $(cat "$work/full.log")"
 frames=$($py -c "import h5py; print(h5py.File('$work/full/run.h5.partial')['frames/time'].shape[0])") ||
   fail "the partial file of a full disk is not readable"
 [ "$frames" -gt 100 ] || fail "the partial file of a full disk holds $frames frames"

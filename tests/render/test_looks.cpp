@@ -166,7 +166,9 @@ TEST(ColorBy, ClusterSizeAndLabelsAcrossTheEdge) {
     EXPECT_TRUE(near_color(pixel_at(img, f, 256, 256, f.position[i][0], f.position[i][1]),
                            render::colormap_color(Colormap::Viridis, std::log(size[i]) / std::log(10.0))))
         << "disk " << i << " in a cluster of " << size[i];
-  // Labels: numbered by first disk, the lone disk grey.
+  // Labels: new clusters are numbered in the order of their groups (by first
+  // disk in the cell grid's order; these 6 disks make a grid of one cell, so
+  // disk order), the lone disk grey.
   s.cluster_colors = render::ClusterColors::Label;
   const auto labels = renderer().render(f, s);
   EXPECT_EQ(labels.width, 256);  // no colour bar for labels
@@ -175,7 +177,8 @@ TEST(ColorBy, ClusterSizeAndLabelsAcrossTheEdge) {
   for (std::size_t i = 0; i < f.size(); ++i)
     EXPECT_TRUE(near_color(pixel_at(labels, f, 256, 256, f.position[i][0], f.position[i][1]), expected[i])) << "disk " << i;
   // Through a sequence a cluster keeps its label: the chain breaks up, and
-  // the pair, now the first cluster in disk order, is still label 1.
+  // the pair, now the only cluster (which a fresh frame would label 0), is
+  // still label 1.
   render::FrameHistory history;
   render::Image a, b;
   renderer().render(f, s, a, &history);

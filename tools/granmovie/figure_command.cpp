@@ -32,6 +32,12 @@ int figure(const FigureOptions& o) {
   if (!o.labels.empty() && o.labels.size() != o.runs.size())
     throw UsageError(std::to_string(o.labels.size()) + " labels for " + std::to_string(o.runs.size()) + " runs");
   check_look_overrides(o.overrides, false);
+  for (const auto& set : o.overrides) {
+    const std::string key = set.substr(0, set.find('='));
+    if (key == "render.width" || key == "render.height" || key == "title")
+      throw UsageError("--set " + set + ": a figure's panels are --size wide (their height follows the box) and "
+                       "labelled by --labels; " + key + " has no part in them");
+  }
   render::Renderer renderer;
   std::vector<render::Image> panels;
   std::vector<std::string> labels;
@@ -61,8 +67,8 @@ Command add_figure_command(CLI::App& app) {
   cmd->add_option("--labels", o->labels, "One label per run (default: r = restitution)");
   cmd->add_option("--columns", o->columns, "Panels per row")->check(CLI::Range(1, 16));
   cmd->add_option("--size", o->size, "Panel width (px)")->check(CLI::Range(16, 8192));
-  cmd->add_option("--set", o->overrides, "Override a key of every panel's look: render.*, species.NAME.color, title, "
-                  "output.layout");
+  cmd->add_option("--set", o->overrides, "Override a key of every panel's look: render.* (but the size), "
+                  "species.NAME.color, output.layout");
   return [o] { return figure(*o); };
 }
 

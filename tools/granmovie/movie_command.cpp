@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <stdexcept>
 
 #include "commands.hpp"
@@ -45,22 +46,25 @@ int make_movie(const MovieOptions& o) {
     if (stop) break;
     try {
       movie.add(renderer, run.frame(k));
+    } catch (const std::bad_alloc&) {
+      throw;  // main says "out of memory" best
     } catch (const std::exception& e) {
       // A frame that cannot be read (a damaged file) or drawn: the movie so
-      // far is closed under its ".partial" name, and the message says so.
+      // far is closed under its ".partial" name, and the message says so;
+      // with no frame in it, nothing is left.
       line.clear();
       const auto frames = movie.frames();
+      auto partial = render::movie_partial_path(o.output);
       std::string kept;
       try {
-        const auto partial = movie.finish_partial();
-        if (frames > 0) {
-          kept = "; " + partial.string() + " plays the " + std::to_string(frames) + " frames before it";
-        } else {
-          std::error_code ignored;
-          std::filesystem::remove(partial, ignored);  // nothing to play
-        }
+        partial = movie.finish_partial();
+        if (frames > 0) kept = "; " + partial.string() + " plays the " + std::to_string(frames) + " frames before it";
       } catch (const std::exception& also) {
-        kept = "; closing the movie so far failed too: " + std::string(also.what());
+        if (frames > 0) kept = "; closing the movie of the frames before it failed too: " + std::string(also.what());
+      }
+      if (frames == 0) {
+        std::error_code ignored;
+        std::filesystem::remove(partial, ignored);
       }
       throw std::runtime_error(e.what() + kept);
     }

@@ -73,8 +73,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   long long version = 0;
   bool opened = false;
   try {
-    Handle file = file_handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), context,
-                              "starts as an HDF5 file but cannot be opened (truncated or damaged?)");
+    Handle file = file_handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), context, "cannot open");
     opened = true;
     if (H5Aexists(file, "format") > 0) format = read_string_attribute(file, "format", context);
     if (format != "granmovie-checkpoint") throw IoError(context + ": not a granmovie checkpoint");

@@ -12,7 +12,10 @@ namespace {
 // the system's reason where a level of the stack reports one: HDF5's file
 // driver writes "errno = 28, error message = 'No space left on device'",
 // which is what a user needs to read, several levels away from the top.
-std::string hdf5_message() {
+struct Hdf5Message {
+  std::string text, reason;  // the message (with the reason, if any), and the reason alone
+};
+Hdf5Message hdf5_message() {
   struct Found {
     std::string message, reason;
   } found;
@@ -34,7 +37,12 @@ std::string hdf5_message() {
   H5Eclear2(H5E_DEFAULT);
   std::string message = found.message.empty() ? "unknown HDF5 error" : found.message;
   if (!found.reason.empty() && message.find(found.reason) == std::string::npos) message += " (" + found.reason + ")";
-  return message;
+  return {message, found.reason};
+}
+
+[[noreturn]] void fail(const std::string& context, const std::string& what) {
+  const Hdf5Message m = hdf5_message();
+  throw IoError(context + ": " + what + ": " + m.text, m.reason);
 }
 
 }  // namespace
@@ -48,12 +56,12 @@ void quiet_errors() {
 }
 
 herr_t check(herr_t status, const std::string& context, const std::string& what) {
-  if (status < 0) throw IoError(context + ": " + what + ": " + hdf5_message());
+  if (status < 0) fail(context, what);
   return status;
 }
 
 hid_t check_id(hid_t id, const std::string& context, const std::string& what) {
-  if (id < 0) throw IoError(context + ": " + what + ": " + hdf5_message());
+  if (id < 0) fail(context, what);
   return id;
 }
 

@@ -1,6 +1,7 @@
 #include "granmovie/io/run_reader.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "granmovie/io/run_writer.hpp"
@@ -41,6 +42,15 @@ struct RunReader::Impl {
     }
   }
 };
+
+namespace {
+// A time as people read it, with the digits that tell two frames apart.
+std::string seconds(double t) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.9g s", t);
+  return text;
+}
+}  // namespace
 
 RunReader::RunReader(const std::filesystem::path& path, const std::vector<std::string>& overrides)
     : impl_(std::make_unique<Impl>()) {
@@ -90,7 +100,7 @@ RunReader::RunReader(const std::filesystem::path& path, const std::vector<std::s
         throw IoError(s.context + ": frames/time of frame " + std::to_string(k) + " is not a finite number");
       if (k > 0 && s.frame_times[k] < s.frame_times[k - 1])
         throw IoError(s.context + ": frames/time goes back at frame " + std::to_string(k) + " (" +
-                      std::to_string(s.frame_times[k]) + " s after " + std::to_string(s.frame_times[k - 1]) + " s)");
+                      seconds(s.frame_times[k]) + " after " + seconds(s.frame_times[k - 1]) + ")");
     }
     s.check_frames("frames/position");
     s.check_frames("frames/velocity");

@@ -194,12 +194,12 @@ void RunWriter::write_frame(const Frame& frame) {
     s.write(frame);
   } catch (const IoError& e) {
     s.broken = true;
-    // HDF5's message ends with the system's reason in parentheses when it
-    // has one ("No space left on device", "File too large"); without one, the
-    // likeliest is guessed.
-    const std::string what = e.what();
-    throw IoError(what + (what.ends_with(')') ? "" : " (is the disk full?)") + "; " + s.partial_path.string() +
-                  " keeps the " + std::to_string(s.frames) + " frames written before");
+    // The system's reason when HDF5 reported one ("No space left on device",
+    // "File too large", already in the message); without one, the likeliest
+    // is guessed.
+    throw IoError(std::string(e.what()) + (e.reason.empty() ? " (is the disk full?)" : "") + "; " +
+                      s.partial_path.string() + " keeps the " + std::to_string(s.frames) + " frames written before",
+                  e.reason);
   }
 }
 

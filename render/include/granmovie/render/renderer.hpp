@@ -125,9 +125,10 @@ class FrameHistory;
 // process: freed memory up to 64 MB stays in the heap, and blocks up to 32 MB
 // come from it (mallopt M_TRIM_THRESHOLD and M_MMAP_THRESHOLD), so that each
 // frame reuses the last one's buffers instead of mapping them afresh (1.3 to
-// 2 ms of a 3 ms frame of 1,296 disks). A program that sets GLIBC_TUNABLES
-// keeps its own settings; one that calls mallopt itself should do so after
-// making its first renderer.
+// 2 ms of a 3 ms frame of 1,296 disks). Any GLIBC_TUNABLES in the
+// environment, whatever it sets, turns this off (the program's own tuning
+// stands); a program that calls mallopt itself should do so after making its
+// first renderer.
 class Renderer {
  public:
   Renderer();  // throws RenderError if no OSMesa context can be made
