@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <new>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "figures.hpp"
@@ -63,13 +65,25 @@ int render_frames(const RenderOptions& o) {
     if (stop) return 128 + stop_signal();
     history.observe(run.frame(k), style);
   }
+  std::size_t written = 0;
   for (std::size_t k : which) {
     if (stop) {
       report("render", "stopped after " + std::to_string(k) + " of " + std::to_string(which.size()) + " frames");
       return 128 + stop_signal();
     }
     const auto path = o.all ? numbered(o.output, k) : std::filesystem::path(o.output);
-    write_snapshot(renderer, run.frame(k), style, run.scene().title, path, &history);
+    try {
+      write_snapshot(renderer, run.frame(k), style, run.scene().title, path, &history);
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception& e) {
+      // With --all, the frames before are complete images: say which.
+      if (written == 0) throw;
+      throw std::runtime_error(std::string(e.what()) + "; the " + std::to_string(written) + " frames before it (" +
+                               numbered(o.output, which.front()).string() + " to " +
+                               numbered(o.output, which[written - 1]).string() + ") were written");
+    }
+    ++written;
   }
   return 0;
 }
