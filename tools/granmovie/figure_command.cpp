@@ -31,13 +31,7 @@ std::string default_label(const scene::SceneFile& scene) {
 int figure(const FigureOptions& o) {
   if (!o.labels.empty() && o.labels.size() != o.runs.size())
     throw UsageError(std::to_string(o.labels.size()) + " labels for " + std::to_string(o.runs.size()) + " runs");
-  check_look_overrides(o.overrides, false);
-  for (const auto& set : o.overrides) {
-    const std::string key = set.substr(0, set.find('='));
-    if (key == "render.width" || key == "render.height" || key == "title")
-      throw UsageError("--set " + set + ": a figure's panels are --size wide (their height follows the box) and "
-                       "labelled by --labels; " + key + " has no part in them");
-  }
+  check_look_overrides(o.overrides, LookCommand::Figure);
   render::Renderer renderer;
   std::vector<render::Image> panels;
   std::vector<std::string> labels;

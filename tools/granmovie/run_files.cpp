@@ -8,7 +8,8 @@
 
 namespace granmovie::tools {
 
-void check_look_overrides(const std::vector<std::string>& overrides, bool movie) {
+void check_look_overrides(const std::vector<std::string>& overrides, LookCommand command) {
+  const bool movie = command == LookCommand::Movie;
   for (const auto& o : overrides) {
     const std::string key = o.substr(0, o.find('='));
     const bool caption = key == "output.overlay" || key == "output.overlay_position" || key == "output.overlay_opacity";
@@ -21,6 +22,9 @@ void check_look_overrides(const std::vector<std::string>& overrides, bool movie)
     if (caption && !movie)
       throw UsageError("--set " + o + ": the caption (output.overlay*) is drawn on movie frames only (granmovie "
                        "movie); a PNG keeps the time and title in its metadata");
+    if (command == LookCommand::Figure && (key == "render.width" || key == "render.height" || key == "title"))
+      throw UsageError("--set " + o + ": a figure's panels are --size wide (their height follows the box) and "
+                       "labelled by --labels; " + key + " has no part in them");
   }
 }
 
