@@ -149,8 +149,7 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
         }
         return;
       }
-      values.resize(n);
-      for (std::size_t i = 0; i < n; ++i) values[i] = clusters_.size[static_cast<std::size_t>(clusters_.group[i])];
+      values.resize(n);  // each disk's group's size: filled below, with its colour
       break;
     }
   }
@@ -164,15 +163,39 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
     lut[static_cast<std::size_t>(k)] = {c.r, c.g, c.b, 255};
   }
   const ColorScale scale = style.color_scale();
+  const auto color_at = [&lut, this, scale](double value) {
+    const double t = color_position(value, range, scale);
+    const double clamped = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);
+    return lut[static_cast<std::size_t>(std::min(255.0, std::floor(256.0 * clamped)))];
+  };
   // In two halves on two threads for large frames, as the values are.
   const bool two = n >= two_threads_from;
-  in_two_parts(two, [&, scale](int part) {
-    const auto [from, to] = part_of(part, n, two);
-    for (std::size_t i = from; i < to; ++i) {
-      const double t = color_position(values[i], range, scale);
-      const double clamped = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);
-      colors_[i] = lut[static_cast<std::size_t>(std::min(255.0, std::floor(256.0 * clamped)))];
+  if (style.color_by == ColorBy::Cluster) {
+    // Cluster sizes: a colour per group, not per disk (the log scale's
+    // logarithm was most of the colouring), and per size for the sizes most
+    // groups have (no more of them than the frame has disks: a small frame
+    // is not charged 4,096 logarithms).
+    std::array<std::array<std::uint8_t, 4>, 4096> by_size;
+    const std::size_t tabled = std::min(by_size.size(), n + 1);
+    for (std::size_t size = 0; size < tabled; ++size) by_size[size] = color_at(static_cast<double>(size));
+    group_colors_.resize(clusters_.size.size());
+    for (std::size_t g = 0; g < group_colors_.size(); ++g) {
+      const auto size = static_cast<std::size_t>(clusters_.size[g]);
+      group_colors_[g] = size < tabled ? by_size[size] : color_at(static_cast<double>(size));
     }
+    in_two_parts(two, [&](int part) {
+      const auto [from, to] = part_of(part, n, two);
+      for (std::size_t i = from; i < to; ++i) {
+        const auto g = static_cast<std::size_t>(clusters_.group[i]);
+        values[i] = clusters_.size[g];
+        colors_[i] = group_colors_[g];
+      }
+    });
+    return;
+  }
+  in_two_parts(two, [&](int part) {
+    const auto [from, to] = part_of(part, n, two);
+    for (std::size_t i = from; i < to; ++i) colors_[i] = color_at(values[i]);
   });
 }
 

@@ -69,7 +69,7 @@ struct DiskInstances {
  private:
   std::vector<Instance> large_;  // scratch, kept between frames
   bool by_disk_ = false;
-  std::vector<std::array<std::uint8_t, 4>> species_colors_, colors_;
+  std::vector<std::array<std::uint8_t, 4>> species_colors_, colors_, group_colors_;
   Clusters clusters_;
   std::vector<std::int64_t> labels_;  // without a history
   std::vector<double> scratch_;

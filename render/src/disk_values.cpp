@@ -29,6 +29,7 @@ struct CellGrid {
   std::size_t placed() const { return index.size(); }
   std::vector<std::uint32_t> cell;  // per disk (scratch)
   std::vector<double> sum, other_sum;  // per placed disk (scratch of local_area_fractions)
+  std::vector<std::uint64_t> contacts[2];                          // scratch of find_clusters
   std::vector<std::pair<std::uint32_t, std::uint32_t>> cross[2];  // scratch of find_clusters
   std::vector<std::int32_t> group_at;                             // per placed disk (scratch of find_clusters)
 
@@ -232,42 +233,54 @@ __attribute__((target_clones("avx2", "default"))) void add_near_weights(const Ce
     }
 }
 
-// The contacts of the cells in rows [row0, row1), united: disks k and j
-// (j after k, forward half) whose centres are nearer than a_k + a_j + gap
-// (the weights are the radii). A contact within [own_first, own_last), the
-// places of these rows, is united at once; one reaching past them (into the
-// next rows, another thread's) goes to `cross`, for later. 4 disks j at a
-// time, as above.
-__attribute__((target_clones("avx2", "default"))) void unite_contacts(
-    const CellGrid& g, int row0, int row1, double gap, std::uint32_t* parent, std::uint32_t own_first,
-    std::uint32_t own_last, std::vector<std::pair<std::uint32_t, std::uint32_t>>& cross) {
-  cross.clear();
-  // The arrays through pointers of their own: `cross` could alias the
+// The contacts of the cells in rows [row0, row1) into `contacts`: disks k
+// and j (j after k, forward half) whose centres are nearer than
+// a_k + a_j + gap (the weights are the radii), as k | j << 32. 4 disks j at a
+// time, as above, and without a branch: each lane's pair is stored and the
+// count moves on by whether it touches. Whether a pair touches is a coin
+// toss the predictor loses: branching on it, and uniting inside the scan,
+// cost 1.4 more mispredictions a disk than the local area fraction's scan
+// (cachegrind), most of the difference between the two. Returns how many;
+// `contacts` only grows (its size is its room).
+__attribute__((target_clones("avx2", "default"))) std::size_t find_contacts(const CellGrid& g, int row0, int row1,
+                                                                            double gap, std::vector<std::uint64_t>& contacts) {
+  // The arrays through pointers of their own: `contacts` could alias the
   // grid's for all the compiler knows, and it would reload them per disk.
   const double *x = g.x.data(), *z = g.z.data(), *radius = g.weight.data();
+  std::size_t found = 0;
   for (int cy = row0; cy < row1; ++cy)
     for (int cx = 0; cx < g.gx; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.gx) + static_cast<std::size_t>(cx);
       for (std::uint32_t k = g.start[c], end = g.start[c + 1]; k < end; ++k) {
         const double ak = radius[k] + gap, xk = x[k], zk = z[k];
         CellGrid::Run runs[5];
-        for (int r = 0, count = g.forward(cx, cy, k, runs); r < count; ++r) {
+        const int count = g.forward(cx, cy, k, runs);
+        // Room for every lane this disk's runs can store.
+        std::size_t most = found;
+        for (int r = 0; r < count; ++r) most += runs[r].last - runs[r].first + 4;
+        if (most > contacts.size()) contacts.resize(2 * most);
+        std::uint64_t* into = contacts.data();
+        for (int r = 0; r < count; ++r) {
           const auto [first, last, sx, sz] = runs[r];
           const double ox = sx - xk, oz = sz - zk;
           for (std::uint32_t j = first; j < last; j += 4) {
             const f64x4 dx = four(x + j) + ox, dz = four(z + j) + oz, reach = four(radius + j) + ak;
             const i64x4 touch = (dx * dx + dz * dz < reach * reach) & (std::int64_t{j} + lane_of < std::int64_t{last});
-            // One branch per 4 disks, most often not taken.
-            if ((touch[0] | touch[1] | touch[2] | touch[3]) == 0) continue;
-            for (std::uint32_t l = 0; l < 4; ++l) {
-              if (!touch[l]) continue;
-              if (const std::uint32_t m = j + l; m >= own_first && m < own_last) unite(parent, k, m);
-              else cross.emplace_back(k, m);
-            }
+            // A lane's mask is 0 or -1.
+            const std::uint64_t pair = k | std::uint64_t{j} << 32, next = std::uint64_t{1} << 32;
+            into[found] = pair;
+            found -= static_cast<std::size_t>(touch[0]);
+            into[found] = pair + next;
+            found -= static_cast<std::size_t>(touch[1]);
+            into[found] = pair + 2 * next;
+            found -= static_cast<std::size_t>(touch[2]);
+            into[found] = pair + 3 * next;
+            found -= static_cast<std::size_t>(touch[3]);
           }
         }
       }
     }
+  return found;
 }
 
 }  // namespace
@@ -342,8 +355,8 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
   CellGrid& g = grid;
   const std::size_t placed = g.placed();
   // The contacts, each pair once (in the disk's own cell the disks after it,
-  // and the forward half of the cells around), united as they are found, in
-  // the grid's order: on two threads each part unites within its own rows'
+  // and the forward half of the cells around), found and then united in the
+  // grid's order: on two threads each part unites within its own rows'
   // places, and the few contacts between the parts are united after. The
   // groups do not depend on the order of the unions.
   thread_local std::vector<std::uint32_t> sets;
@@ -355,7 +368,16 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
                             : static_cast<std::uint32_t>(placed);
   over_rows(g, two, [&g, gap, parent, split, placed](int row0, int row1, int part) {
     const std::uint32_t first = part == 0 ? 0 : split, last = part == 0 ? split : static_cast<std::uint32_t>(placed);
-    unite_contacts(g, row0, row1, gap, parent, first, last, g.cross[part]);
+    std::vector<std::uint64_t>& contacts = g.contacts[part];
+    auto& cross = g.cross[part];
+    const std::size_t found = find_contacts(g, row0, row1, gap, contacts);
+    cross.clear();
+    for (std::size_t c = 0; c < found; ++c) {
+      const std::uint64_t pair = contacts[c];
+      const auto k = static_cast<std::uint32_t>(pair), m = static_cast<std::uint32_t>(pair >> 32);
+      if (m >= first && m < last) unite(parent, k, m);  // a contact reaching past these rows: after the join
+      else cross.emplace_back(k, m);
+    }
   });
   for (int part = 0; part < (halves ? 2 : 1); ++part)
     for (const auto& [k, j] : g.cross[part]) unite(parent, k, j);
