@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -110,7 +111,7 @@ void check_frame(const Frame& frame) {
                         std::to_string(species) + " species)");
 }
 
-void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, HistoryState* history) {
+void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, HistoryState* history, bool two_threads) {
   species_colors_.clear();
   for (std::size_t k = 0; k < frame.species_radius.size(); ++k) {
     const Rgb c = style.color_of(k);
@@ -125,28 +126,39 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
   }
   const std::size_t n = frame.size();
   colors_.resize(n);
+  // Two threads for large frames, when the caller has no use for the other.
+  const std::size_t two_from = two_threads ? two_threads_from : std::numeric_limits<std::size_t>::max();
+  const bool two = n >= two_from;
   switch (style.color_by) {
     case ColorBy::Species: break;
     case ColorBy::Speed: speeds(frame, values); break;
     case ColorBy::KineticEnergy: kinetic_energies(frame, values); break;
     case ColorBy::LocalAreaFraction:
-      local_area_fractions(frame, style.neighbourhood.value_or(4.0 * largest), values);
+      local_area_fractions(frame, style.neighbourhood.value_or(4.0 * largest), values, two_from);
       break;
     case ColorBy::Cluster: {
-      find_clusters(frame, style.cluster_gap.value_or(0.1 * smallest), clusters_);
+      find_clusters(frame, style.cluster_gap.value_or(0.1 * smallest), clusters_, two_from);
       if (style.by_label()) {
         // Labels carried from the history's last frame (none: numbered afresh).
         std::vector<std::int64_t>& labels = history ? history->labels : labels_;
         std::int64_t fresh = 0;
         std::int64_t& next = history ? history->next_label : fresh;
         if (!history) labels.clear();
-        match_labels(clusters_, labels, next);
-        values.assign(n, std::numeric_limits<double>::quiet_NaN());
-        for (std::size_t i = 0; i < n; ++i) {
-          const Rgb c = labels[i] < 0 ? unclustered_color : label_color(labels[i]);
-          colors_[i] = {c.r, c.g, c.b, 255};
-          if (labels[i] >= 0) values[i] = static_cast<double>(labels[i]);
+        match_labels(clusters_, labels, next, group_labels_);
+        // A colour per group, as for sizes below.
+        group_colors_.resize(group_labels_.size());
+        for (std::size_t g = 0; g < group_colors_.size(); ++g) {
+          const Rgb c = group_labels_[g] < 0 ? unclustered_color : label_color(group_labels_[g]);
+          group_colors_[g] = {c.r, c.g, c.b, 255};
         }
+        values.resize(n);
+        in_two_parts(two, [&](int part) {
+          const auto [from, to] = part_of(part, n, two);
+          for (std::size_t i = from; i < to; ++i) {
+            colors_[i] = group_colors_[static_cast<std::size_t>(clusters_.group[i])];
+            values[i] = labels[i] < 0 ? std::numeric_limits<double>::quiet_NaN() : static_cast<double>(labels[i]);
+          }
+        });
         return;
       }
       values.resize(n);  // each disk's group's size: filled below, with its colour
@@ -168,8 +180,6 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
     const double clamped = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);
     return lut[static_cast<std::size_t>(std::min(255.0, std::floor(256.0 * clamped)))];
   };
-  // In two halves on two threads for large frames, as the values are.
-  const bool two = n >= two_threads_from;
   if (style.color_by == ColorBy::Cluster) {
     // Cluster sizes: a colour per group, not per disk (the log scale's
     // logarithm was most of the colouring), and per size for the sizes most
@@ -202,6 +212,26 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
 void DiskInstances::build(const Frame& frame, const RenderStyle& style, float max_point_size, HistoryState* history) {
   check_frame(frame);
   pick_colors(frame, style, history);
+  build_geometry(frame, style, max_point_size, false);
+}
+
+bool DiskInstances::colors_alongside(const Frame& frame, const RenderStyle& style) {
+  return style.by_property() && frame.size() >= two_threads_from;
+}
+
+void DiskInstances::paint(std::size_t from) {
+  const std::size_t count = disk_count_ > from ? disk_count_ - from : 0;
+  const bool two = count >= two_threads_from;
+  in_two_parts(two, [&](int part) {
+    const auto [first, last] = part_of(part, count, two);
+    for (std::size_t k = from + first; k < from + last; ++k) {
+      const std::uint32_t owner = owner_of(instances[k].rgba);
+      std::memcpy(instances[k].rgba, colors_[owner].data(), 4);
+    }
+  });
+}
+
+void DiskInstances::build_geometry(const Frame& frame, const RenderStyle& style, float max_point_size, bool owners) {
   instances.clear();
   instances.reserve(frame.size() + frame.size() / 8 + 16);
   const double w = style.width, h = style.height;
@@ -217,7 +247,13 @@ void DiskInstances::build(const Frame& frame, const RenderStyle& style, float ma
     const double x = (frame.position[i][0] - view.x0) * sx, z = (frame.position[i][1] - view.z0) * sy;
     if (!std::isfinite(x) || !std::isfinite(z)) continue;  // nothing to draw (a damaged file)
     const double r = frame.radius(i) * sr;
-    const auto c = color_of(frame, i);
+    std::array<std::uint8_t, 4> c;
+    if (owners) {
+      const auto owner = static_cast<std::uint32_t>(i);
+      std::memcpy(c.data(), &owner, 4);
+    } else {
+      c = color_of(frame, i);
+    }
     const double reach = r + 1.0;  // the anti-aliased edge reaches one pixel further
     // Periodic copies on every side the disk (or its edge) touches, and in
     // every image of the box the view holds.
@@ -239,6 +275,7 @@ void DiskInstances::build(const Frame& frame, const RenderStyle& style, float ma
   point_count = instances.size();
   instances.insert(instances.end(), large_.begin(), large_.end());
   large_.clear();
+  disk_count_ = instances.size();
   if (style.reservoir_width > 0) {
     const double half = 0.5 * style.reservoir_width;
     for (double z_line : frame.reservoir_z) {

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "disk_values.hpp"
@@ -57,8 +58,28 @@ struct DiskInstances {
   // (px). With a history: its colour range and cluster labels are used and
   // kept (the frame is taken in by the caller, HistoryState::done).
   void build(const Frame& frame, const RenderStyle& style, float max_point_size, HistoryState* history = nullptr);
-  // Only each disk's colour (into colors_), as build picks it.
-  void pick_colors(const Frame& frame, const RenderStyle& style, HistoryState* history);
+  // Only each disk's colour (into colors_), as build picks it; with
+  // two_threads, large frames' values take two threads.
+  void pick_colors(const Frame& frame, const RenderStyle& style, HistoryState* history, bool two_threads = true);
+  // Only the instances (of a checked frame), as build makes them: each
+  // disk's colour as pick_colors gave it, or with owners its index in the
+  // frame in place of its colour (owner_of reads it back), for paint.
+  void build_geometry(const Frame& frame, const RenderStyle& style, float max_point_size, bool owners);
+  // Whether build's two steps are worth taking apart, on two threads (the
+  // geometry and what is made of it alongside the colours): frames large
+  // enough for two threads, coloured by a property, whose values of 10^6
+  // disks take about as long on one thread as the geometry and its sort.
+  static bool colors_alongside(const Frame& frame, const RenderStyle& style);
+  // The disk instances from index `from` on, built with owners, take their
+  // owners' colours (pick_colors done).
+  void paint(std::size_t from);
+  static std::uint32_t owner_of(const std::uint8_t (&rgba)[4]) {
+    std::uint32_t owner;
+    std::memcpy(&owner, rgba, 4);
+    return owner;
+  }
+  // The colour pick_colors gave disk `owner` of a frame coloured by a property.
+  const std::array<std::uint8_t, 4>& color_of_owner(std::uint32_t owner) const { return colors_[owner]; }
   // The farthest any point-sprite disk reaches (radius + the 1 px edge), px.
   float max_sprite_reach() const;
   // The colour build gave disk i (RGBA).
@@ -68,10 +89,12 @@ struct DiskInstances {
 
  private:
   std::vector<Instance> large_;  // scratch, kept between frames
+  std::size_t disk_count_ = 0;   // instances of disks (the bands follow)
   bool by_disk_ = false;
   std::vector<std::array<std::uint8_t, 4>> species_colors_, colors_, group_colors_;
   Clusters clusters_;
   std::vector<std::int64_t> labels_;  // without a history
+  std::vector<std::int64_t> group_labels_;
   std::vector<double> scratch_;
 };
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 #include <tuple>
+#include <type_traits>
 
 #include "granmovie/render/error.hpp"
 
@@ -415,33 +416,57 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
   }
 }
 
-void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, std::int64_t& next_label) {
+void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, std::int64_t& next_label,
+                  std::vector<std::int64_t>& group_label) {
   const std::size_t n = clusters.group.size(), groups = clusters.size.size();
   const bool had = labels.size() == n;
-  // (group, previous label) for every disk of a cluster that had a label.
-  std::vector<std::pair<std::int32_t, std::int64_t>> pairs;
-  if (had)
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::int32_t g = clusters.group[i];
-      if (clusters.size[static_cast<std::size_t>(g)] >= 2 && labels[i] >= 0) pairs.emplace_back(g, labels[i]);
-    }
-  std::sort(pairs.begin(), pairs.end());
-  struct Candidate {
-    std::int64_t overlap, label;
-    std::int32_t group;
+  // Kept from frame to frame, as the grids are: at 10^6 disks these are tens
+  // of MB, which fresh vectors would page-fault in again each frame.
+  thread_local struct {
+    std::vector<std::uint32_t> end;    // per group: one past its last previous label in `held`
+    std::vector<std::int64_t> held;    // the previous labels of each cluster's disks, group by group
+    std::vector<char> taken;
+    struct Candidate {
+      std::int64_t overlap, label;
+      std::int32_t group;
+    };
+    std::vector<Candidate> candidates;
+  } scratch;
+  auto& [end, held, taken, candidates] = scratch;
+  // The previous label of every disk of a cluster that had one, by group (a
+  // counting sort: each group's disks are few, and a sort of all of them by
+  // (group, label) took most of the time at 10^6 disks).
+  end.assign(groups + 1, 0);
+  const auto counted = [&](std::size_t i) {
+    const auto g = static_cast<std::size_t>(clusters.group[i]);
+    return clusters.size[g] >= 2 && labels[i] >= 0;
   };
-  std::vector<Candidate> candidates;
-  for (std::size_t k = 0; k < pairs.size();) {
-    std::size_t end = k;
-    while (end < pairs.size() && pairs[end] == pairs[k]) ++end;
-    candidates.push_back({static_cast<std::int64_t>(end - k), pairs[k].second, pairs[k].first});
-    k = end;
+  if (had)
+    for (std::size_t i = 0; i < n; ++i)
+      if (counted(i)) ++end[static_cast<std::size_t>(clusters.group[i]) + 1];
+  for (std::size_t g = 1; g <= groups; ++g) end[g] += end[g - 1];
+  held.resize(end[groups]);
+  if (had)  // each group's entry moves from its first place to one past its last
+    for (std::size_t i = 0; i < n; ++i)
+      if (counted(i)) held[end[static_cast<std::size_t>(clusters.group[i])]++] = labels[i];
+  // (overlap, label, group): a group's previous labels and how many of its
+  // disks had each, groups in order and each group's labels in order.
+  candidates.clear();
+  for (std::size_t g = 0, first = 0; g < groups; first = end[g], ++g) {
+    const auto from = held.begin() + static_cast<std::ptrdiff_t>(first), to = held.begin() + end[g];
+    std::sort(from, to);
+    for (auto k = from; k != to;) {
+      const auto run_end = std::find_if(k, to, [&](std::int64_t label) { return label != *k; });
+      candidates.push_back({run_end - k, *k, static_cast<std::int32_t>(g)});
+      k = run_end;
+    }
   }
+  using Candidate = std::remove_reference_t<decltype(candidates)>::value_type;
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
     return std::tie(b.overlap, a.label, a.group) < std::tie(a.overlap, b.label, b.group);
   });
-  std::vector<std::int64_t> group_label(groups, -1);
-  std::vector<char> taken(static_cast<std::size_t>(std::max<std::int64_t>(next_label, 0)), 0);  // labels below next_label
+  group_label.assign(groups, -1);
+  taken.assign(static_cast<std::size_t>(std::max<std::int64_t>(next_label, 0)), 0);  // labels below next_label
   for (const Candidate& c : candidates) {
     if (group_label[static_cast<std::size_t>(c.group)] >= 0) continue;
     if (c.label >= next_label || taken[static_cast<std::size_t>(c.label)]) continue;

@@ -84,7 +84,8 @@ void find_clusters(const Frame& frame, double gap, Clusters& out, std::size_t tw
 // disks with (the largest overlaps served first; a label goes to one group
 // only), or a new label (next_label, counted up). Disks alone get -1.
 // `labels` holds the previous frame's label per disk on entry (empty: none)
-// and this frame's on return.
-void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, std::int64_t& next_label);
+// and this frame's on return; `group_labels` gets each group's.
+void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, std::int64_t& next_label,
+                  std::vector<std::int64_t>& group_labels);
 
 }  // namespace granmovie::render::detail

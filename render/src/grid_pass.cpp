@@ -65,19 +65,31 @@ void GridPass::destroy() {
   vao_ = program_ = 0;
 }
 
-void GridPass::draw(const DiskInstances& instances, const RenderStyle& style, float reach) {
+void GridPass::sort(const DiskInstances& instances, const RenderStyle& style, float reach) {
   // Cells as large as the largest reach: a disk can touch only pixels of its
   // cell and the 8 around it. (Cells half as large, searched 2 cells around,
   // were measured 25 % slower at 10^6 disks.)
-  const float cell = std::max(1.0f, reach);
-  const int gx = std::max(1, static_cast<int>(std::ceil(static_cast<float>(style.width) / cell)));
-  const int gy = std::max(1, static_cast<int>(std::ceil(static_cast<float>(style.height) / cell)));
-  sort_into_cells(instances, cell, gx, gy, sorted_, scratch_, cell_starts_);
+  cell_ = std::max(1.0f, reach);
+  gx_ = std::max(1, static_cast<int>(std::ceil(static_cast<float>(style.width) / cell_)));
+  gy_ = std::max(1, static_cast<int>(std::ceil(static_cast<float>(style.height) / cell_)));
+  sort_into_cells(instances, cell_, gx_, gy_, sorted_, scratch_, cell_starts_);
+}
+
+void GridPass::paint(const DiskInstances& instances) {
+  const bool two = sorted_.size() >= two_threads_from;
+  in_two_parts(two, [&](int part) {
+    const auto [first, last] = part_of(part, sorted_.size(), two);
+    for (std::size_t k = first; k < last; ++k)
+      std::memcpy(&sorted_[k].rgba, instances.color_of_owner(sorted_[k].rgba).data(), 4);
+  });
+}
+
+void GridPass::draw(const RenderStyle& style) {
   disks_.upload(sorted_, GL_RGBA32UI, GL_TEXTURE0);
   starts_.upload(cell_starts_, GL_R32I, GL_TEXTURE1);
   glUseProgram(program_);
-  glUniform2i(grid_uniform_, gx, gy);
-  glUniform1f(cell_uniform_, cell);
+  glUniform2i(grid_uniform_, gx_, gy_);
+  glUniform1f(cell_uniform_, cell_);
   glUniform1i(antialias_uniform_, style.antialias ? 1 : 0);
   glBindVertexArray(vao_);
   glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied

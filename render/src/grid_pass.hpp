@@ -35,12 +35,20 @@ class GridPass {
  public:
   void create();   // with a context current
   void destroy();  // with the same context current
-  // The sprite disks of `instances`, the farthest reaching `reach` px, into
-  // the bound framebuffer of style's size. Leaves blending premultiplied.
-  void draw(const DiskInstances& instances, const RenderStyle& style, float reach);
+  // The sprite disks of `instances`, the farthest reaching `reach` px, in
+  // an image of style's size, sorted by cell for draw. No GL: on any thread.
+  void sort(const DiskInstances& instances, const RenderStyle& style, float reach);
+  // The sorted disks take their owners' colours, for instances built with
+  // owners (DiskInstances::build_geometry) and painted since.
+  void paint(const DiskInstances& instances);
+  // The sorted disks into the bound framebuffer of style's size. Leaves
+  // blending premultiplied.
+  void draw(const RenderStyle& style);
 
  private:
   GLuint program_ = 0, vao_ = 0;
+  float cell_ = 1;
+  int gx_ = 1, gy_ = 1;
   GLint grid_uniform_ = -1, cell_uniform_ = -1, antialias_uniform_ = -1;
   TextureBuffer disks_, starts_;
   std::vector<GridDisk> sorted_, scratch_;

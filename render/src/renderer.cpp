@@ -133,7 +133,31 @@ struct Renderer::Impl {
       throw RenderError("renderer: image size " + std::to_string(style.width) + "x" + std::to_string(style.height) +
                         " is outside 1 to " + std::to_string(max_image_side) + " px");
     const detail::PageLayout layout = detail::page_layout(style, page.fonts());
-    disks.build(frame, style, max_point_size, history);
+    detail::check_frame(frame);
+    // The instances, and with the grid pass its sort: what the frame's
+    // geometry gives, on one thread at a time (GridPass::sort).
+    bool gather = false;
+    const auto geometry = [&](bool owners) {
+      disks.build_geometry(frame, style, max_point_size, owners);
+      const float reach = disks.max_sprite_reach();
+      gather = disks.point_count > 0 && use_grid(style, reach);
+      if (gather) grid.sort(disks, style, reach);
+    };
+    if (detail::DiskInstances::colors_alongside(frame, style)) {
+      // The values coloured by on this thread (it keeps their scratch from
+      // frame to frame), the geometry meanwhile on another, each disk's
+      // index standing in for its colour until both are done: the values of
+      // 10^6 disks take about as long as the geometry (tools/bench/bench_render).
+      detail::in_two_parts(true, [&](int part) {
+        if (part == 0) geometry(true);
+        else disks.pick_colors(frame, style, history, false);
+      });
+      disks.paint(gather ? disks.point_count : 0);  // with the grid pass, its sorted copy holds the points' colours
+      if (gather) grid.paint(disks);
+    } else {
+      disks.pick_colors(frame, style, history);
+      geometry(false);
+    }
     context.bind(1, 1);  // another renderer on this thread may have made its own context current
     bind_target(style.width, style.height);
     glViewport(0, 0, style.width, style.height);
@@ -147,10 +171,8 @@ struct Renderer::Impl {
     glClear(GL_COLOR_BUFFER_BIT);
     const auto& instances = disks.instances;
     const std::size_t points = disks.point_count;
-    const float reach = disks.max_sprite_reach();
-    const bool gather = points > 0 && use_grid(style, reach);
     if (gather) {
-      grid.draw(disks, style, reach);
+      grid.draw(style);
       over();
     }
     glUseProgram(program);
@@ -158,8 +180,10 @@ struct Renderer::Impl {
     glUniform1i(antialias_uniform, style.antialias ? 1 : 0);
     glBindVertexArray(vao);
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)), instances.data(),
-                 GL_STREAM_DRAW);
+    // With the grid pass, only the quads after the points are drawn from here.
+    const std::size_t uploaded_from = gather ? points : 0;
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>((instances.size() - uploaded_from) * sizeof(Instance)),
+                 instances.data() + uploaded_from, GL_STREAM_DRAW);
     glEnable(GL_PROGRAM_POINT_SIZE);
     if (points > 0 && !gather) {
       glUniform1i(points_uniform, 1);
@@ -170,7 +194,7 @@ struct Renderer::Impl {
       glUniform1i(points_uniform, 0);
       for (GLuint k = 0; k < 3; ++k) glVertexAttribDivisor(k, 1);
       glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances.size() - points),
-                                        static_cast<GLuint>(points));
+                                        static_cast<GLuint>(points - uploaded_from));
     }
     image.width = layout.width;
     image.height = layout.height;

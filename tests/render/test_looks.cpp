@@ -18,6 +18,7 @@
 #include "granmovie/render/look.hpp"
 #include "granmovie/render/png_file.hpp"
 #include "granmovie/render/renderer.hpp"
+#include "disk_values.hpp"
 #include "page.hpp"
 #include "profiles.hpp"
 
@@ -143,6 +144,41 @@ TEST(ColorBy, LocalAreaFractionCountsDisksWithinTheNeighbourhoodAcrossEdges) {
     EXPECT_TRUE(near_color(pixel_at(img, f, 256, 256, f.position[i][0], f.position[i][1]),
                            render::colormap_color(Colormap::Viridis, expected[i] / 0.3)))
         << "disk " << i << ": area fraction " << expected[i];
+}
+
+// Frames large enough that the colours are picked on one thread while the
+// instances are built on another, each disk's index standing in for its
+// colour until both are done: every disk still gets its own colour, drawn by
+// the grid pass (1024 px: 1.5 px disks) and by sprites (2048 px: 3 px).
+TEST(ColorBy, LargeFramesGiveEveryDiskItsOwnColour) {
+  constexpr int side = 256;  // disks a side, 4 px apart at 1024 px, at pixel centres
+  static_assert(side * side >= render::detail::two_threads_from);
+  Frame f;
+  f.box = {1.0, 1.0};
+  f.species_radius = {1.5 / 1024};
+  f.species_mass = {1.0};
+  std::vector<double> speed;
+  for (int row = 0; row < side; ++row)
+    for (int col = 0; col < side; ++col) {
+      const double v = ((row * side + col) * 7919 % 256 + 0.5) / 256;  // scattered, one per colormap entry
+      add(f, (4 * col + 2.5) / 1024, (4 * row + 2.5) / 1024, 0, v, 0);
+      speed.push_back(v);
+    }
+  for (const int w : {1024, 2048}) {
+    auto s = style(w, w);
+    s.color_by = ColorBy::Speed;
+    s.range = std::array<double, 2>{0, 1};
+    s.colorbar = false;
+    const auto img = renderer().render(f, s);
+    int wrong = 0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (!near_color(pixel_at(img, f, w, w, f.position[i][0], f.position[i][1]),
+                      render::colormap_color(Colormap::Viridis, speed[i])) && ++wrong <= 5)
+        ADD_FAILURE() << w << " px: disk " << i << ": "
+                      << near_color(pixel_at(img, f, w, w, f.position[i][0], f.position[i][1]),
+                                    render::colormap_color(Colormap::Viridis, speed[i])).message();
+    EXPECT_EQ(wrong, 0) << "of " << f.size() << " disks at " << w << " px";
+  }
 }
 
 TEST(ColorBy, ClusterSizeAndLabelsAcrossTheEdge) {
