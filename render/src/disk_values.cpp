@@ -430,9 +430,9 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
       std::int64_t overlap, label;
       std::int32_t group;
     };
-    std::vector<Candidate> candidates;
+    std::vector<Candidate> candidates, contested;
   } scratch;
-  auto& [end, held, taken, candidates] = scratch;
+  auto& [end, held, taken, candidates, contested] = scratch;
   // The previous label of every disk of a cluster that had one, by group (a
   // counting sort: each group's disks are few, and a sort of all of them by
   // (group, label) took most of the time at 10^6 disks).
@@ -461,13 +461,33 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
       k = run_end;
     }
   }
+  // A group whose disks had one label, which no other group's disks had,
+  // takes it: served in any order, it would find both free. Only the others
+  // are served in order (most of a frame's groups are the first kind, and
+  // sorting them all was a third of the time at 10^6 disks).
+  group_label.assign(groups, -1);
+  const auto labels_below_next = static_cast<std::size_t>(std::max<std::int64_t>(next_label, 0));
+  taken.assign(labels_below_next, 0);  // first how many groups want a label (up to 2), then whether it is taken
+  for (const auto& c : candidates)
+    if (c.label < next_label) taken[static_cast<std::size_t>(c.label)] = std::min(taken[static_cast<std::size_t>(c.label)] + 1, 2);
+  contested.clear();
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const auto& c = candidates[k];
+    const bool alone = (k == 0 || candidates[k - 1].group != c.group) &&
+                       (k + 1 == candidates.size() || candidates[k + 1].group != c.group);
+    if (alone && c.label < next_label && taken[static_cast<std::size_t>(c.label)] == 1)
+      group_label[static_cast<std::size_t>(c.group)] = c.label;
+    else
+      contested.push_back(c);
+  }
   using Candidate = std::remove_reference_t<decltype(candidates)>::value_type;
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+  std::sort(contested.begin(), contested.end(), [](const Candidate& a, const Candidate& b) {
     return std::tie(b.overlap, a.label, a.group) < std::tie(a.overlap, b.label, b.group);
   });
-  group_label.assign(groups, -1);
-  taken.assign(static_cast<std::size_t>(std::max<std::int64_t>(next_label, 0)), 0);  // labels below next_label
-  for (const Candidate& c : candidates) {
+  std::fill(taken.begin(), taken.end(), 0);
+  for (std::size_t g = 0; g < groups; ++g)
+    if (group_label[g] >= 0) taken[static_cast<std::size_t>(group_label[g])] = 1;
+  for (const Candidate& c : contested) {
     if (group_label[static_cast<std::size_t>(c.group)] >= 0) continue;
     if (c.label >= next_label || taken[static_cast<std::size_t>(c.label)]) continue;
     group_label[static_cast<std::size_t>(c.group)] = c.label;
