@@ -272,10 +272,15 @@ PanelAxes take_in_profiles(const Frame& frame, const RenderStyle& style, History
   return axes;
 }
 
-void PageDecorator::draw(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame,
-                         const DiskInstances& disks, HistoryState* history) {
-  const bool inside_caption = style.overlay != Overlay::None && style.overlay_position != OverlayPosition::Margin;
-  if (layout.width == layout.box.width && layout.height == layout.box.height && !inside_caption) return;
+bool has_margins(const PageLayout& layout) { return layout.width != layout.box.width || layout.height != layout.box.height; }
+
+void PageDecorator::draw_over_box(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame) {
+  if (style.overlay_position != OverlayPosition::Margin) draw_caption(page, layout, style, frame);
+}
+
+void PageDecorator::draw_margins(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame,
+                                 const DiskInstances& disks, HistoryState* history) {
+  if (!has_margins(layout)) return;
   // The margins, white: above the box, beside it, below it; but not where the
   // colour bar (beside the box) and the panel (beside it and below) are
   // drawn, as images of their whole areas.
@@ -286,7 +291,7 @@ void PageDecorator::draw(Image& page, const PageLayout& layout, const RenderStyl
   fill(page, {0, layout.box.y + layout.box.height, below_end, layout.height - layout.box.y - layout.box.height}, white);
   if (!layout.colorbar.empty()) draw_colorbar(page, layout, style, disks.range);
   if (!layout.panel.empty()) draw_panel(page, layout, style, frame, history);
-  draw_caption(page, layout, style, frame);
+  if (style.overlay_position == OverlayPosition::Margin) draw_caption(page, layout, style, frame);
 }
 
 void PageDecorator::draw_colorbar(Image& page, const PageLayout& layout, const RenderStyle& style,

@@ -87,13 +87,20 @@ struct PanelAxes {
 PanelAxes take_in_profiles(const Frame& frame, const RenderStyle& style, HistoryState* history, ProfileSums& frame_sums,
                            ProfileSums& mean_sums);
 
+// Whether the page is larger than its box area.
+bool has_margins(const PageLayout& layout);
+
 // Draws the margins of a rendered page: white, then the colour bar (for the
 // range the disks were coloured with), the profiles panel (this frame's
 // profiles and the history's running mean) and the caption.
 class PageDecorator {
  public:
-  void draw(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame,
-            const DiskInstances& disks, HistoryState* history);
+  // In two steps: everything outside the box area (which may be drawn while
+  // the box is, on another thread: they share no pixel), then what is drawn
+  // over the box (the caption in a corner), once the box is there.
+  void draw_margins(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame,
+                    const DiskInstances& disks, HistoryState* history);
+  void draw_over_box(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame);
   Fonts& fonts() { return fonts_; }
 
  private:

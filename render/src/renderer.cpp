@@ -158,6 +158,25 @@ struct Renderer::Impl {
       disks.pick_colors(frame, style, history);
       geometry(false);
     }
+    image.width = layout.width;
+    image.height = layout.height;
+    image.rgba.resize(static_cast<std::size_t>(layout.width) * static_cast<std::size_t>(layout.height) * 4);
+    // The profiles panel (a copy of its fixed part and the curves: 0.5 ms of
+    // a 1,296-disk frame of 3) drawn on another thread while the box is
+    // drawn and read into its place: they share no pixel.
+    const bool beside = !layout.panel.empty();
+    detail::in_two_parts(beside, [&](int part) {
+      if (beside && part == 0) page.draw_margins(image, layout, style, frame, disks, history);
+      else draw_box(style, layout, gather, image);
+    });
+    if (!beside) page.draw_margins(image, layout, style, frame, disks, history);
+    page.draw_over_box(image, layout, style, frame);
+    if (history) history->done(frame);
+  }
+
+  // The disks (instances built, and sorted for the grid pass when gather)
+  // drawn into the box area of `image` (sized for the page).
+  void draw_box(const RenderStyle& style, const detail::PageLayout& layout, bool gather, Image& image) {
     context.bind(1, 1);  // another renderer on this thread may have made its own context current
     bind_target(style.width, style.height);
     glViewport(0, 0, style.width, style.height);
@@ -196,9 +215,6 @@ struct Renderer::Impl {
       glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances.size() - points),
                                         static_cast<GLuint>(points - uploaded_from));
     }
-    image.width = layout.width;
-    image.height = layout.height;
-    image.rgba.resize(static_cast<std::size_t>(layout.width) * static_cast<std::size_t>(layout.height) * 4);
     // The box area straight into its place on the page, rows of the page's width.
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glPixelStorei(GL_PACK_ROW_LENGTH, layout.width == style.width ? 0 : layout.width);
@@ -208,8 +224,6 @@ struct Renderer::Impl {
     glPixelStorei(GL_PACK_ROW_LENGTH, 0);
     if (const GLenum error = glGetError(); error != GL_NO_ERROR)
       throw RenderError("renderer: OpenGL error " + std::to_string(error));
-    page.draw(image, layout, style, frame, disks, history);
-    if (history) history->done(frame);
   }
 };
 
