@@ -1,6 +1,8 @@
 #include "disk_instances.hpp"
 
 #include <algorithm>
+#include <cassert>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -216,7 +218,8 @@ void DiskInstances::build(const Frame& frame, const RenderStyle& style, float ma
 }
 
 bool DiskInstances::colors_alongside(const Frame& frame, const RenderStyle& style) {
-  return style.by_property() && frame.size() >= two_threads_from;
+  // (An owner is 4 bytes.)
+  return style.by_property() && frame.size() >= two_threads_from && frame.size() <= UINT32_MAX;
 }
 
 void DiskInstances::paint(std::size_t from) {
@@ -226,6 +229,7 @@ void DiskInstances::paint(std::size_t from) {
     const auto [first, last] = part_of(part, count, two);
     for (std::size_t k = from + first; k < from + last; ++k) {
       const std::uint32_t owner = owner_of(instances[k].rgba);
+      assert(owner < colors_.size());  // built with owners, not painted yet
       std::memcpy(instances[k].rgba, colors_[owner].data(), 4);
     }
   });

@@ -11,6 +11,7 @@
 // colours by; both disk passes draw what this gives them.
 
 #include <array>
+#include <cassert>
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -70,8 +71,10 @@ struct DiskInstances {
   // enough for two threads, coloured by a property, whose values of 10^6
   // disks take about as long on one thread as the geometry and its sort.
   static bool colors_alongside(const Frame& frame, const RenderStyle& style);
-  // The disk instances from index `from` on, built with owners, take their
-  // owners' colours (pick_colors done).
+  // The disk instances from index `from` on take their owners' colours:
+  // once, after build_geometry with owners and pick_colors. With the grid
+  // pass, GridPass::sort has copied the points before, with their owners,
+  // and the points [0, point_count) are left holding owners, not colours.
   void paint(std::size_t from);
   static std::uint32_t owner_of(const std::uint8_t (&rgba)[4]) {
     std::uint32_t owner;
@@ -79,7 +82,10 @@ struct DiskInstances {
     return owner;
   }
   // The colour pick_colors gave disk `owner` of a frame coloured by a property.
-  const std::array<std::uint8_t, 4>& color_of_owner(std::uint32_t owner) const { return colors_[owner]; }
+  const std::array<std::uint8_t, 4>& color_of_owner(std::uint32_t owner) const {
+    assert(owner < colors_.size());
+    return colors_[owner];
+  }
   // The farthest any point-sprite disk reaches (radius + the 1 px edge), px.
   float max_sprite_reach() const;
   // The colour build gave disk i (RGBA).

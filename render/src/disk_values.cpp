@@ -376,8 +376,8 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
     for (std::size_t c = 0; c < found; ++c) {
       const std::uint64_t pair = contacts[c];
       const auto k = static_cast<std::uint32_t>(pair), m = static_cast<std::uint32_t>(pair >> 32);
-      if (m >= first && m < last) unite(parent, k, m);  // a contact reaching past these rows: after the join
-      else cross.emplace_back(k, m);
+      if (m >= first && m < last) unite(parent, k, m);
+      else cross.emplace_back(k, m);  // a contact reaching past these rows: after the join
     }
   });
   for (int part = 0; part < (halves ? 2 : 1); ++part)
@@ -403,6 +403,24 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
     const auto [from, to] = part_of(part, placed, two);
     for (std::size_t k = from; k < to; ++k) out.group[g.index[k]] = group_at[k];
   });
+  // The members of each group of two or more, in the grid's order (where a
+  // group's disks lie near one another, and so do the groups' numbers).
+  out.first.resize(static_cast<std::size_t>(groups) + 1);
+  std::uint32_t clustered = 0;
+  for (std::size_t c = 0; c < static_cast<std::size_t>(groups); ++c) {
+    out.first[c] = clustered;
+    if (out.size[c] >= 2) clustered += static_cast<std::uint32_t>(out.size[c]);
+  }
+  out.first[static_cast<std::size_t>(groups)] = clustered;
+  out.members.resize(clustered);
+  {
+    std::vector<std::uint32_t>& at = g.next[0];  // scratch: each group's next place
+    at.assign(out.first.begin(), out.first.end());
+    for (std::size_t k = 0; k < placed; ++k) {
+      const auto c = static_cast<std::size_t>(group_at[k]);
+      if (out.size[c] >= 2) out.members[at[c]++] = g.index[k];
+    }
+  }
   // Disks not placed (a damaged frame's positions that are not finite) are
   // groups of one each, numbered after the others.
   if (placed < n) {
@@ -412,6 +430,7 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
       if (!is_placed[i]) {
         out.group[i] = groups++;
         out.size.push_back(1);
+        out.first.push_back(out.first.back());  // alone: no members
       }
   }
 }
@@ -423,8 +442,7 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
   // Kept from frame to frame, as the grids are: at 10^6 disks these are tens
   // of MB, which fresh vectors would page-fault in again each frame.
   thread_local struct {
-    std::vector<std::uint32_t> end;    // per group: one past its last previous label in `held`
-    std::vector<std::int64_t> held;    // the previous labels of each cluster's disks, group by group
+    std::vector<std::int64_t> held;  // one group's previous labels
     std::vector<char> taken;
     struct Candidate {
       std::int64_t overlap, label;
@@ -432,35 +450,24 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
     };
     std::vector<Candidate> candidates, contested;
   } scratch;
-  auto& [end, held, taken, candidates, contested] = scratch;
-  // The previous label of every disk of a cluster that had one, by group (a
-  // counting sort: each group's disks are few, and a sort of all of them by
-  // (group, label) took most of the time at 10^6 disks).
-  end.assign(groups + 1, 0);
-  const auto counted = [&](std::size_t i) {
-    const auto g = static_cast<std::size_t>(clusters.group[i]);
-    return clusters.size[g] >= 2 && labels[i] >= 0;
-  };
-  if (had)
-    for (std::size_t i = 0; i < n; ++i)
-      if (counted(i)) ++end[static_cast<std::size_t>(clusters.group[i]) + 1];
-  for (std::size_t g = 1; g <= groups; ++g) end[g] += end[g - 1];
-  held.resize(end[groups]);
-  if (had)  // each group's entry moves from its first place to one past its last
-    for (std::size_t i = 0; i < n; ++i)
-      if (counted(i)) held[end[static_cast<std::size_t>(clusters.group[i])]++] = labels[i];
-  // (overlap, label, group): a group's previous labels and how many of its
-  // disks had each, groups in order and each group's labels in order.
+  auto& [held, taken, candidates, contested] = scratch;
+  // (overlap, label, group): each cluster's previous labels and how many of
+  // its disks had each, groups in order and each group's labels in order.
+  // The clusters' members are read group by group: a sort of all (group,
+  // label) pairs of the disks took most of the time at 10^6 disks.
   candidates.clear();
-  for (std::size_t g = 0, first = 0; g < groups; first = end[g], ++g) {
-    const auto from = held.begin() + static_cast<std::ptrdiff_t>(first), to = held.begin() + end[g];
-    std::sort(from, to);
-    for (auto k = from; k != to;) {
-      const auto run_end = std::find_if(k, to, [&](std::int64_t label) { return label != *k; });
-      candidates.push_back({run_end - k, *k, static_cast<std::int32_t>(g)});
-      k = run_end;
+  if (had)
+    for (std::size_t g = 0; g < groups; ++g) {
+      held.clear();
+      for (std::uint32_t k = clusters.first[g]; k < clusters.first[g + 1]; ++k)
+        if (const std::int64_t label = labels[clusters.members[k]]; label >= 0) held.push_back(label);
+      std::sort(held.begin(), held.end());
+      for (auto k = held.begin(); k != held.end();) {
+        const auto run_end = std::find_if(k, held.end(), [&](std::int64_t label) { return label != *k; });
+        candidates.push_back({run_end - k, *k, static_cast<std::int32_t>(g)});
+        k = run_end;
+      }
     }
-  }
   // A group whose disks had one label, which no other group's disks had,
   // takes it: served in any order, it would find both free. Only the others
   // are served in order (most of a frame's groups are the first kind, and
@@ -469,7 +476,10 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
   const auto labels_below_next = static_cast<std::size_t>(std::max<std::int64_t>(next_label, 0));
   taken.assign(labels_below_next, 0);  // first how many groups want a label (up to 2), then whether it is taken
   for (const auto& c : candidates)
-    if (c.label < next_label) taken[static_cast<std::size_t>(c.label)] = std::min(taken[static_cast<std::size_t>(c.label)] + 1, 2);
+    if (c.label < next_label) {
+      char& wanted = taken[static_cast<std::size_t>(c.label)];
+      wanted = static_cast<char>(std::min(wanted + 1, 2));
+    }
   contested.clear();
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     const auto& c = candidates[k];
@@ -484,7 +494,8 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
   std::sort(contested.begin(), contested.end(), [](const Candidate& a, const Candidate& b) {
     return std::tie(b.overlap, a.label, a.group) < std::tie(a.overlap, b.label, b.group);
   });
-  std::fill(taken.begin(), taken.end(), 0);
+  for (const auto& c : candidates)  // now whether a label is taken: by the groups served above
+    if (c.label < next_label) taken[static_cast<std::size_t>(c.label)] = 0;
   for (std::size_t g = 0; g < groups; ++g)
     if (group_label[g] >= 0) taken[static_cast<std::size_t>(group_label[g])] = 1;
   for (const Candidate& c : contested) {

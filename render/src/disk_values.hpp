@@ -76,6 +76,9 @@ void local_area_fractions(const Frame& frame, double radius, std::vector<double>
 struct Clusters {
   std::vector<std::int32_t> group;  // per disk: its group, 0 .. groups - 1
   std::vector<std::int32_t> size;   // per group: its number of disks
+  // The disks of the groups of two or more, group after group: group g's
+  // are members[first[g]] to members[first[g + 1] - 1] (none for a disk alone).
+  std::vector<std::uint32_t> members, first;
 };
 void find_clusters(const Frame& frame, double gap, Clusters& out, std::size_t two_threads_from_disks = two_threads_from);
 

@@ -38,8 +38,9 @@ class GridPass {
   // The sprite disks of `instances`, the farthest reaching `reach` px, in
   // an image of style's size, sorted by cell for draw. No GL: on any thread.
   void sort(const DiskInstances& instances, const RenderStyle& style, float reach);
-  // The sorted disks take their owners' colours, for instances built with
-  // owners (DiskInstances::build_geometry) and painted since.
+  // The sorted disks take their owners' colours: once, when sort was given
+  // instances built with owners (DiskInstances::build_geometry) and their
+  // colours have been picked since (DiskInstances::pick_colors).
   void paint(const DiskInstances& instances);
   // The sorted disks into the bound framebuffer of style's size. Leaves
   // blending premultiplied.

@@ -274,10 +274,6 @@ PanelAxes take_in_profiles(const Frame& frame, const RenderStyle& style, History
 
 bool has_margins(const PageLayout& layout) { return layout.width != layout.box.width || layout.height != layout.box.height; }
 
-void PageDecorator::draw_over_box(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame) {
-  if (style.overlay_position != OverlayPosition::Margin) draw_caption(page, layout, style, frame);
-}
-
 void PageDecorator::draw_margins(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame,
                                  const DiskInstances& disks, HistoryState* history) {
   if (!has_margins(layout)) return;
@@ -291,7 +287,6 @@ void PageDecorator::draw_margins(Image& page, const PageLayout& layout, const Re
   fill(page, {0, layout.box.y + layout.box.height, below_end, layout.height - layout.box.y - layout.box.height}, white);
   if (!layout.colorbar.empty()) draw_colorbar(page, layout, style, disks.range);
   if (!layout.panel.empty()) draw_panel(page, layout, style, frame, history);
-  if (style.overlay_position == OverlayPosition::Margin) draw_caption(page, layout, style, frame);
 }
 
 void PageDecorator::draw_colorbar(Image& page, const PageLayout& layout, const RenderStyle& style,

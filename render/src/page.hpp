@@ -92,22 +92,24 @@ bool has_margins(const PageLayout& layout);
 
 // Draws the margins of a rendered page: white, then the colour bar (for the
 // range the disks were coloured with), the profiles panel (this frame's
-// profiles and the history's running mean) and the caption.
+// profiles and the history's running mean); and the caption.
 class PageDecorator {
  public:
-  // In two steps: everything outside the box area (which may be drawn while
-  // the box is, on another thread: they share no pixel), then what is drawn
-  // over the box (the caption in a corner), once the box is there.
+  // Everything but the caption: all of it outside the box area, each part
+  // clipped to its own rectangle, so that it may be drawn while the box is,
+  // on another thread.
   void draw_margins(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame,
                     const DiskInstances& disks, HistoryState* history);
-  void draw_over_box(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame);
+  // The caption, in its margin or over the box: once the box is in place
+  // (its text is clipped to the page only, and a glyph may reach into the
+  // box's first row).
+  void draw_caption(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame);
   Fonts& fonts() { return fonts_; }
 
  private:
   void draw_colorbar(Image& page, const PageLayout& layout, const RenderStyle& style, std::array<double, 2> range);
   void draw_panel(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame,
                   HistoryState* history);
-  void draw_caption(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame);
   Fonts fonts_;
   Image bar_, panel_;            // the parts that change only with their key, drawn once
   std::string bar_key_, panel_key_;

@@ -134,6 +134,7 @@ struct Renderer::Impl {
                         " is outside 1 to " + std::to_string(max_image_side) + " px");
     const detail::PageLayout layout = detail::page_layout(style, page.fonts());
     detail::check_frame(frame);
+    detail::view_of(frame, style);  // its errors first, whichever thread builds the instances below
     // The instances, and with the grid pass its sort: what the frame's
     // geometry gives, on one thread at a time (GridPass::sort).
     bool gather = false;
@@ -163,14 +164,14 @@ struct Renderer::Impl {
     image.rgba.resize(static_cast<std::size_t>(layout.width) * static_cast<std::size_t>(layout.height) * 4);
     // The profiles panel (a copy of its fixed part and the curves: 0.5 ms of
     // a 1,296-disk frame of 3) drawn on another thread while the box is
-    // drawn and read into its place: they share no pixel.
+    // drawn and read into its place: they share no pixel. The caption after.
     const bool beside = !layout.panel.empty();
     detail::in_two_parts(beside, [&](int part) {
       if (beside && part == 0) page.draw_margins(image, layout, style, frame, disks, history);
       else draw_box(style, layout, gather, image);
     });
     if (!beside) page.draw_margins(image, layout, style, frame, disks, history);
-    page.draw_over_box(image, layout, style, frame);
+    page.draw_caption(image, layout, style, frame);
     if (history) history->done(frame);
   }
 

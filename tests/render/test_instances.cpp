@@ -174,6 +174,21 @@ TEST(DiskValues, LocalAreaFractionAndClustersAgreeWithEveryPair) {
     }
     EXPECT_EQ(members, clusters.size) << "trial " << trial;
     EXPECT_EQ(std::count(members.begin(), members.end(), 0), 0) << "trial " << trial << ": a group without disks";
+    // Each group of two or more lists its disks, each once; a disk alone is listed nowhere.
+    ASSERT_EQ(clusters.first.size(), clusters.size.size() + 1) << "trial " << trial;
+    std::vector<int> listed(f.size(), 0);
+    for (std::size_t g = 0; g < clusters.size.size(); ++g) {
+      const std::uint32_t from = clusters.first[g], to = clusters.first[g + 1];
+      ASSERT_LE(from, to);
+      ASSERT_LE(to, clusters.members.size());
+      EXPECT_EQ(to - from, clusters.size[g] >= 2 ? static_cast<std::uint32_t>(clusters.size[g]) : 0u) << "group " << g;
+      for (std::uint32_t k = from; k < to; ++k) {
+        EXPECT_EQ(clusters.group[clusters.members[k]], static_cast<std::int32_t>(g)) << "trial " << trial;
+        ++listed[clusters.members[k]];
+      }
+    }
+    for (std::size_t i = 0; i < f.size(); ++i)
+      EXPECT_EQ(listed[i], clusters.size[static_cast<std::size_t>(clusters.group[i])] >= 2 ? 1 : 0) << "disk " << i;
     if (!small) {
       EXPECT_GT(largest, 3u) << "no cluster of more than 3: the test shows little";
     }
@@ -211,5 +226,13 @@ TEST(DiskValues, DisksAtPositionsNotFiniteStandAlone) {
     EXPECT_EQ(c.group[3], 3);
     EXPECT_EQ(c.size[2], 1);
     EXPECT_EQ(c.size[3], 1);
+    // Only the pair's disks are listed, in its group's range.
+    ASSERT_EQ(c.members.size(), 2u);
+    const auto pair = static_cast<std::size_t>(c.group[0]);
+    EXPECT_EQ(c.first[pair + 1] - c.first[pair], 2u);
+    EXPECT_EQ(std::min(c.members[0], c.members[1]), 0u);
+    EXPECT_EQ(std::max(c.members[0], c.members[1]), 2u);
+    EXPECT_EQ(c.first.size(), 5u);
+    EXPECT_EQ(c.first.back(), 2u);
   }
 }
