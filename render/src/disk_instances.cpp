@@ -139,7 +139,7 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
       local_area_fractions(frame, style.neighbourhood.value_or(4.0 * largest), values, two_from);
       break;
     case ColorBy::Cluster: {
-      find_clusters(frame, style.cluster_gap.value_or(0.1 * smallest), clusters_, two_from);
+      find_clusters(frame, style.cluster_gap.value_or(0.1 * smallest), clusters_, two_from, style.by_label());
       if (style.by_label()) {
         // Labels carried from the history's last frame (none: numbered afresh).
         std::vector<std::int64_t>& labels = history ? history->labels : labels_;

@@ -1,6 +1,7 @@
 #include "disk_values.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -344,7 +345,7 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
   });
 }
 
-void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_threads_from_disks) {
+void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_threads_from_disks, bool list_members) {
   double largest = 0;
   for (double a : f.species_radius) largest = std::max(largest, a);
   check_reach(f, 2 * largest + gap, "cluster gap plus two largest radii");
@@ -405,15 +406,17 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
   });
   // The members of each group of two or more, in the grid's order (where a
   // group's disks lie near one another, and so do the groups' numbers).
-  out.first.resize(static_cast<std::size_t>(groups) + 1);
-  std::uint32_t clustered = 0;
-  for (std::size_t c = 0; c < static_cast<std::size_t>(groups); ++c) {
-    out.first[c] = clustered;
-    if (out.size[c] >= 2) clustered += static_cast<std::uint32_t>(out.size[c]);
-  }
-  out.first[static_cast<std::size_t>(groups)] = clustered;
-  out.members.resize(clustered);
-  {
+  out.members.clear();
+  out.first.clear();
+  if (list_members) {
+    out.first.resize(static_cast<std::size_t>(groups) + 1);
+    std::uint32_t clustered = 0;
+    for (std::size_t c = 0; c < static_cast<std::size_t>(groups); ++c) {
+      out.first[c] = clustered;
+      if (out.size[c] >= 2) clustered += static_cast<std::uint32_t>(out.size[c]);
+    }
+    out.first[static_cast<std::size_t>(groups)] = clustered;
+    out.members.resize(clustered);
     std::vector<std::uint32_t>& at = g.next[0];  // scratch: each group's next place
     at.assign(out.first.begin(), out.first.end());
     for (std::size_t k = 0; k < placed; ++k) {
@@ -430,7 +433,7 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
       if (!is_placed[i]) {
         out.group[i] = groups++;
         out.size.push_back(1);
-        out.first.push_back(out.first.back());  // alone: no members
+        if (list_members) out.first.push_back(out.first.back());  // alone: no members
       }
   }
 }
@@ -439,6 +442,7 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
                   std::vector<std::int64_t>& group_label) {
   const std::size_t n = clusters.group.size(), groups = clusters.size.size();
   const bool had = labels.size() == n;
+  assert(clusters.first.size() == groups + 1);  // find_clusters listed the members
   // Kept from frame to frame, as the grids are: at 10^6 disks these are tens
   // of MB, which fresh vectors would page-fault in again each frame.
   thread_local struct {

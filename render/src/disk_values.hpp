@@ -76,18 +76,21 @@ void local_area_fractions(const Frame& frame, double radius, std::vector<double>
 struct Clusters {
   std::vector<std::int32_t> group;  // per disk: its group, 0 .. groups - 1
   std::vector<std::int32_t> size;   // per group: its number of disks
-  // The disks of the groups of two or more, group after group: group g's
-  // are members[first[g]] to members[first[g + 1] - 1] (none for a disk alone).
+  // With list_members: the disks of the groups of two or more, group after
+  // group: group g's are members[first[g]] to members[first[g + 1] - 1]
+  // (none for a disk alone). Else both empty.
   std::vector<std::uint32_t> members, first;
 };
-void find_clusters(const Frame& frame, double gap, Clusters& out, std::size_t two_threads_from_disks = two_threads_from);
+void find_clusters(const Frame& frame, double gap, Clusters& out, std::size_t two_threads_from_disks = two_threads_from,
+                   bool list_members = true);
 
 // Labels that stay with clusters from frame to frame: each group of two or
 // more disks takes the label of the previous frame's cluster it shares most
 // disks with (the largest overlaps served first; a label goes to one group
 // only), or a new label (next_label, counted up). Disks alone get -1.
 // `labels` holds the previous frame's label per disk on entry (empty: none)
-// and this frame's on return; `group_labels` gets each group's.
+// and this frame's on return; `group_labels` gets each group's. The
+// clusters must list their members.
 void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, std::int64_t& next_label,
                   std::vector<std::int64_t>& group_labels);
 

@@ -234,5 +234,9 @@ TEST(DiskValues, DisksAtPositionsNotFiniteStandAlone) {
     EXPECT_EQ(std::max(c.members[0], c.members[1]), 2u);
     EXPECT_EQ(c.first.size(), 5u);
     EXPECT_EQ(c.first.back(), 2u);
+    render::detail::Clusters without;
+    render::detail::find_clusters(f, 0.005, without, from, false);
+    EXPECT_EQ(without.group, c.group);
+    EXPECT_TRUE(without.members.empty() && without.first.empty());
   }
 }
