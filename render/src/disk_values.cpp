@@ -465,6 +465,12 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
       held.clear();
       for (std::uint32_t k = clusters.first[g]; k < clusters.first[g + 1]; ++k)
         if (const std::int64_t label = labels[clusters.members[k]]; label >= 0) held.push_back(label);
+      if (held.empty()) continue;
+      // Most clusters' disks had one label: no sort for them.
+      if (std::all_of(held.begin() + 1, held.end(), [&](std::int64_t label) { return label == held.front(); })) {
+        candidates.push_back({static_cast<std::int64_t>(held.size()), held.front(), static_cast<std::int32_t>(g)});
+        continue;
+      }
       std::sort(held.begin(), held.end());
       for (auto k = held.begin(); k != held.end();) {
         const auto run_end = std::find_if(k, held.end(), [&](std::int64_t label) { return label != *k; });
