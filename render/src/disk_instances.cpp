@@ -147,23 +147,17 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
         std::int64_t& next = history ? history->next_label : fresh;
         if (!history) labels.clear();
         match_labels(clusters_, labels, next, group_labels_);
-        // A colour per group, as for sizes below.
         group_colors_.resize(group_labels_.size());
         for (std::size_t g = 0; g < group_colors_.size(); ++g) {
           const Rgb c = group_labels_[g] < 0 ? unclustered_color : label_color(group_labels_[g]);
           group_colors_[g] = {c.r, c.g, c.b, 255};
         }
-        values.resize(n);
-        in_two_parts(two, [&](int part) {
-          const auto [from, to] = part_of(part, n, two);
-          for (std::size_t i = from; i < to; ++i) {
-            colors_[i] = group_colors_[static_cast<std::size_t>(clusters_.group[i])];
-            values[i] = labels[i] < 0 ? std::numeric_limits<double>::quiet_NaN() : static_cast<double>(labels[i]);
-          }
+        color_by_group(two, [this](std::size_t g) {
+          return group_labels_[g] < 0 ? std::numeric_limits<double>::quiet_NaN() : static_cast<double>(group_labels_[g]);
         });
         return;
       }
-      values.resize(n);  // each disk's group's size: filled below, with its colour
+      values.resize(n);  // each disk's group's size, filled with its colour below (the range needs the count first)
       break;
     }
   }
@@ -195,19 +189,26 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
       const auto size = static_cast<std::size_t>(clusters_.size[g]);
       group_colors_[g] = size < tabled ? by_size[size] : color_at(static_cast<double>(size));
     }
-    in_two_parts(two, [&](int part) {
-      const auto [from, to] = part_of(part, n, two);
-      for (std::size_t i = from; i < to; ++i) {
-        const auto g = static_cast<std::size_t>(clusters_.group[i]);
-        values[i] = clusters_.size[g];
-        colors_[i] = group_colors_[g];
-      }
-    });
+    color_by_group(two, [this](std::size_t g) { return static_cast<double>(clusters_.size[g]); });
     return;
   }
   in_two_parts(two, [&](int part) {
     const auto [from, to] = part_of(part, n, two);
     for (std::size_t i = from; i < to; ++i) colors_[i] = color_at(values[i]);
+  });
+}
+
+template <class ValueOfGroup>
+void DiskInstances::color_by_group(bool two, ValueOfGroup value_of_group) {
+  const std::size_t n = clusters_.group.size();
+  values.resize(n);
+  in_two_parts(two, [&](int part) {
+    const auto [from, to] = part_of(part, n, two);
+    for (std::size_t i = from; i < to; ++i) {
+      const auto g = static_cast<std::size_t>(clusters_.group[i]);
+      values[i] = value_of_group(g);
+      colors_[i] = group_colors_[g];
+    }
   });
 }
 

@@ -96,6 +96,10 @@ struct DiskInstances {
  private:
   std::vector<Instance> large_;  // scratch, kept between frames
   std::size_t disk_count_ = 0;   // instances of disks (the bands follow)
+  // values and colors_ per disk from its cluster's group: group_colors_ and
+  // value_of_group(g).
+  template <class ValueOfGroup>
+  void color_by_group(bool two, ValueOfGroup value_of_group);
   bool by_disk_ = false;
   std::vector<std::array<std::uint8_t, 4>> species_colors_, colors_, group_colors_;
   Clusters clusters_;

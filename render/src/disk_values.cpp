@@ -484,7 +484,7 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
   // sorting them all was a third of the time at 10^6 disks).
   group_label.assign(groups, -1);
   const auto labels_below_next = static_cast<std::size_t>(std::max<std::int64_t>(next_label, 0));
-  taken.assign(labels_below_next, 0);  // first how many groups want a label (up to 2), then whether it is taken
+  taken.assign(labels_below_next, 0);  // how many groups want a label (up to 2), then whether it is taken
   for (const auto& c : candidates)
     if (c.label < next_label) {
       char& wanted = taken[static_cast<std::size_t>(c.label)];
@@ -504,15 +504,14 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
   std::sort(contested.begin(), contested.end(), [](const Candidate& a, const Candidate& b) {
     return std::tie(b.overlap, a.label, a.group) < std::tie(a.overlap, b.label, b.group);
   });
-  for (const auto& c : candidates)  // now whether a label is taken: by the groups served above
-    if (c.label < next_label) taken[static_cast<std::size_t>(c.label)] = 0;
-  for (std::size_t g = 0; g < groups; ++g)
-    if (group_label[g] >= 0) taken[static_cast<std::size_t>(group_label[g])] = 1;
+  // No label served above is any other candidate's, so the greedy marks only
+  // its own, above the counts.
+  constexpr char taken_mark = 3;
   for (const Candidate& c : contested) {
     if (group_label[static_cast<std::size_t>(c.group)] >= 0) continue;
-    if (c.label >= next_label || taken[static_cast<std::size_t>(c.label)]) continue;
+    if (c.label >= next_label || taken[static_cast<std::size_t>(c.label)] == taken_mark) continue;
     group_label[static_cast<std::size_t>(c.group)] = c.label;
-    taken[static_cast<std::size_t>(c.label)] = 1;
+    taken[static_cast<std::size_t>(c.label)] = taken_mark;
   }
   for (std::size_t g = 0; g < groups; ++g)
     if (clusters.size[g] >= 2 && group_label[g] < 0) group_label[g] = next_label++;

@@ -165,12 +165,15 @@ struct Renderer::Impl {
     // The profiles panel (a copy of its fixed part and the curves: 0.5 ms of
     // a 1,296-disk frame of 3) drawn on another thread while the box is
     // drawn and read into its place: they share no pixel. The caption after.
-    const bool beside = !layout.panel.empty();
-    detail::in_two_parts(beside, [&](int part) {
-      if (beside && part == 0) page.draw_margins(image, layout, style, frame, disks, history);
-      else draw_box(style, layout, gather, image);
-    });
-    if (!beside) page.draw_margins(image, layout, style, frame, disks, history);
+    if (layout.panel.empty()) {
+      draw_box(style, layout, gather, image);
+      page.draw_margins(image, layout, style, frame, disks, history);
+    } else {
+      detail::in_two_parts(true, [&](int part) {
+        if (part == 0) page.draw_margins(image, layout, style, frame, disks, history);
+        else draw_box(style, layout, gather, image);  // GL on the calling thread, whose context is current
+      });
+    }
     page.draw_caption(image, layout, style, frame);
     if (history) history->done(frame);
   }
