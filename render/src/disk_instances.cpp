@@ -51,11 +51,11 @@ double percentile(const std::vector<double>& values, double fraction, std::vecto
 // (on a log scale from the 1st percentile of the positive values). Cluster
 // sizes: from 1 to the number of disks, since the first frame of a movie (a
 // gas, often) says nothing of the clusters to come.
-std::array<double, 2> automatic_range(const std::vector<double>& values, const RenderStyle& style,
+std::array<double, 2> automatic_range(const std::vector<double>& values, std::size_t disks, const RenderStyle& style,
                                       std::vector<double>& scratch) {
   const bool sizes = style.color_by == ColorBy::Cluster;
   double lo = sizes ? 1.0 : 0.0;
-  double hi = sizes ? static_cast<double>(values.size()) : percentile(values, 0.99, scratch);
+  double hi = sizes ? static_cast<double>(disks) : percentile(values, 0.99, scratch);
   if (style.color_scale() == ColorScale::Log && !sizes) {
     std::vector<double> positive;
     for (double v : values)
@@ -139,7 +139,9 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
       local_area_fractions(frame, style.neighbourhood.value_or(4.0 * largest), values, two_from);
       break;
     case ColorBy::Cluster: {
-      find_clusters(frame, style.cluster_gap.value_or(0.1 * smallest), clusters_, two_from, style.by_label());
+      values.clear();  // colours per group: no value per disk is needed
+      // The members listed: the colours are given group by group (below).
+      find_clusters(frame, style.cluster_gap.value_or(0.1 * smallest), clusters_, two_from, true);
       if (style.by_label()) {
         // Labels carried from the history's last frame (none: numbered afresh).
         std::vector<std::int64_t>& labels = history ? history->labels : labels_;
@@ -147,22 +149,17 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
         std::int64_t& next = history ? history->next_label : fresh;
         if (!history) labels.clear();
         match_labels(clusters_, labels, next, group_labels_);
-        group_colors_.resize(group_labels_.size());
-        for (std::size_t g = 0; g < group_colors_.size(); ++g) {
+        color_by_group(two, [this](std::size_t g) -> std::array<std::uint8_t, 4> {
           const Rgb c = group_labels_[g] < 0 ? unclustered_color : label_color(group_labels_[g]);
-          group_colors_[g] = {c.r, c.g, c.b, 255};
-        }
-        color_by_group(two, [this](std::size_t g) {
-          return group_labels_[g] < 0 ? std::numeric_limits<double>::quiet_NaN() : static_cast<double>(group_labels_[g]);
+          return {c.r, c.g, c.b, 255};
         });
         return;
       }
-      values.resize(n);  // each disk's group's size, filled with its colour below (the range needs the count first)
       break;
     }
   }
   if (history && history->range) range = *history->range;
-  else range = style.range ? *style.range : automatic_range(values, style, scratch_);
+  else range = style.range ? *style.range : automatic_range(values, n, style, scratch_);
   if (history && !history->range) history->range = range;
   // A 256-entry lookup of the colormap: one multiply per disk.
   std::array<std::array<std::uint8_t, 4>, 256> lut;
@@ -184,12 +181,10 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
     std::array<std::array<std::uint8_t, 4>, 4096> by_size;
     const std::size_t tabled = std::min(by_size.size(), n + 1);
     for (std::size_t size = 0; size < tabled; ++size) by_size[size] = color_at(static_cast<double>(size));
-    group_colors_.resize(clusters_.size.size());
-    for (std::size_t g = 0; g < group_colors_.size(); ++g) {
+    color_by_group(two, [&](std::size_t g) {
       const auto size = static_cast<std::size_t>(clusters_.size[g]);
-      group_colors_[g] = size < tabled ? by_size[size] : color_at(static_cast<double>(size));
-    }
-    color_by_group(two, [this](std::size_t g) { return static_cast<double>(clusters_.size[g]); });
+      return size < tabled ? by_size[size] : color_at(static_cast<double>(size));
+    });
     return;
   }
   in_two_parts(two, [&](int part) {
@@ -198,16 +193,29 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
   });
 }
 
-template <class ValueOfGroup>
-void DiskInstances::color_by_group(bool two, ValueOfGroup value_of_group) {
-  const std::size_t n = clusters_.group.size();
-  values.resize(n);
+template <class ColorOfGroup>
+void DiskInstances::color_by_group(bool two, ColorOfGroup color_of_group) {
+  const std::size_t n = clusters_.group.size(), groups = clusters_.size.size();
+  assert(clusters_.first.size() == groups + 1);  // find_clusters listed the members
+  // Most disks of a frame are alone: they are given a lone disk's colour in
+  // one fill, and then the members of each group of two or more theirs.
+  // (Read per disk, its group's colour was a random read each.)
+  std::size_t lone = 0;
+  while (lone < groups && clusters_.size[lone] != 1) ++lone;
+  if (lone < groups) {
+    const std::array<std::uint8_t, 4> lone_color = color_of_group(lone);
+    in_two_parts(two, [&](int part) {
+      const auto [from, to] = part_of(part, n, two);
+      std::fill(colors_.begin() + static_cast<std::ptrdiff_t>(from), colors_.begin() + static_cast<std::ptrdiff_t>(to), lone_color);
+    });
+  }
+  const std::vector<std::uint32_t>& clustered = clusters_.clustered;
   in_two_parts(two, [&](int part) {
-    const auto [from, to] = part_of(part, n, two);
-    for (std::size_t i = from; i < to; ++i) {
-      const auto g = static_cast<std::size_t>(clusters_.group[i]);
-      values[i] = value_of_group(g);
-      colors_[i] = group_colors_[g];
+    const auto [from, to] = part_of(part, clustered.size(), two);
+    for (std::size_t c = from; c < to; ++c) {
+      const std::uint32_t g = clustered[c];
+      const std::array<std::uint8_t, 4> color = color_of_group(g);
+      for (std::uint32_t k = clusters_.first[g]; k < clusters_.first[g + 1]; ++k) colors_[clusters_.members[k]] = color;
     }
   });
 }

@@ -50,7 +50,8 @@ struct DiskInstances {
   std::vector<Instance> instances;
   std::size_t point_count = 0;
   // Colour by a property: each disk's value (its quantity's unit; NaN where
-  // it has none) and the range that mapped values to colours.
+  // it has none; empty for clusters, coloured per group) and the range that
+  // mapped values to colours.
   std::vector<double> values;
   std::array<double, 2> range{0, 1};
 
@@ -96,12 +97,12 @@ struct DiskInstances {
  private:
   std::vector<Instance> large_;  // scratch, kept between frames
   std::size_t disk_count_ = 0;   // instances of disks (the bands follow)
-  // values and colors_ per disk from its cluster's group: group_colors_ and
-  // value_of_group(g).
-  template <class ValueOfGroup>
-  void color_by_group(bool two, ValueOfGroup value_of_group);
+  // colors_ per disk: its cluster's group's, color_of_group(g), taken once
+  // for a disk alone and once for each group of two or more.
+  template <class ColorOfGroup>
+  void color_by_group(bool two, ColorOfGroup color_of_group);
   bool by_disk_ = false;
-  std::vector<std::array<std::uint8_t, 4>> species_colors_, colors_, group_colors_;
+  std::vector<std::array<std::uint8_t, 4>> species_colors_, colors_;
   Clusters clusters_;
   std::vector<std::int64_t> labels_;  // without a history
   std::vector<std::int64_t> group_labels_;

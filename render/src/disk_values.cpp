@@ -408,12 +408,16 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
   // group's disks lie near one another, and so do the groups' numbers).
   out.members.clear();
   out.first.clear();
+  out.clustered.clear();
   if (list_members) {
     out.first.resize(static_cast<std::size_t>(groups) + 1);
     std::uint32_t clustered = 0;
     for (std::size_t c = 0; c < static_cast<std::size_t>(groups); ++c) {
       out.first[c] = clustered;
-      if (out.size[c] >= 2) clustered += static_cast<std::uint32_t>(out.size[c]);
+      if (out.size[c] >= 2) {
+        clustered += static_cast<std::uint32_t>(out.size[c]);
+        out.clustered.push_back(static_cast<std::uint32_t>(c));
+      }
     }
     out.first[static_cast<std::size_t>(groups)] = clustered;
     out.members.resize(clustered);
@@ -446,7 +450,8 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
   // Kept from frame to frame, as the grids are: at 10^6 disks these are tens
   // of MB, which fresh vectors would page-fault in again each frame.
   thread_local struct {
-    std::vector<std::int64_t> held;  // one group's previous labels
+    std::vector<std::int64_t> previous;  // the members' previous labels, member by member
+    std::vector<std::int64_t> held;      // one group's previous labels
     std::vector<char> taken;
     struct Candidate {
       std::int64_t overlap, label;
@@ -454,17 +459,24 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
     };
     std::vector<Candidate> candidates, contested;
   } scratch;
-  auto& [held, taken, candidates, contested] = scratch;
+  auto& [previous, held, taken, candidates, contested] = scratch;
   // (overlap, label, group): each cluster's previous labels and how many of
   // its disks had each, groups in order and each group's labels in order.
   // The clusters' members are read group by group: a sort of all (group,
   // label) pairs of the disks took most of the time at 10^6 disks.
+  // The members' previous labels are gathered first, in a loop of
+  // independent reads that the processor overlaps: each is a cache miss at
+  // 10^6 disks, and read inside the loop below they were taken one by one.
   candidates.clear();
+  if (had) {
+    previous.resize(clusters.members.size());
+    for (std::size_t k = 0; k < previous.size(); ++k) previous[k] = labels[clusters.members[k]];
+  }
   if (had)
-    for (std::size_t g = 0; g < groups; ++g) {
+    for (const std::uint32_t g : clusters.clustered) {
       held.clear();
       for (std::uint32_t k = clusters.first[g]; k < clusters.first[g + 1]; ++k)
-        if (const std::int64_t label = labels[clusters.members[k]]; label >= 0) held.push_back(label);
+        if (const std::int64_t label = previous[k]; label >= 0) held.push_back(label);
       if (held.empty()) continue;
       // Most clusters' disks had one label: no sort for them.
       if (std::all_of(held.begin() + 1, held.end(), [&](std::int64_t label) { return label == held.front(); })) {
@@ -513,10 +525,14 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
     group_label[static_cast<std::size_t>(c.group)] = c.label;
     taken[static_cast<std::size_t>(c.label)] = taken_mark;
   }
-  for (std::size_t g = 0; g < groups; ++g)
-    if (clusters.size[g] >= 2 && group_label[g] < 0) group_label[g] = next_label++;
-  labels.resize(n);
-  for (std::size_t i = 0; i < n; ++i) labels[i] = group_label[static_cast<std::size_t>(clusters.group[i])];
+  for (const std::uint32_t g : clusters.clustered)
+    if (group_label[g] < 0) group_label[g] = next_label++;
+  // Disks alone, -1, then the members of each group its label: most disks of
+  // a frame are alone, and reading each disk's group's label was a random
+  // read per disk.
+  labels.assign(n, -1);
+  for (const std::uint32_t g : clusters.clustered)
+    for (std::uint32_t k = clusters.first[g]; k < clusters.first[g + 1]; ++k) labels[clusters.members[k]] = group_label[g];
 }
 
 }  // namespace granmovie::render::detail

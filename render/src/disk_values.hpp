@@ -78,8 +78,10 @@ struct Clusters {
   std::vector<std::int32_t> size;   // per group: its number of disks
   // With list_members: the disks of the groups of two or more, group after
   // group: group g's are members[first[g]] to members[first[g + 1] - 1]
-  // (none for a disk alone). Else both empty.
-  std::vector<std::uint32_t> members, first;
+  // (none for a disk alone); and those groups, in order (most of a frame's
+  // groups are disks alone, which a loop over the groups with members need
+  // not visit). Else all three empty.
+  std::vector<std::uint32_t> members, first, clustered;
 };
 void find_clusters(const Frame& frame, double gap, Clusters& out, std::size_t two_threads_from_disks = two_threads_from,
                    bool list_members = true);

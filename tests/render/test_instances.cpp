@@ -189,6 +189,11 @@ TEST(DiskValues, LocalAreaFractionAndClustersAgreeWithEveryPair) {
     }
     for (std::size_t i = 0; i < f.size(); ++i)
       EXPECT_EQ(listed[i], clusters.size[static_cast<std::size_t>(clusters.group[i])] >= 2 ? 1 : 0) << "disk " << i;
+    // The groups with members are listed, in order.
+    std::vector<std::uint32_t> clustered;
+    for (std::size_t g = 0; g < clusters.size.size(); ++g)
+      if (clusters.size[g] >= 2) clustered.push_back(static_cast<std::uint32_t>(g));
+    EXPECT_EQ(clusters.clustered, clustered) << "trial " << trial;
     if (!small) {
       EXPECT_GT(largest, 3u) << "no cluster of more than 3: the test shows little";
     }
@@ -234,9 +239,10 @@ TEST(DiskValues, DisksAtPositionsNotFiniteStandAlone) {
     EXPECT_EQ(std::max(c.members[0], c.members[1]), 2u);
     EXPECT_EQ(c.first.size(), 5u);
     EXPECT_EQ(c.first.back(), 2u);
+    EXPECT_EQ(c.clustered, std::vector<std::uint32_t>{static_cast<std::uint32_t>(pair)});
     render::detail::Clusters without;
     render::detail::find_clusters(f, 0.005, without, from, false);
     EXPECT_EQ(without.group, c.group);
-    EXPECT_TRUE(without.members.empty() && without.first.empty());
+    EXPECT_TRUE(without.members.empty() && without.first.empty() && without.clustered.empty());
   }
 }

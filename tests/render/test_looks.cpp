@@ -18,6 +18,7 @@
 #include "granmovie/render/look.hpp"
 #include "granmovie/render/png_file.hpp"
 #include "granmovie/render/renderer.hpp"
+#include "disk_instances.hpp"
 #include "disk_values.hpp"
 #include "page.hpp"
 #include "profiles.hpp"
@@ -179,6 +180,78 @@ TEST(ColorBy, LargeFramesGiveEveryDiskItsOwnColour) {
                                     render::colormap_color(Colormap::Viridis, speed[i])).message();
     EXPECT_EQ(wrong, 0) << "of " << f.size() << " disks at " << w << " px";
   }
+}
+
+// Frames large enough for the colours' thread, coloured by cluster: rows of
+// blocks of 1, 2, 3 and 5 disks, the disks of a block 3.2 px apart (their
+// radii 1.5 px and the gap 0.4 px: in contact), the blocks 5 px apart and the
+// rows 4 px (not). Every disk is drawn in its block's size, or, by label,
+// grey alone and in one colour, not grey, with its block, through the
+// renderer (the colours and the geometry on two threads) and through
+// DiskInstances::build (the colours on two threads).
+TEST(ColorBy, LargeFramesColourEveryClusterWhole) {
+  Frame f;
+  f.box = {1.0, 1.0};
+  f.species_radius = {1.5 / 1024};
+  f.species_mass = {1.0};
+  std::vector<int> block_size, block_of;
+  int blocks = 0;
+  for (int row = 0; row < 256; ++row) {
+    double x = 2.5;
+    for (int rep = 0; rep < 24; ++rep)
+      for (const int size : {1, 2, 3, 5}) {
+        for (int k = 0; k < size; ++k) {
+          add(f, (x + 3.2 * k) / 1024, (4 * row + 2.5) / 1024, 0);
+          block_size.push_back(size);
+          block_of.push_back(blocks);
+        }
+        x += 3.2 * (size - 1) + 5;
+        ++blocks;
+      }
+    ASSERT_LT(x - 5, 1024 + 2.5 - 5);  // the row's last disk 5 px or more from its first, across the edge
+  }
+  ASSERT_GE(f.size(), render::detail::two_threads_from);
+  auto s = style(1024, 1024);
+  s.color_by = ColorBy::Cluster;
+  s.cluster_gap = 0.4 / 1024;
+  s.range = std::array<double, 2>{1, 10};
+  s.colorbar = false;
+  const auto size_color = [&](std::size_t i) { return render::colormap_color(Colormap::Viridis, std::log(block_size[i]) / std::log(10.0)); };
+  const auto sizes = renderer().render(f, s);
+  int wrong = 0;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (!near_color(pixel_at(sizes, f, 1024, 1024, f.position[i][0], f.position[i][1]), size_color(i)) && ++wrong <= 5)
+      ADD_FAILURE() << "disk " << i << " in a block of " << block_size[i];
+  EXPECT_EQ(wrong, 0) << "of " << f.size() << " disks coloured by size";
+  render::detail::DiskInstances direct;
+  direct.build(f, s, 64);
+  wrong = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Rgb want = size_color(i);
+    const auto got = direct.color_of(f, i);
+    if ((got[0] != want.r || got[1] != want.g || got[2] != want.b) && ++wrong <= 5)
+      ADD_FAILURE() << "built: disk " << i << " in a block of " << block_size[i];
+  }
+  EXPECT_EQ(wrong, 0) << "of " << f.size() << " disks built coloured by size";
+
+  s.cluster_colors = render::ClusterColors::Label;
+  const auto labels = renderer().render(f, s);
+  direct.build(f, s, 64);
+  std::vector<Rgb> block_color(static_cast<std::size_t>(blocks));
+  std::vector<char> seen(static_cast<std::size_t>(blocks), 0);
+  wrong = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Rgb drawn = pixel_at(labels, f, 1024, 1024, f.position[i][0], f.position[i][1]);
+    const auto built = direct.color_of(f, i);
+    const Rgb b{built[0], built[1], built[2]};
+    const auto k = static_cast<std::size_t>(block_of[i]);
+    if (!seen[k]) block_color[k] = b, seen[k] = 1;
+    const auto same = [](Rgb x, Rgb y) { return x.r == y.r && x.g == y.g && x.b == y.b; };
+    const bool right = near_color(drawn, b) && (block_size[i] == 1 ? same(b, render::unclustered_color)
+                                                                   : !same(b, render::unclustered_color) && same(b, block_color[k]));
+    if (!right && ++wrong <= 5) ADD_FAILURE() << "disk " << i << " in a block of " << block_size[i];
+  }
+  EXPECT_EQ(wrong, 0) << "of " << f.size() << " disks coloured by label";
 }
 
 TEST(ColorBy, ClusterSizeAndLabelsAcrossTheEdge) {
