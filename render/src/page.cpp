@@ -97,6 +97,12 @@ std::string tick_label(double v, int decimals) {
   return text;
 }
 
+int floor_of_nonnegative(double v) { return static_cast<int>(v); }
+int ceil_of_nonnegative(double v) {
+  const int t = static_cast<int>(v);
+  return t + (t < v);
+}
+
 // A curve x(y) through points of increasing y (px), each row drawn once as
 // a horizontal span of the line's width with anti-aliased ends: curves of
 // the panel are functions of height, so rows are what they are made of.
@@ -105,6 +111,7 @@ void draw_curve(Image& image, const Rect& clip, const std::vector<std::array<dou
   // The clip within the image, checked once a row rather than once a pixel.
   const int left = std::max(clip.x, 0), right = std::min(clip.x + clip.width, image.width);
   const int top = std::max(clip.y, 0), bottom = std::min(clip.y + clip.height, image.height);
+  if (left >= right || top >= bottom) return;
   for (std::size_t k = 0; k + 1 < points.size(); ++k) {
     const auto [x0, y0] = points[k];
     const auto [x1, y1] = points[k + 1];
@@ -116,12 +123,17 @@ void draw_curve(Image& image, const Rect& clip, const std::vector<std::array<dou
       const double b = x_at(row + 1.0);
       const double lo = std::min(a, b) - half, hi = std::max(a, b) + half;
       a = b;
-      const int first = std::max(left, static_cast<int>(std::floor(lo))), end = std::min(right, static_cast<int>(std::ceil(hi)));
+      // The span's pixels, from its ends clamped to the clip: there they are
+      // not negative, and floor and ceil are casts (std::floor and std::ceil
+      // are calls where the library does not assume SSE4.1, four a row).
+      const double lo_in = std::clamp(lo, static_cast<double>(left), static_cast<double>(right));
+      const double hi_in = std::clamp(hi, static_cast<double>(left), static_cast<double>(right));
+      const int first = floor_of_nonnegative(lo_in), end = ceil_of_nonnegative(hi_in);
       if (first >= end) continue;
       // Pixels wholly inside [lo, hi] take the colour itself (what blending
       // at coverage 1 gives, exactly); only the two ends are blended.
-      const int solid_first = std::clamp(static_cast<int>(std::ceil(lo)), first, end);
-      const int solid_end = std::clamp(static_cast<int>(std::floor(hi)), solid_first, end);
+      const int solid_first = std::clamp(ceil_of_nonnegative(lo_in), first, end);
+      const int solid_end = std::clamp(floor_of_nonnegative(hi_in), solid_first, end);
       std::uint8_t* p = image.pixel(first, row);
       const auto partial = [&](int x) {
         const double coverage = std::min(hi, x + 1.0) - std::max(lo, static_cast<double>(x));
@@ -328,6 +340,41 @@ void PageDecorator::draw_colorbar(Image& page, const PageLayout& layout, const R
   blit(page, bar_, area.x, area.y);
 }
 
+void PageDecorator::find_ink() {
+  ink_.clear();
+  ink_row_.assign(1, 0);
+  for (int y = 0; y < panel_.height; ++y) {
+    const std::uint8_t* row = panel_.pixel(0, y);
+    const auto is_white = [row](int x) { return row[4 * x] == 255 && row[4 * x + 1] == 255 && row[4 * x + 2] == 255; };
+    for (int x = 0; x < panel_.width;) {
+      if (is_white(x)) {
+        ++x;
+        continue;
+      }
+      const int first = x;
+      while (x < panel_.width && !is_white(x)) ++x;
+      ink_.emplace_back(first, x);
+    }
+    ink_row_.push_back(ink_.size());
+  }
+}
+
+void PageDecorator::paint_panel(Image& page, int x, int y) const {
+  // White, which is every byte 255 (alpha too), set at once, and the ink
+  // copied over it: most of the panel is white, and a copy of all of it read
+  // 4.7 MB a frame beside a 1024 px box.
+  static_assert(white.r == 255 && white.g == 255 && white.b == 255);
+  const int x0 = std::max(0, -x), x1 = std::min(panel_.width, page.width - x);
+  if (x0 >= x1) return;
+  for (int row = std::max(0, -y); row < std::min(panel_.height, page.height - y); ++row) {
+    std::memset(page.pixel(x + x0, y + row), 255, static_cast<std::size_t>(x1 - x0) * 4);
+    for (std::size_t k = ink_row_[static_cast<std::size_t>(row)]; k < ink_row_[static_cast<std::size_t>(row) + 1]; ++k) {
+      const int first = std::max(ink_[k].first, x0), end = std::min(ink_[k].second, x1);
+      if (first < end) std::memcpy(page.pixel(x + first, y + row), panel_.pixel(first, row), static_cast<std::size_t>(end - first) * 4);
+    }
+  }
+}
+
 void PageDecorator::draw_panel(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame,
                                HistoryState* history) {
   const PanelAxes axes = take_in_profiles(frame, style, history, frame_sums_, mean_sums_);
@@ -396,8 +443,9 @@ void PageDecorator::draw_panel(Image& page, const PageLayout& layout, const Rend
       small.draw(panel_, x + swatch, y, text, ink);
       x += swatch + small.text_width(text) + pad;
     }
+    find_ink();
   }
-  blit(page, panel_, area.x, area.y);
+  paint_panel(page, area.x, area.y);
   // The curves: this frame's (thin, light) under the running mean (thick).
   const double line_px = std::max(1.0, layout.font_px / 16.0);
   for (std::size_t q = 0; q < layout.plots.size(); ++q) {

@@ -21,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "disk_instances.hpp"
@@ -110,8 +111,16 @@ class PageDecorator {
   void draw_colorbar(Image& page, const PageLayout& layout, const RenderStyle& style, std::array<double, 2> range);
   void draw_panel(Image& page, const PageLayout& layout, const RenderStyle& style, const Frame& frame,
                   HistoryState* history);
+  // The fixed part's runs of ink (after it is drawn), and the fixed part
+  // painted into the page with its top-left corner at (x, y).
+  void find_ink();
+  void paint_panel(Image& page, int x, int y) const;
   Fonts fonts_;
   Image bar_, panel_;            // the parts that change only with their key, drawn once
+  // The panel's pixels that are not white, as runs [first, end) of each row:
+  // row y's are ink_[ink_row_[y]] to ink_[ink_row_[y + 1] - 1].
+  std::vector<std::pair<int, int>> ink_;
+  std::vector<std::size_t> ink_row_;
   std::string bar_key_, panel_key_;
   ProfileSums frame_sums_, mean_sums_;
 };
