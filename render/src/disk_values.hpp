@@ -7,11 +7,11 @@
 
 #include <cstdint>
 #include <exception>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include "granmovie/frame.hpp"
+#include "helper_thread.hpp"
 
 namespace granmovie::render::detail {
 
@@ -27,11 +27,11 @@ void kinetic_energies(const Frame& frame, std::vector<double>& out);
 // which the tests set to 0 to check the two-thread path on small frames.
 inline constexpr std::size_t two_threads_from = 50000;
 
-// Calls part(0) and part(1), the first on a thread of its own, or, without
-// two, part(0) alone. (Everything a part uses comes in through `part`: a
-// thread_local named in it would be the other thread's own.) An exception
-// of either part (an allocation that fails) is thrown here once both are
-// done, rather than ending the program.
+// Calls part(0) and part(1), the first on a helper of the calling thread
+// (helper_thread.hpp), or, without two, part(0) alone. (Everything a part
+// uses comes in through `part`: a thread_local named in it would be the
+// other thread's own.) An exception of either part (an allocation that
+// fails) is thrown here once both are done, rather than ending the program.
 template <class Part>
 void in_two_parts(bool two, Part part) {
   if (!two) {
@@ -39,7 +39,8 @@ void in_two_parts(bool two, Part part) {
     return;
   }
   std::exception_ptr first_failed, second_failed;
-  std::thread first([&] {
+  const BorrowedHelper helper;
+  helper->start([&] {
     try {
       part(0);
     } catch (...) {
@@ -51,7 +52,7 @@ void in_two_parts(bool two, Part part) {
   } catch (...) {
     second_failed = std::current_exception();
   }
-  first.join();
+  helper->wait();
   if (first_failed) std::rethrow_exception(first_failed);
   if (second_failed) std::rethrow_exception(second_failed);
 }

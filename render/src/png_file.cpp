@@ -1,21 +1,17 @@
 #include "granmovie/render/png_file.hpp"
 
 #include <libdeflate.h>
-#include <unistd.h>
 #include <png.h>
 #include <zlib.h>
 
 #include <cerrno>
-#include <condition_variable>
-#include <functional>
-#include <mutex>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <system_error>
-#include <thread>
 
+#include "helper_thread.hpp"
 #include "output_target.hpp"
 
 namespace granmovie::render {
@@ -88,78 +84,6 @@ DeflatedPart deflate_rows(const Image& image, int y0, int y1, const PngOptions& 
   return part;
 }
 
-// A helper thread of the thread that writes PNGs, made on its first PNG and
-// kept until that thread ends. A thread started for each image was put by
-// the kernel on the writer's own core whenever the other had just run the
-// renderer's rasterizer threads (a new thread goes where the recent load is
-// least), so that the two halves took turns on one core: render + PNG took
-// 3 ms more than the two apart. A sleeping thread woken is put on an idle core.
-class PngHelper {
- public:
-  PngHelper() : thread_([this] { serve(); }) {}
-  ~PngHelper() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      quit_ = true;
-    }
-    wake_.notify_one();
-    thread_.join();
-  }
-  PngHelper(const PngHelper&) = delete;
-  PngHelper& operator=(const PngHelper&) = delete;
-
-  // Runs task on the helper; wait() returns once it is done.
-  void start(std::function<void()> task) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      task_ = std::move(task);
-      done_ = false;
-    }
-    wake_.notify_one();
-  }
-  void wait() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    finished_.wait(lock, [&] { return done_; });
-  }
-
- private:
-  void serve() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    while (true) {
-      wake_.wait(lock, [&] { return quit_ || task_; });
-      if (quit_) return;
-      const std::function<void()> task = std::move(task_);
-      task_ = nullptr;
-      lock.unlock();
-      task();
-      lock.lock();
-      done_ = true;
-      finished_.notify_one();
-    }
-  }
-
-  std::mutex mutex_;
-  std::condition_variable wake_, finished_;
-  std::function<void()> task_;
-  bool done_ = true, quit_ = false;
-  std::thread thread_;  // last: it starts once the members above exist
-};
-
-// This thread's helper. A forked child (a run of a local sweep) inherits the
-// parent's record of its helper but not the thread: it makes its own, and
-// leaves the inherited record alone (destroying it would join a thread that
-// is not there).
-PngHelper& png_helper() {
-  thread_local std::unique_ptr<PngHelper> helper;
-  thread_local pid_t owner = 0;
-  if (!helper || owner != getpid()) {
-    (void)helper.release();
-    helper = std::make_unique<PngHelper>();
-    owner = getpid();
-  }
-  return *helper;
-}
-
 // The IDAT data of an unfiltered RGB8 image, compressed on two cores: the rows
 // are cut in two halves, converted and deflated apart (the first by the
 // helper) and joined into one zlib stream (a sync flush ends the first half
@@ -174,11 +98,11 @@ struct Idat {
 
 bool idat_on_two_cores(const Image& image, const PngOptions& options, Idat& idat) {
   const int cut = image.height / 2;
-  PngHelper& helper = png_helper();
+  const detail::BorrowedHelper helper;
   DeflatedPart first;
-  helper.start([&] { first = deflate_rows(image, 0, cut, options, false, idat.rows[0], idat.bytes[0], 2); });
+  helper->start([&] { first = deflate_rows(image, 0, cut, options, false, idat.rows[0], idat.bytes[0], 2); });
   DeflatedPart second = deflate_rows(image, cut, image.height, options, true, idat.rows[1], idat.bytes[1], 0);
-  helper.wait();
+  helper->wait();
   if (!first.ok || !second.ok) return false;
   idat.bytes[0][0] = 0x78;  // zlib header: deflate, 32 KB window
   idat.bytes[0][1] = 0x01;
