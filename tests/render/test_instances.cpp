@@ -2,11 +2,15 @@
 // (disks, their periodic copies, bands), where, in which colour, and which
 // frames are refused.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "disk_instances.hpp"
@@ -245,4 +249,37 @@ TEST(DiskValues, DisksAtPositionsNotFiniteStandAlone) {
     EXPECT_EQ(without.group, c.group);
     EXPECT_TRUE(without.members.empty() && without.first.empty() && without.clustered.empty());
   }
+}
+
+// The two-thread steps' parts: both run, the first on another thread; a part
+// that splits again (on either thread) gets a helper of its own rather than
+// waiting on a busy one; an exception of either part reaches the caller
+// once both are done; and a forked child's steps run on helpers of its own.
+TEST(InTwoParts, NestedSplitsExceptionsAndAForkedChild) {
+  using render::detail::in_two_parts;
+  const auto split_twice = [] {
+    std::vector<int> done(4, 0);
+    std::thread::id ids[2];
+    in_two_parts(true, [&](int part) {
+      ids[part] = std::this_thread::get_id();
+      in_two_parts(true, [&](int inner) { done[static_cast<std::size_t>(2 * part + inner)] = 1; });
+    });
+    return std::count(done.begin(), done.end(), 1) == 4 && ids[0] != ids[1];
+  };
+  for (int round = 0; round < 50; ++round) ASSERT_TRUE(split_twice()) << "round " << round;
+  EXPECT_THROW(in_two_parts(true, [](int part) {
+                 if (part == 0) throw std::runtime_error("first");
+               }),
+               std::runtime_error);
+  EXPECT_THROW(in_two_parts(true, [](int part) {
+                 if (part == 1) throw std::runtime_error("second");
+               }),
+               std::runtime_error);
+  EXPECT_TRUE(split_twice()) << "after the exceptions";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) _exit(split_twice() ? 0 : 1);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the forked child's parts";
 }
