@@ -322,7 +322,6 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
         return a * a;  // pi cancels against the circle's pi R^2
       },
       two);
-  out.assign(f.size(), std::numeric_limits<double>::quiet_NaN());
   const double r2 = radius * radius;
   // Each pair once (the forward half of the neighbourhood), adding to both
   // disks' sums, in the grid's order; each disk counts itself.
@@ -339,6 +338,10 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
     else std::fill(into.begin(), into.end(), 0.0);
     add_near_weights(g, row0, row1, r2, into.data());
   });
+  // Every placed disk's value is written below: NaN first only where some
+  // disks are not placed (at 10^6 disks the fill is 8 MB more to write).
+  if (placed == f.size()) out.resize(placed);
+  else out.assign(f.size(), std::numeric_limits<double>::quiet_NaN());
   in_two_parts(halves, [&g, &out, r2, placed, halves](int part) {
     const auto [from, to] = part_of(part, placed, halves);
     for (std::size_t k = from; k < to; ++k) out[g.index[k]] = (halves ? g.sum[k] + g.other_sum[k] : g.sum[k]) / r2;
