@@ -26,6 +26,14 @@
 // the median of the K rates, the slowest and fastest, and the median's ratio
 // to that of the first size: on a machine whose speed drifts, the medians of
 // interleaved runs are what the targets are read from.
+//
+//   build/bin/bench_sim --memory-latency [--sizes N,N,...]
+//
+// prints instead the time of a load that depends on the one before (a chase
+// through a random cycle of 64-byte lines) in a working set of 300 bytes per
+// particle for each N, about what the engine holds: the floor under the time
+// of an event whose reads of a particle, its cells and its neighbours each
+// wait for the one before.
 
 #include <malloc.h>
 #include <time.h>
@@ -34,10 +42,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -142,6 +152,27 @@ void print(const char* gas, std::int64_t n, const Measurement& m) {
   std::fflush(stdout);
 }
 
+// ns per dependent load in a working set of `bytes`, each load a random
+// 64-byte line of it (one per line: no two loads share a line).
+double dependent_load_ns(std::size_t bytes) {
+  const std::size_t lines = std::max<std::size_t>(2, bytes / 64);
+  std::vector<std::uint64_t> memory(lines * 8);
+  std::vector<std::uint32_t> order(lines);
+  for (std::size_t k = 0; k < lines; ++k) order[k] = static_cast<std::uint32_t>(k);
+  std::mt19937_64 random(1);
+  std::shuffle(order.begin() + 1, order.end(), random);  // one cycle through every line
+  for (std::size_t k = 0; k < lines; ++k) memory[order[k] * 8] = std::uint64_t{order[(k + 1) % lines]} * 8;
+  std::uint64_t at = 0;
+  for (std::size_t k = 0; k < lines; ++k) at = memory[at];  // every line touched once before the timing
+  const std::size_t steps = 20'000'000;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < steps; ++k) at = memory[at];
+  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+  volatile std::uint64_t keep = at;  // the chase is not optimised away
+  (void)keep;
+  return ns / static_cast<double>(steps);
+}
+
 }  // namespace
 
 double median(std::vector<double> v) {
@@ -155,8 +186,10 @@ int main(int argc, char** argv) {
   int repeat = 1;
   std::vector<std::int64_t> sizes{1296, 12960, 129600, 1000000};
   std::string gas = "both";
+  bool latency = false;
   for (int a = 1; a < argc; ++a) {
-    if (!std::strcmp(argv[a], "--after") && a + 1 < argc) after = std::atof(argv[++a]);
+    if (!std::strcmp(argv[a], "--memory-latency")) latency = true;
+    else if (!std::strcmp(argv[a], "--after") && a + 1 < argc) after = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--window") && a + 1 < argc) window = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--per-particle") && a + 1 < argc) window = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--gas") && a + 1 < argc) gas = argv[++a];
@@ -167,9 +200,19 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: bench_sim [--gas one-size|mixture|both] [--sizes N,N,...] [--after C] [--window W] "
-                   "[--repeat K]\n");
+                   "[--repeat K]\n       bench_sim --memory-latency [--sizes N,N,...]\n");
       return 2;
     }
+  }
+  if (latency) {
+    std::printf("| N | working set (300 bytes a particle) | ns per dependent load |\n|---:|---:|---:|\n");
+    for (auto n : sizes) {
+      const auto bytes = static_cast<std::size_t>(n) * 300;
+      std::printf("| %lld | %.1f MB | %.0f |\n", static_cast<long long>(n), static_cast<double>(bytes) / 1e6,
+                  dependent_load_ns(bytes));
+      std::fflush(stdout);
+    }
+    return 0;
   }
   if (gas != "one-size" && gas != "mixture" && gas != "both") {
     std::fprintf(stderr, "bench_sim: --gas must be one-size, mixture or both\n");
