@@ -38,21 +38,15 @@ void in_two_parts(bool two, Part part) {
     part(0);
     return;
   }
-  std::exception_ptr first_failed, second_failed;
-  const BorrowedHelper helper;
-  helper->start([&] {
-    try {
-      part(0);
-    } catch (...) {
-      first_failed = std::current_exception();
-    }
-  });
+  std::exception_ptr second_failed;
+  BorrowedHelper helper;
+  helper.start([&] { part(0); });
   try {
     part(1);
   } catch (...) {
     second_failed = std::current_exception();
   }
-  helper->wait();
+  const std::exception_ptr first_failed = helper.wait();
   if (first_failed) std::rethrow_exception(first_failed);
   if (second_failed) std::rethrow_exception(second_failed);
 }

@@ -308,7 +308,7 @@ void PageDecorator::draw_colorbar(Image& page, const PageLayout& layout, const R
                           std::to_string(static_cast<int>(style.color_scale())) + std::to_string(static_cast<int>(style.color_by)) +
                           number_key(area.width) + number_key(area.height);
   if (key != bar_key_) {
-    bar_key_ = key;
+    bar_key_.clear();  // set once the bar is drawn whole, as the panel's
     bar_ = Image(area.width, area.height, white);
     const Font& small = fonts_.at(layout.small_px);
     const Rect bar{layout.bar.x - area.x, layout.bar.y - area.y, layout.bar.width, layout.bar.height};
@@ -336,6 +336,7 @@ void PageDecorator::draw_colorbar(Image& page, const PageLayout& layout, const R
     const std::string name = quantity_label(style.color_by);
     const int name_h = small.text_width(name);
     draw_upright(bar_, small, area.width - pad - small.line_height(), std::max(0, (area.height - name_h) / 2), name, ink);
+    bar_key_ = key;
   }
   blit(page, bar_, area.x, area.y);
 }
@@ -392,7 +393,7 @@ void PageDecorator::draw_panel(Image& page, const PageLayout& layout, const Rend
   const int tick = std::max(3, layout.font_px / 4), pad = std::max(4, layout.font_px / 2);
   const int line = small.line_height();
   if (key != panel_key_) {
-    panel_key_ = key;
+    panel_key_.clear();  // set once the part is drawn whole (a glyph's error may stop it)
     panel_ = Image(area.width, area.height, white);
     const Rect all{0, 0, area.width, area.height};
     for (std::size_t q = 0; q < layout.plots.size(); ++q) {
@@ -444,6 +445,7 @@ void PageDecorator::draw_panel(Image& page, const PageLayout& layout, const Rend
       x += swatch + small.text_width(text) + pad;
     }
     find_ink();
+    panel_key_ = key;
   }
   paint_panel(page, area.x, area.y);
   // The curves: this frame's (thin, light) under the running mean (thick).

@@ -8,6 +8,7 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <memory>
 #include <system_error>
 
@@ -98,11 +99,11 @@ struct Idat {
 
 bool idat_on_two_cores(const Image& image, const PngOptions& options, Idat& idat) {
   const int cut = image.height / 2;
-  const detail::BorrowedHelper helper;
+  detail::BorrowedHelper helper;  // an exception below waits for the first half before it leaves
   DeflatedPart first;
-  helper->start([&] { first = deflate_rows(image, 0, cut, options, false, idat.rows[0], idat.bytes[0], 2); });
+  helper.start([&] { first = deflate_rows(image, 0, cut, options, false, idat.rows[0], idat.bytes[0], 2); });
   DeflatedPart second = deflate_rows(image, cut, image.height, options, true, idat.rows[1], idat.bytes[1], 0);
-  helper->wait();
+  if (const std::exception_ptr failed = helper.wait()) std::rethrow_exception(failed);
   if (!first.ok || !second.ok) return false;
   idat.bytes[0][0] = 0x78;  // zlib header: deflate, 32 KB window
   idat.bytes[0][1] = 0x01;

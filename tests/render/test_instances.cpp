@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <chrono>
 #include <random>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
+#include "child_process.hpp"
 #include "disk_instances.hpp"
 #include "frames.hpp"
 #include "granmovie/render/error.hpp"
@@ -254,9 +256,12 @@ TEST(DiskValues, DisksAtPositionsNotFiniteStandAlone) {
 // The two-thread steps' parts: both run, the first on another thread; a part
 // that splits again (on either thread) gets a helper of its own rather than
 // waiting on a busy one; an exception of either part reaches the caller
-// once both are done; and a forked child's steps run on helpers of its own.
+// once both are done; a borrower left by an exception waits for its task
+// before the helper serves another; and a forked child's steps run on
+// helpers of its own.
 TEST(InTwoParts, NestedSplitsExceptionsAndAForkedChild) {
   using render::detail::in_two_parts;
+  using namespace std::chrono_literals;
   const auto split_twice = [] {
     std::vector<int> done(4, 0);
     std::thread::id ids[2];
@@ -267,19 +272,40 @@ TEST(InTwoParts, NestedSplitsExceptionsAndAForkedChild) {
     return std::count(done.begin(), done.end(), 1) == 4 && ids[0] != ids[1];
   };
   for (int round = 0; round < 50; ++round) ASSERT_TRUE(split_twice()) << "round " << round;
-  EXPECT_THROW(in_two_parts(true, [](int part) {
-                 if (part == 0) throw std::runtime_error("first");
-               }),
-               std::runtime_error);
-  EXPECT_THROW(in_two_parts(true, [](int part) {
-                 if (part == 1) throw std::runtime_error("second");
-               }),
-               std::runtime_error);
+  for (const int throwing : {0, 1}) {
+    bool other_done = false;
+    EXPECT_THROW(in_two_parts(true,
+                              [&](int part) {
+                                if (part == throwing) throw std::runtime_error("a part");
+                                std::this_thread::sleep_for(20ms);
+                                other_done = true;
+                              }),
+                 std::runtime_error);
+    EXPECT_TRUE(other_done) << "part " << throwing << " threw and the other had not finished";
+  }
+  bool late = false;
+  try {
+    render::detail::BorrowedHelper helper;
+    helper.start([&] {
+      std::this_thread::sleep_for(50ms);
+      late = true;
+    });
+    throw std::runtime_error("the borrower");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_TRUE(late) << "the borrower left before its task was done";
+  bool first = false;
+  in_two_parts(true, [&](int part) {
+    if (part == 0) first = true;
+  });
+  EXPECT_TRUE(first) << "the helper handed back served the next split wrongly";
   EXPECT_TRUE(split_twice()) << "after the exceptions";
+  // (A child that ends by exit() is not tried here: other libraries of this
+  // process, OpenGL's, do not survive that in a forked child.)
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) _exit(split_twice() ? 0 : 1);
   int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(test::finished_within(child, 20, status)) << "the child's parts hang";
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the forked child's parts";
 }

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "child_process.hpp"
 #include "frames.hpp"
 #include "golden.hpp"
 #include "granmovie/io/run_reader.hpp"
@@ -233,13 +234,7 @@ TEST(Png, WritersOnSeveralThreadsAndInAForkedChild) {
   ASSERT_GE(child, 0);
   if (child == 0) _exit(round_trip("child.png") ? 0 : 1);
   int status = 0;
-  for (int waited = 0; waited < 200 && waitpid(child, &status, WNOHANG) == 0; ++waited)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  if (waitpid(child, &status, WNOHANG) == 0) {  // still there after 20 s: it hangs
-    kill(child, SIGKILL);
-    waitpid(child, &status, 0);
-    FAIL() << "the forked child did not finish writing its PNG";
-  }
+  ASSERT_TRUE(test::finished_within(child, 20, status)) << "the forked child did not finish writing its PNG";
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the forked child's PNG did not read back";
 }
 
