@@ -21,9 +21,12 @@ namespace {
 
 const std::string bin = GRANMOVIE_BIN;
 const std::string scene = "assets/scenes/tests/small_mixture.toml";
-// About 2 s of wall time, frames, profiles, series and a movie; a checkpoint
-// every 0.2 s of wall time.
-const std::string sets = " --set run.duration=2 --set output.movie=m.mp4 --set output.checkpoint_interval=0.2 ";
+// 2.5 s of wall time or more on this machine, frames, profiles, series and a
+// movie; a checkpoint every 0.2 s of wall time. The signals below stop it in
+// its first 2 s, also on a day the machine runs fast (2 s of simulated time,
+// which this was, took 1.2 s on one: it ended before a signal came).
+const std::string sets = " --set run.duration=4 --set output.movie=m.mp4 --set output.checkpoint_interval=0.2 ";
+constexpr int frames = 201;  // every 0.02 s of the 4 s
 
 std::string run(const fs::path& dir, const std::string& more = "") {
   return bin + " run " + scene + " -o " + dir.string() + " --quiet" + sets + more;
@@ -105,7 +108,7 @@ TEST_F(CheckpointCli, StoppedBySignalsAndResumedIsBitIdentical) {
   expect_same_run(reference() / "run.h5", dir / "run.h5");
   const auto movie = render::read_movie(dir / "m.mp4", false);
   EXPECT_EQ(movie.frame_count, render::read_movie(reference() / "m.mp4", false).frame_count);
-  EXPECT_EQ(movie.frame_count, 101);
+  EXPECT_EQ(movie.frame_count, frames);
   // Done: the same command again has nothing to do.
   ASSERT_EQ(shell(run(dir, "--resume").replace(run(dir).find(" --quiet"), 8, ""), &out), 0) << out;
   EXPECT_NE(out.find("complete already"), std::string::npos) << out;
@@ -124,7 +127,7 @@ TEST_F(CheckpointCli, KilledBetweenAndDuringCheckpointsAndResumedIsBitIdentical)
   EXPECT_EQ(fs::last_write_time(dir / "run.h5.checkpoint"), before);
   ASSERT_EQ(shell(run(dir, "--resume"), &out), 0) << out;
   expect_same_run(reference() / "run.h5", dir / "run.h5");
-  EXPECT_EQ(render::read_movie(dir / "m.mp4", false).frame_count, 101);
+  EXPECT_EQ(render::read_movie(dir / "m.mp4", false).frame_count, frames);
 }
 
 TEST_F(CheckpointCli, CheckpointsThatAreNotTheRunsAreRefused) {
