@@ -21,12 +21,12 @@ namespace {
 
 const std::string bin = GRANMOVIE_BIN;
 const std::string scene = "assets/scenes/tests/small_mixture.toml";
-// 2.5 s of wall time or more on this machine, frames, profiles, series and a
+// 3 s of wall time or more on this machine, frames, profiles, series and a
 // movie; a checkpoint every 0.2 s of wall time. The signals below stop it in
 // its first 2 s, also on a day the machine runs fast (2 s of simulated time,
 // which this was, took 1.2 s on one: it ended before a signal came).
-const std::string sets = " --set run.duration=4 --set output.movie=m.mp4 --set output.checkpoint_interval=0.2 ";
-constexpr int frames = 201;  // every 0.02 s of the 4 s
+const std::string sets = " --set run.duration=6 --set output.movie=m.mp4 --set output.checkpoint_interval=0.2 ";
+constexpr int frames = 301;  // every 0.02 s of the 6 s
 
 std::string run(const fs::path& dir, const std::string& more = "") {
   return bin + " run " + scene + " -o " + dir.string() + " --quiet" + sets + more;
