@@ -474,8 +474,6 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
   if (had) {
     previous.resize(clusters.members.size());
     for (std::size_t k = 0; k < previous.size(); ++k) previous[k] = labels[clusters.members[k]];
-  }
-  if (had)
     for (const std::uint32_t g : clusters.clustered) {
       held.clear();
       for (std::uint32_t k = clusters.first[g]; k < clusters.first[g + 1]; ++k)
@@ -493,6 +491,7 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
         k = run_end;
       }
     }
+  }
   // A group whose disks had one label, which no other group's disks had,
   // takes it: served in any order, it would find both free. Only the others
   // are served in order (most of a frame's groups are the first kind, and

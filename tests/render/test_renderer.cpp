@@ -1,11 +1,9 @@
 // The renderer against arithmetic (area, centroid, periodic copies), against
 // golden images, and for determinism.
 #include <gtest/gtest.h>
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <thread>
 
 #include <cmath>
