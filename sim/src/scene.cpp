@@ -36,6 +36,11 @@ double Scene::area_fraction() const {
   return covered / (width * height);
 }
 
+double WallSpec::offset(double t) const {
+  if (!moving()) return 0.0;
+  return amplitude * (1.0 + std::sin(2.0 * std::numbers::pi * frequency * t + phase));
+}
+
 double Scene::collision_band(std::size_t reservoir) const {
   const auto& band = reservoirs.at(reservoir).collision_band;
   return band ? *band : largest_radius();

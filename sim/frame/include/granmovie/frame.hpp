@@ -21,6 +21,18 @@ struct Frame {
   std::vector<double> species_mass;
   std::vector<double> reservoir_z;                  // m, heights of the heat-reservoir lines
 
+  // The walls at the frame's time, in the order bottom, top, left, right.
+  // Empty for a periodic box; otherwise four entries, present ones for the
+  // sides that have walls. A wall's surface is `offset` (m) inside its box
+  // edge (a vibrating wall moves); a thermal wall is drawn apart.
+  struct Wall {
+    bool present = false;
+    double offset = 0;   // m, along the inward normal
+    bool thermal = false;
+    bool moving = false;
+  };
+  std::vector<Wall> walls;
+
   std::size_t size() const { return position.size(); }
   double radius(std::size_t i) const { return species_radius[static_cast<std::size_t>(species[i])]; }
 };

@@ -6,6 +6,7 @@
 // lightest species unless given; temperatures in mass-unit (m/s)^2,
 // T = m <|v|^2> / 2 per particle in 2D.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -18,6 +19,41 @@ struct SpeciesSpec {
   double radius = 0;              // m
   std::int64_t count = 0;
   std::optional<double> mass;     // mass units; default (radius / smallest radius)^mass_exponent
+  // m; x0, z0, x1, z1: the species is placed at random inside this rectangle
+  // (an intruder at the bottom of a bed). Default: the whole box.
+  std::optional<std::array<double, 4>> region;
+};
+
+// What a side of the box is: periodic (the paper's box) or closed by walls.
+enum class Boundary { Periodic, Walls };
+
+// The walls, in the order of the run file's [M,4] series: floor (z = 0),
+// ceiling (z = height), left (x = 0), right (x = width).
+enum class WallSide : std::uint8_t { Bottom, Top, Left, Right };
+inline constexpr std::size_t wall_sides = 4;
+
+// One wall. Its surface moves along its inward normal: at the box edge plus
+// A (1 + sin(2 pi f t + phase)) (t the simulated time from 0), so it stays
+// inside the box, between 0 and 2A. A thermal wall (temperature set) does not
+// move: a disk leaves it with its normal speed drawn from the flux Maxwellian
+// and its tangential one from the Maxwellian at that temperature.
+struct WallSpec {
+  double restitution = 1.0;            // normal restitution of disk-wall contacts, v' - V = -r (v - V)
+  double amplitude = 0.0;              // m
+  double frequency = 0.0;              // Hz
+  double phase = 0.0;                  // rad
+  std::optional<double> temperature;   // mass-unit (m/s)^2; a thermal wall
+  bool moving() const { return amplitude > 0 && frequency > 0; }
+  bool thermal() const { return temperature.has_value(); }
+  // m, how far the surface is inside the box edge at simulated time t.
+  double offset(double t) const;
+};
+
+// A chosen initial state ([initial] state = CSV or run file), one entry per
+// disk: positions in the box (m), velocities (m/s), species indices.
+struct GivenState {
+  std::vector<std::array<double, 2>> position, velocity;
+  std::vector<std::int32_t> species;
 };
 
 // What Eq. (2) does with the sign of the redrawn speed.
@@ -41,7 +77,11 @@ struct ProfileSpec {
 };
 
 struct Scene {
-  double width = 0, height = 0;  // m; the periodic box
+  double width = 0, height = 0;  // m; the box
+  Boundary boundary_x = Boundary::Periodic, boundary_z = Boundary::Periodic;
+  // One per side (WallSide order); set exactly for the sides that have walls.
+  std::array<std::optional<WallSpec>, wall_sides> walls;
+  std::array<double, 2> gravity{0, 0};  // m/s^2, (gx, gz); zero = none
   std::vector<SpeciesSpec> species;
 
   double restitution = 1.0;
@@ -52,6 +92,9 @@ struct Scene {
 
   std::uint64_t seed = 1;
   double initial_temperature = 1.0;
+  // Given positions and velocities instead of random ones (the species'
+  // counts then match it); empty = random placement.
+  std::optional<GivenState> initial_state;
 
   double warmup = 0.0;     // s of simulated time before frames and samples
   double duration = 1.0;   // s recorded after the warm-up
@@ -68,6 +111,8 @@ struct Scene {
   double area_fraction() const;
   double collision_band(std::size_t reservoir) const;
   double end_time() const { return warmup + duration; }
+  bool has_walls() const { return boundary_x == Boundary::Walls || boundary_z == Boundary::Walls; }
+  bool has_gravity() const { return gravity[0] != 0 || gravity[1] != 0; }
 };
 
 }  // namespace granmovie::sim
