@@ -28,6 +28,14 @@ struct Series {
   std::vector<double> temperature;          // [M][species] at the sample time
   std::vector<std::int64_t> collisions;     // cumulative since t = 0
   std::vector<double> pressure;             // over the interval ending at the sample time
+  // With walls (empty otherwise): [M][4] in WallSide order (bottom, top,
+  // left, right), cumulative since t = 0, zeros for absent walls. wall_work
+  // is the change of the disks' kinetic energy at that wall's contacts.
+  std::vector<std::int64_t> wall_collisions;
+  std::vector<double> wall_work;
+  // With gravity (empty otherwise): sum of -m g.r over the disks at the
+  // sample time (the zero at the origin of the box), mass-unit m^2/s^2.
+  std::vector<double> potential_energy;
 };
 
 }  // namespace granmovie::sim
