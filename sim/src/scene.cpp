@@ -41,6 +41,16 @@ double WallSpec::offset(double t) const {
   return amplitude * (1.0 + std::sin(2.0 * std::numbers::pi * frequency * t + phase));
 }
 
+std::vector<Frame::Wall> Scene::frame_walls(double t) const {
+  if (!has_walls()) return {};
+  std::vector<Frame::Wall> out(wall_sides);
+  for (std::size_t s = 0; s < wall_sides; ++s) {
+    if (!walls[s]) continue;
+    out[s] = {true, walls[s]->offset(t), walls[s]->thermal(), walls[s]->moving()};
+  }
+  return out;
+}
+
 double Scene::collision_band(std::size_t reservoir) const {
   const auto& band = reservoirs.at(reservoir).collision_band;
   return band ? *band : largest_radius();

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "granmovie/frame.hpp"
+
 namespace granmovie::sim {
 
 struct SpeciesSpec {
@@ -113,6 +115,8 @@ struct Scene {
   double end_time() const { return warmup + duration; }
   bool has_walls() const { return boundary_x == Boundary::Walls || boundary_z == Boundary::Walls; }
   bool has_gravity() const { return gravity[0] != 0 || gravity[1] != 0; }
+  // The walls as a frame at simulated time t shows them (empty without walls).
+  std::vector<Frame::Wall> frame_walls(double t) const;
 };
 
 }  // namespace granmovie::sim
