@@ -23,7 +23,7 @@ struct SpeciesSpec {
   std::optional<double> mass;     // mass units; default (radius / smallest radius)^mass_exponent
   // m; x0, z0, x1, z1: the species is placed at random inside this rectangle
   // (an intruder at the bottom of a bed). Default: the whole box.
-  std::optional<std::array<double, 4>> region;
+  std::optional<std::array<double, 4>> region = std::nullopt;  // (initialised: aggregates may leave it out)
 };
 
 // What a side of the box is: periodic (the paper's box) or closed by walls.
