@@ -25,8 +25,8 @@ namespace {
 
 // Starts run r in a child process (a fork of this one: no program to load,
 // about 1 ms), its output in FOLDER/log.txt.
-pid_t start_run(const SweepPlan& plan, std::size_t r) {
-  const RunJob job = plan.job(r);
+pid_t start_run(const SweepPlan& plan, const PlannedRun& run) {
+  const RunJob job = plan.job(run);
   std::error_code error;
   std::filesystem::create_directories(job.out_dir, error);
   if (error) throw UsageError("cannot create " + job.out_dir.string() + ": " + error.message());
@@ -65,7 +65,10 @@ pid_t start_run(const SweepPlan& plan, std::size_t r) {
 
 RunResult result_of(const PlannedRun& run, int code) {
   RunResult result;
+  result.run = run.run.index;
+  result.folder = run.folder;
   result.code = code;
+  if (run.file.empty()) return result;
   for (const auto& path : {run.file, std::filesystem::path(run.file.string() + ".partial")}) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) continue;
@@ -80,14 +83,21 @@ RunResult result_of(const PlannedRun& run, int code) {
   return result;
 }
 
-SweepProgress::SweepProgress(const SweepPlan& plan, const std::vector<std::size_t>& todo, bool show)
-    : plan_(plan), total_(todo.size()), start_(std::chrono::steady_clock::now()), line_(show) {
-  for (std::size_t r : todo) cost_ += plan.runs[r].cost;
+RunResult refuse_run(const PlannedRun& run) {
+  std::error_code error;
+  std::filesystem::create_directories(run.folder, error);
+  if (FILE* log = std::fopen((run.folder / "log.txt").c_str(), "w")) {
+    std::fprintf(log, "granmovie run: %s\n", run.error.c_str());
+    std::fclose(log);
+  }
+  return result_of(PlannedRun{run.run, run.folder, {}, {}, 0, false, run.error}, 2);
 }
 
-void SweepProgress::done(std::size_t run, const RunResult& result) {
+SweepProgress::SweepProgress(const SweepQueue& queue, bool show)
+    : queue_(queue), start_(std::chrono::steady_clock::now()), line_(show) {}
+
+void SweepProgress::done(const RunResult& result) {
   ++finished_;
-  cost_done_ += plan_.runs[run].cost;
   collisions_ += result.collisions;
   show();
 }
@@ -95,41 +105,46 @@ void SweepProgress::done(std::size_t run, const RunResult& result) {
 void SweepProgress::show() {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = wall > 0 ? static_cast<double>(collisions_) / wall : 0;
-  const double left = cost_done_ > 0 ? wall * (cost_ - cost_done_) / cost_done_ : 0;
+  const std::size_t done = finished_ + queue_.complete_before(), total = queue_.in_shard();
+  const double left = finished_ > 0 ? wall * static_cast<double>(total - std::min(done, total)) / static_cast<double>(finished_) : 0;
   char text[160];
-  std::snprintf(text, sizeof text, "runs %zu / %zu  %scollisions/s  %s left", finished_, total_,
-                human_count(rate).c_str(), cost_done_ > 0 ? human_seconds(left).c_str() : "?");
+  std::snprintf(text, sizeof text, "runs %zu / %zu  %scollisions/s  %s left", done, total, human_count(rate).c_str(),
+                finished_ > 0 ? human_seconds(left).c_str() : "?");
   line_.show(text);
 }
 
-SweepResults run_sweep_locally(const SweepPlan& plan, const std::vector<std::size_t>& todo, int jobs, bool progress,
+SweepResults run_sweep_locally(const SweepPlan& plan, SweepQueue& queue, int jobs, bool progress,
                                const std::atomic<bool>& stop) {
   SweepResults results;
-  results.runs.resize(plan.runs.size());
   results.workers = jobs;
   const auto start = std::chrono::steady_clock::now();
-  SweepProgress line(plan, todo, progress);
-  std::map<pid_t, std::size_t> running;
-  std::size_t next = 0;
-  bool forwarded = false;
-  while ((!stop && next < todo.size()) || !running.empty()) {
-    while (!stop && next < todo.size() && running.size() < static_cast<std::size_t>(jobs)) {
-      const std::size_t r = todo[next++];
-      running[start_run(plan, r)] = r;
+  SweepProgress line(queue, progress);
+  std::map<pid_t, PlannedRun> running;
+  bool more = true, forwarded = false;
+  while ((!stop && more) || !running.empty()) {
+    while (!stop && more && running.size() < static_cast<std::size_t>(jobs)) {
+      PlannedRun run;
+      if (!(more = queue.next(run))) break;
+      if (!run.error.empty()) {
+        results.made.push_back(refuse_run(run));
+        line.done(results.made.back());
+        continue;
+      }
+      const pid_t pid = start_run(plan, run);
+      running.emplace(pid, std::move(run));
     }
     if (stop && !forwarded) {
       // A signal for the sweep is one for its runs: each closes its files.
-      for (const auto& [pid, r] : running) kill(pid, stop_signal());
+      for (const auto& entry : running) kill(entry.first, stop_signal());
       forwarded = true;
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
     if (pid > 0 && running.count(pid)) {
-      const std::size_t r = running[pid];
-      running.erase(pid);
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      results.runs[r] = result_of(plan.runs[r], code);
-      line.done(r, results.runs[r]);
+      results.made.push_back(result_of(running.at(pid), code));
+      running.erase(pid);
+      line.done(results.made.back());
       continue;
     }
     if (pid < 0 && errno != EINTR && errno != ECHILD) throw UsageError(std::string("waitpid: ") + std::strerror(errno));

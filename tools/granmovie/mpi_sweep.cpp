@@ -11,8 +11,8 @@
 //
 // Messages: a request (tag 1) carries the last result {run, exit code,
 // collisions, wall microseconds}, or {-1, ...} for the first; the answer
-// (tag 2) is a run index, or -1 to stop. The manager reads no file while it
-// hands out runs: a dispatch costs a message each way.
+// (tag 2) is a run index, or -1 to stop. The manager plans the runs (a batch
+// at a time, sweep_plan.hpp) as it hands them out.
 // The manager polls with MPI_Iprobe, so it still sees a stop signal while
 // every rank is busy; launchers pass SIGINT and SIGTERM to every rank, whose
 // runs then stop by themselves.
@@ -35,6 +35,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <thread>
 #endif
 
@@ -55,8 +56,7 @@ MpiSession::MpiSession() {
 }
 MpiSession::~MpiSession() = default;
 void MpiSession::abort(int code) { std::exit(code); }
-SweepResults run_sweep_over_mpi(const MpiSession&, const SweepPlan&, const std::vector<std::size_t>&, bool,
-                                const std::atomic<bool>&) {
+SweepResults run_sweep_over_mpi(const MpiSession&, const SweepPlan&, SweepQueue&, bool, const std::atomic<bool>&) {
   return {};
 }
 
@@ -67,8 +67,8 @@ namespace {
 constexpr int request_tag = 1, answer_tag = 2;
 
 // Runs r in this process, its messages into its log.txt; returns its exit code.
-int make_run(const SweepPlan& plan, std::size_t r, const std::atomic<bool>& stop) {
-  const RunJob job = plan.job(r);
+int make_run(const SweepPlan& plan, const PlannedRun& run, const std::atomic<bool>& stop) {
+  const RunJob job = plan.job(run);
   std::error_code error;
   std::filesystem::create_directories(job.out_dir, error);
   const int log = open((job.out_dir / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -108,8 +108,8 @@ void MpiSession::abort(int code) {
   std::exit(code);
 }
 
-SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, const std::vector<std::size_t>& todo,
-                                bool progress, const std::atomic<bool>& stop) {
+SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, SweepQueue& queue, bool progress,
+                                const std::atomic<bool>& stop) {
   SweepResults results;
   if (mpi.rank() != 0) {
     long long last[4] = {-1, 0, 0, 0};
@@ -118,8 +118,10 @@ SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, co
       long long run = -1;
       MPI_Recv(&run, 1, MPI_LONG_LONG, 0, answer_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (run < 0) return results;
-      const auto r = static_cast<std::size_t>(run);
-      const RunResult result = result_of(plan.runs[r], make_run(plan, r, stop));
+      // The manager planned the run already; this rank plans it again (its
+      // scene and file), which costs a parse of the scene file.
+      const PlannedRun planned = plan.plan(static_cast<std::size_t>(run));
+      const RunResult result = planned.error.empty() ? result_of(planned, make_run(plan, planned, stop)) : refuse_run(planned);
       last[0] = run;
       last[1] = result.code;
       last[2] = result.collisions;
@@ -128,10 +130,10 @@ SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, co
   }
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
-  results.runs.resize(plan.runs.size());
   results.workers = mpi.size() - 1;
-  SweepProgress line(plan, todo, progress);
-  std::size_t next = 0;
+  SweepProgress line(queue, progress);
+  std::map<std::size_t, std::filesystem::path> dispatched;  // run -> folder, until its result comes
+  bool more = true;
   int working = mpi.size() - 1;  // ranks not yet told to stop
   while (working > 0) {
     int waiting = 0;
@@ -147,11 +149,21 @@ SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, co
     MPI_Recv(last, 4, MPI_LONG_LONG, status.MPI_SOURCE, request_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (last[0] >= 0) {
       const auto r = static_cast<std::size_t>(last[0]);
-      results.runs[r] = {static_cast<int>(last[1]), last[2], static_cast<double>(last[3]) * 1e-6};
-      line.done(r, results.runs[r]);
+      results.made.push_back({r, dispatched[r], static_cast<int>(last[1]), last[2], static_cast<double>(last[3]) * 1e-6});
+      dispatched.erase(r);
+      line.done(results.made.back());
     }
     long long answer = -1;
-    if (!stop && next < todo.size()) answer = static_cast<long long>(todo[next++]);
+    PlannedRun run;
+    while (answer < 0 && !stop && more && (more = queue.next(run))) {
+      if (!run.error.empty()) {  // cannot be made: its failure, here
+        results.made.push_back(refuse_run(run));
+        line.done(results.made.back());
+        continue;
+      }
+      answer = static_cast<long long>(run.run.index);
+      dispatched[run.run.index] = run.folder;
+    }
     MPI_Send(&answer, 1, MPI_LONG_LONG, status.MPI_SOURCE, answer_tag, MPI_COMM_WORLD);
     if (answer < 0) --working;
     else ++results.dispatched;

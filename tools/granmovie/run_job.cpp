@@ -26,10 +26,11 @@
 #include "granmovie/io/checkpoint_file.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/io/run_writer.hpp"
-#include "granmovie/io/sweep_merge.hpp"
+#include "granmovie/io/run_file_status.hpp"
 #include "granmovie/sim/error.hpp"
 #include "granmovie/render/movie_encoder.hpp"
 #include "granmovie/sim/initial_state.hpp"
+#include "granmovie/scene/text_file.hpp"
 #include "granmovie/sim/simulation.hpp"
 #include "terminal.hpp"
 
@@ -138,6 +139,26 @@ io::Checkpoint checked_checkpoint(const std::filesystem::path& path, const scene
   return c;
 }
 
+// Why --resume leaves the file at the run file's path alone (it is not this
+// run's own, unfinished file), or "" when it may go on.
+std::string resume_refusal(const std::filesystem::path& run_file, const io::RunFileStatus& found) {
+  const std::string file = run_file.string(), give = "give --force to replace it, or choose another -o folder";
+  switch (found.kind) {
+    case io::RunFileKind::Missing: return "";
+    case io::RunFileKind::NotRunFile:
+      return file + " is not a granmovie run file (" + found.reason + "): --resume does not replace it; " + give;
+    case io::RunFileKind::Damaged:
+      return file + " is a damaged run file (" + found.reason + "): --resume does not replace it; " + give;
+    case io::RunFileKind::Incomplete:
+      return file + " is the file of a run that did not finish (complete = 0) under a complete run's name: --resume "
+                    "does not replace it; " + give;
+    case io::RunFileKind::Complete:
+      return file + " is a complete run of another scene (the scene or its --set differ from this command's): "
+                    "--resume does not replace it; " + give;
+  }
+  return "";
+}
+
 struct CheckpointCost {
   int count = 0;
   double seconds = 0;
@@ -147,7 +168,13 @@ struct CheckpointCost {
 }  // namespace
 
 int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
-  const scene::SceneFile file = scene::load_scene_file(options.scene, options.overrides, options.quality);
+  scene::SceneFile file;
+  try {
+    file = scene::load_scene_file(options.scene, options.overrides, options.quality);
+  } catch (const scene::ReadStopped& e) {  // a FIFO or terminal that never gave the scene
+    report("run", e.what());
+    return 128 + stop_signal();
+  }
   const sim::Scene& scene = file.physics;
   const auto& output = file.output;
   const std::filesystem::path dir = options.out_dir;
@@ -159,11 +186,20 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   const std::filesystem::path run_file = dir / output.hdf5, checkpoint_file = checkpoint_path(run_file);
   std::optional<io::Checkpoint> checkpoint;
   if (options.resume) {
-    if (io::run_state(run_file, file.text) == io::RunState::Complete) {
+    // A requeued job finds its work done; a file that is not this run's own
+    // is never replaced but with --force.
+    const io::RunFileStatus found = io::run_file_status(run_file);
+    if (found.complete_run_of(file.text)) {
       if (!options.quiet) std::cout << "granmovie run: " << run_file.string() << " is complete already; nothing to do\n";
       return 0;
     }
-    if (std::filesystem::exists(checkpoint_file, error)) checkpoint = checked_checkpoint(checkpoint_file, file);
+    if (const std::string refusal = resume_refusal(run_file, found); !refusal.empty() && !options.force)
+      throw UsageError(refusal);
+    if (std::filesystem::exists(checkpoint_file, error)) try {
+        checkpoint = checked_checkpoint(checkpoint_file, file);
+      } catch (const UsageError&) {
+        if (!options.force) throw;  // --force: start over instead
+      }
   }
   // Starting afresh (no checkpoint to go on from): an earlier run's files
   // are refused, or with --force (and --resume) replaced.
@@ -215,10 +251,11 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
 
   // Checkpoints: every checkpoint_interval seconds of wall time, and when stopped.
   CheckpointCost cost;
-  const auto save = [&] {
+  const auto save_checkpoint = [&](bool finished) {
     const auto start = std::chrono::steady_clock::now();
     writer->sync();
     io::Checkpoint c;
+    c.finished = finished;
     c.scene = file.text;
     c.frames = writer->frames();
     c.resumes = checkpoint ? checkpoint->resumes + 1 : 0;
@@ -229,6 +266,8 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
     cost.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++cost.count;
   };
+  const auto save = [&] { save_checkpoint(false); };
+  const auto save_finished = [&] { save_checkpoint(true); };
 
   ProgressLine line(!options.quiet);
   sim::RunCallbacks callbacks;
@@ -241,11 +280,49 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   callbacks.checkpoint = save;
   callbacks.checkpoint_interval = output.checkpoint_interval;
 
-  const sim::RunStatus status = simulation->run(callbacks);
+  // A checkpoint of a finished simulation (its pictures had failed) has only
+  // the pictures left to make: the stored frames above.
+  const sim::RunStatus status =
+      checkpoint && checkpoint->finished ? sim::RunStatus::Completed : simulation->run(callbacks);
   line.clear();
-  const bool complete = status == sim::RunStatus::Completed;
+  if (status == sim::RunStatus::Completed) {
+    // The pictures first: the run file is marked complete (and moved to its
+    // name) only once every file the scene asks for is written.
+    std::filesystem::path movie_file;
+    try {
+      if (pictures) pictures->finish();
+      if (movie) movie_file = movie->finish();
+      if (snapshots && last.size() > 0)  // the workers are done
+        write_snapshot(*renderer, last, file.style, file.title, dir / output.snapshot, &history);
+    } catch (const std::exception& e) {
+      // The simulation's results are kept, under the partial name, with a
+      // checkpoint of its end: --resume then makes the pictures only.
+      std::string kept;
+      try {
+        save_finished();
+        const auto partial = writer->finish(simulation->profiles(), simulation->series(), simulation->stats(), false);
+        kept = "; the simulation is complete and its results are in " + partial.string() +
+               " (complete = 0): the same command with --resume makes the pictures without simulating again";
+      } catch (const std::exception& also) {
+        kept = std::string("; the simulation's results could not be kept either: ") + also.what();
+      }
+      throw io::IoError(e.what() + kept);
+    }
+    const auto written = writer->finish(simulation->profiles(), simulation->series(), simulation->stats(), true);
+    std::filesystem::remove(checkpoint_file, error);
+    std::filesystem::remove(checkpoint_file.string() + ".new", error);  // left by a kill while writing one
+    if (!options.quiet) {
+      print_summary(*simulation, simulation->stats(), written);
+      if (movie) std::cout << "  wrote " << movie_file.string() << " (" << movie->frames() << " frames)\n";
+      if (cost.count > 0)
+        std::cout << "  checkpoints " << cost.count << " (" << static_cast<double>(cost.bytes) / 1e6 << " MB, "
+                  << 1e3 * cost.seconds / cost.count << " ms each)\n";
+      if (checkpoint) std::cout << "  resumed " << checkpoint->resumes + 1 << " times\n";
+    }
+    return 0;
+  }
   if (status == sim::RunStatus::Stopped) save();
-  const auto written = writer->finish(simulation->profiles(), simulation->series(), simulation->stats(), complete);
+  const auto written = writer->finish(simulation->profiles(), simulation->series(), simulation->stats(), false);
   if (status != sim::RunStatus::Stopped) {  // nothing to go on from
     std::filesystem::remove(checkpoint_file, error);
     std::filesystem::remove(checkpoint_file.string() + ".new", error);  // left by a kill while writing one
@@ -253,7 +330,7 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   if (pictures) pictures->finish();
   std::filesystem::path movie_file;
   // A stopped or collapsed run's movie plays up to its last frame, under its ".partial" name.
-  if (movie) movie_file = complete ? movie->finish() : movie->finish_partial();
+  if (movie) movie_file = movie->finish_partial();
   if (status == sim::RunStatus::Collapsed) {
     const auto& c = simulation->collapse();
     std::ostringstream msg;
@@ -267,27 +344,13 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
     report("run", msg.str());
     return 3;
   }
-  if (!complete) {
-    std::ostringstream msg;
-    msg << "stopped at t = " << simulation->time() << " s; the partial run is in " << written.string()
-        << " (attribute complete = 0)";
-    if (movie) msg << "; " << movie_file.string() << " holds the " << movie->frames() << " frames made";
-    msg << "; the same command with --resume goes on from " << checkpoint_file.string();
-    report("run", msg.str());
-    return 128 + stop_signal();
-  }
-
-  if (snapshots && last.size() > 0)  // the workers are done
-    write_snapshot(*renderer, last, file.style, file.title, dir / output.snapshot, &history);
-  if (!options.quiet) {
-    print_summary(*simulation, simulation->stats(), written);
-    if (movie) std::cout << "  wrote " << movie_file.string() << " (" << movie->frames() << " frames)\n";
-    if (cost.count > 0)
-      std::cout << "  checkpoints " << cost.count << " (" << static_cast<double>(cost.bytes) / 1e6 << " MB, "
-                << 1e3 * cost.seconds / cost.count << " ms each)\n";
-    if (checkpoint) std::cout << "  resumed " << checkpoint->resumes + 1 << " times\n";
-  }
-  return 0;
+  std::ostringstream msg;
+  msg << "stopped at t = " << simulation->time() << " s; the partial run is in " << written.string()
+      << " (attribute complete = 0)";
+  if (movie) msg << "; " << movie_file.string() << " holds the " << movie->frames() << " frames made";
+  msg << "; the same command with --resume goes on from " << checkpoint_file.string();
+  report("run", msg.str());
+  return 128 + stop_signal();
 }
 
 }  // namespace granmovie::tools

@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "granmovie/io/error.hpp"
 #include "granmovie/io/sweep_merge.hpp"
+#include "granmovie/scene/text_file.hpp"
 #include "sweep_runner.hpp"
 #include "terminal.hpp"
 
@@ -50,31 +51,28 @@ std::string full_device_note(const std::filesystem::path& dir) {
   return " (the device of " + dir.string() + " has " + std::to_string(space.available) + " bytes free: is it full?)";
 }
 
-int exit_code_of(const SweepPlan& plan, const SweepResults& results, const std::vector<std::size_t>& todo,
-                 const std::filesystem::path& dir) {
+int exit_code_of(const SweepResults& results, const std::filesystem::path& dir) {
   // A run that ends by a signal (128 + its number) was stopped when the
   // sweep passed one on; otherwise it was killed from outside (the OOM
   // killer's SIGKILL) or crashed, and that is a failure, said as such.
-  std::vector<std::size_t> failed, collapsed, stopped, killed;
-  for (std::size_t r : todo) {
-    const int code = results.runs[r].code;
-    if (code == 0 || code < 0) continue;
-    (code == 3 ? collapsed : code < 128 ? failed : stop_signal() ? stopped : killed).push_back(r);
+  std::vector<const RunResult*> failed, collapsed, stopped, killed;
+  for (const RunResult& run : results.made) {
+    if (run.code == 0 || run.code < 0) continue;
+    (run.code == 3 ? collapsed : run.code < 128 ? failed : stop_signal() ? stopped : killed).push_back(&run);
   }
-  auto list = [&](const std::vector<std::size_t>& runs) {
+  auto list = [&](const std::vector<const RunResult*>& runs) {
     std::string text;
-    for (std::size_t k = 0; k < runs.size() && k < 5; ++k)
-      text += (k ? ", " : "") + (plan.runs[runs[k]].folder / "log.txt").string();
+    for (std::size_t k = 0; k < runs.size() && k < 5; ++k) text += (k ? ", " : "") + (runs[k]->folder / "log.txt").string();
     if (runs.size() > 5) text += ", ...";
     return text;
   };
   const auto runs = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); };
   if (!failed.empty()) report("sweep", runs(failed.size()) + " failed; see " + list(failed) + full_device_note(dir));
-  for (std::size_t r : killed) {
-    const int signal = results.runs[r].code - 128;
+  for (const RunResult* r : killed) {
+    const int signal = r->code - 128;
     const char* name = signal > 0 && signal < NSIG ? strsignal(signal) : nullptr;
-    report("sweep", (plan.runs[r].folder / "log.txt").string() + ": the run was ended by signal " +
-                        std::to_string(signal) + (name ? std::string(" (") + name + ")" : std::string()) +
+    report("sweep", (r->folder / "log.txt").string() + ": the run was ended by signal " + std::to_string(signal) +
+                        (name ? std::string(" (") + name + ")" : std::string()) +
                         ", not by the sweep (out of memory? a crash?); run the same command again to make it anew");
   }
   if (!collapsed.empty())
@@ -89,25 +87,33 @@ int exit_code_of(const SweepPlan& plan, const SweepResults& results, const std::
   return 0;
 }
 
-std::string summary(const SweepPlan& plan, const std::vector<std::size_t>& todo, const SweepResults& results,
+std::string summary(const SweepPlan& plan, const SweepQueue& queue, const SweepResults& results, bool merge_only,
                     const io::SweepMerge* merge) {
   std::int64_t collisions = 0;
-  std::size_t made = 0;  // of the runs to do, those that ended (complete, or collapsed)
-  for (std::size_t r : todo) {
-    collisions += results.runs[r].collisions;
-    if (results.runs[r].code == 0 || results.runs[r].code == 3) ++made;
+  std::size_t made = 0;  // of the runs made, those that ended (complete, or collapsed)
+  for (const RunResult& run : results.made) {
+    collisions += run.collisions;
+    if (run.code == 0 || run.code == 3) ++made;
   }
+  // The runs of the shard still to make: those made or failed now, and those
+  // not reached (a stop).
+  const std::size_t to_make = queue.in_shard() - queue.complete_before();
   std::ostringstream out;
-  out << "sweep: " << plan.runs.size() << " runs (" << plan.runs.size() - todo.size() << " complete before), made "
-      << made << (made == todo.size() ? "" : " of " + std::to_string(todo.size())) << " on " << results.workers
-      << " workers in " << human_seconds(results.wall_seconds) << ", "
-      << human_count(results.wall_seconds > 0 ? static_cast<double>(collisions) / results.wall_seconds : 0)
-      << "collisions/s";
-  if (results.dispatched > 0)
-    out << ", " << 1e3 * results.dispatch_seconds / static_cast<double>(results.dispatched) << " ms per run dispatched";
+  out << "sweep: " << plan.runs() << " runs";
+  if (!merge_only) {
+    if (queue.in_shard() != plan.runs()) out << ", " << queue.in_shard() << " in this shard";
+    out << " (" << queue.complete_before() << " complete before), made " << made
+        << (made == to_make ? "" : " of " + std::to_string(to_make)) << " on " << results.workers << " workers in "
+        << human_seconds(results.wall_seconds) << ", "
+        << human_count(results.wall_seconds > 0 ? static_cast<double>(collisions) / results.wall_seconds : 0)
+        << "collisions/s";
+    if (results.dispatched > 0)
+      out << ", " << 1e3 * results.dispatch_seconds / static_cast<double>(results.dispatched) << " ms per run dispatched";
+  }
   if (merge)
-    out << "\n  wrote " << merge->written.string() << " (" << merge->complete << " of " << merge->runs << " runs"
-        << (merge->complete == merge->runs ? "" : ", complete = 0") << ")";
+    out << (merge_only ? "" : "\n ") << (merge_only ? ": " : " ") << "wrote " << merge->written.string() << " ("
+        << merge->complete << " of " << merge->runs << " runs" << (merge->complete == merge->runs ? "" : ", complete = 0")
+        << ")";
   return out.str();
 }
 
@@ -120,47 +126,57 @@ int sweep(const SweepOptions& o) {
       throw UsageError("under mpirun with a single process: rank 0 hands out the runs and the other ranks make them, "
                        "so give at least 2 processes (mpirun -np 3 ...), or run the sweep without mpirun, with -j N");
   }
+  // Before the sweep file is read: a FIFO that never delivers still stops.
+  const auto& stop = install_stop_handlers();
   const bool manager = !session || session->rank() == 0;
   const auto [shard, shards] = o.shard.empty() ? std::pair<std::size_t, std::size_t>{0, 1} : parse_shard(o.shard);
   const std::filesystem::path dir = o.out_dir;
   SweepPlan plan;
-  std::vector<std::size_t> todo;
+  std::unique_ptr<SweepQueue> queue;
   try {
-    // The plan first: a sweep file with an error leaves no folder behind.
+    // The plan and the first batch of runs first: a sweep file with an error
+    // leaves no folder behind.
     plan = make_sweep_plan(o.sweep, dir);
+    // --merge makes no run: its queue is empty (it starts past the last run).
+    queue = o.merge_only ? std::make_unique<SweepQueue>(plan, plan.runs(), 1) : std::make_unique<SweepQueue>(plan, shard, shards);
+    if (manager && !o.merge_only) queue->plan_batch();
     if (manager) {
       std::error_code error;
       std::filesystem::create_directories(dir / "runs", error);
       if (error) throw UsageError("cannot create the output folder " + (dir / "runs").string() + ": " + error.message());
     }
-    todo = o.merge_only ? std::vector<std::size_t>{} : runs_to_make(plan, shard, shards);
+  } catch (const scene::ReadStopped&) {
+    if (session) session->abort(128 + stop_signal());
+    return 128 + stop_signal();
   } catch (const std::exception& e) {
     if (!session) throw;
     if (manager) report("sweep", e.what());
     session->abort(2);  // every rank sees the same error; end them all
   }
 
-  const auto& stop = install_stop_handlers();
   const bool progress = manager && !o.quiet;
   int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(todo.size(), 1)));
-  const SweepResults results =
-      session ? run_sweep_over_mpi(*session, plan, todo, progress, stop) : run_sweep_locally(plan, todo, jobs, progress, stop);
+  jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(queue->in_shard(), 1)));
+  SweepResults results;
+  if (session) results = run_sweep_over_mpi(*session, plan, *queue, progress, stop);
+  else if (!o.merge_only) results = run_sweep_locally(plan, *queue, jobs, progress, stop);
   if (!manager) return stop ? 128 + stop_signal() : 0;
 
-  const int code = exit_code_of(plan, results, todo, dir);
+  int code = exit_code_of(results, dir);
   // A shard makes only its runs; the merge (--merge, or a sweep without
   // shards) reads every run there is. A stopped sweep writes no merge.
   std::unique_ptr<io::SweepMerge> merge;
   if (code < 128 && (shards == 1 || o.merge_only)) try {
       merge = std::make_unique<io::SweepMerge>(
-          io::merge_sweep(plan.sweep, plan.point_scenes, plan.run_files(), dir / "sweep.h5", results.workers,
-                          results.wall_seconds));
+          io::merge_sweep(plan.sweep, plan.shape, plan.run_files(), dir / "sweep.h5", results.workers, results.wall_seconds));
     } catch (const io::IoError& e) {
-      throw io::IoError(e.what() + full_device_note(dir));
+      // Said, and the sweep fails: a damaged run, a run of another scene, no
+      // complete run, or sweep.h5 that cannot be written.
+      report("sweep", e.what() + full_device_note(dir));
+      if (code == 0) code = 2;
     }
   if (!o.quiet) {
-    std::cout << summary(plan, todo, results, merge.get()) << '\n';
+    std::cout << summary(plan, *queue, results, o.merge_only, merge.get()) << '\n';
     if (shards > 1 && !o.merge_only)
       std::cout << "  shard " << shard << "/" << shards << " done; merge with: granmovie sweep " << o.sweep << " -o "
                 << o.out_dir << " --merge\n";

@@ -16,13 +16,15 @@
 namespace granmovie::tools {
 
 struct RunResult {
-  int code = -1;                // the run's exit code; -1: not made this time
+  std::size_t run = 0;          // its index in the sweep
+  std::filesystem::path folder; // DIR/runs/NAME
+  int code = -1;                // the run's exit code
   std::int64_t collisions = 0;  // from its run file
   double wall_seconds = 0;
 };
 
 struct SweepResults {
-  std::vector<RunResult> runs;  // one per run of the plan
+  std::vector<RunResult> made;  // the runs made this time (or failed), in the order they ended
   int workers = 0;
   double wall_seconds = 0;
   double dispatch_seconds = 0;  // MPI: the manager's time handing out runs, in all
@@ -31,25 +33,27 @@ struct SweepResults {
 
 // Collisions and wall time of a run from its run file (complete or partial).
 RunResult result_of(const PlannedRun& run, int code);
+// A run that cannot be made (PlannedRun::error): its log.txt says why; exit code 2.
+RunResult refuse_run(const PlannedRun& run);
 
-// "runs 12 / 40, 1.23 M collisions/s, 3 min left" for the runs being made.
+// "runs 12 / 40, 1.23 M collisions/s, 3 min left" for the runs of the shard
+// (those found complete count as done).
 class SweepProgress {
  public:
-  SweepProgress(const SweepPlan& plan, const std::vector<std::size_t>& todo, bool show);
-  void done(std::size_t run, const RunResult& result);
+  SweepProgress(const SweepQueue& queue, bool show);
+  void done(const RunResult& result);
   void show();
   void clear() { line_.clear(); }
 
  private:
-  const SweepPlan& plan_;
-  std::size_t total_ = 0, finished_ = 0;
-  double cost_ = 0, cost_done_ = 0;
+  const SweepQueue& queue_;
+  std::size_t finished_ = 0;
   std::int64_t collisions_ = 0;
   std::chrono::steady_clock::time_point start_;
   ProgressLine line_;
 };
 
-SweepResults run_sweep_locally(const SweepPlan& plan, const std::vector<std::size_t>& todo, int jobs, bool progress,
+SweepResults run_sweep_locally(const SweepPlan& plan, SweepQueue& queue, int jobs, bool progress,
                                const std::atomic<bool>& stop);
 
 // True when this process was started by mpirun or srun (an MPI launcher's
@@ -75,9 +79,9 @@ class MpiSession {
   int rank_ = 0, size_ = 1;
 };
 
-// Rank 0: hands out `todo` and collects the results. Other ranks: make the
-// runs they are given, then return (their results are empty).
-SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, const std::vector<std::size_t>& todo,
-                                bool progress, const std::atomic<bool>& stop);
+// Rank 0: hands out the queue's runs and collects the results. Other ranks:
+// make the runs they are given, then return (their results are empty).
+SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, SweepQueue& queue, bool progress,
+                                const std::atomic<bool>& stop);
 
 }  // namespace granmovie::tools

@@ -1,5 +1,7 @@
 #include "terminal.hpp"
 
+#include "granmovie/scene/text_file.hpp"
+
 #include <unistd.h>
 
 #include <csignal>
@@ -28,6 +30,7 @@ const std::atomic<bool>& install_stop_handlers() {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   std::signal(SIGHUP, on_stop_signal);
+  scene::stop_reads_when(&stop_requested);  // a scene read from a FIFO that never comes
   return stop_requested;
 }
 

@@ -114,6 +114,7 @@ bool RunReader::complete() const { return impl_->complete; }
 std::size_t RunReader::particle_count() const { return impl_->species.size(); }
 const std::vector<double>& RunReader::frame_times() const { return impl_->frame_times; }
 const std::string& RunReader::stored_scene() const { return impl_->stored_scene; }
+bool RunReader::has(const std::string& name) const { return exists(impl_->file, name); }
 
 sim::RunStats RunReader::stats() const {
   const auto& s = *impl_;

@@ -4,6 +4,7 @@
 #include <limits>
 #include <system_error>
 
+#include "granmovie/io/run_file_status.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/io/run_writer.hpp"
 #include "hdf5_file.hpp"
@@ -75,29 +76,11 @@ RunScalars scalars_of(const sim::Series& series, std::size_t species, double par
 
 }  // namespace
 
-RunState run_state(const std::filesystem::path& run_file, const std::string& expected_scene) {
-  std::error_code error;
-  if (!std::filesystem::exists(run_file, error)) {
-    std::filesystem::path partial = run_file;
-    partial += ".partial";
-    return std::filesystem::exists(partial, error) ? RunState::Partial : RunState::Missing;
-  }
-  try {
-    const RunReader run(run_file);
-    if (!run.complete()) return RunState::Partial;
-    return run.scene().text == expected_scene ? RunState::Complete : RunState::Foreign;
-  } catch (const std::exception&) {
-    return RunState::Partial;  // damaged: run it again
-  }
-}
-
-SweepMerge merge_sweep(const scene::SweepFile& sweep, const std::vector<scene::SceneFile>& scenes,
-                       const std::vector<SweepRunFile>& runs, const std::filesystem::path& out, int workers,
-                       double wall_seconds) {
+SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& shape, const SweepRunFiles& runs,
+                       const std::filesystem::path& out, int workers, double wall_seconds) {
   quiet_errors();
   const std::size_t P = sweep.points(), K = sweep.seeds.size();
-  if (scenes.size() != P || runs.size() != P * K) throw IoError(out.string() + ": the sweep's runs do not fit its points");
-  const sim::Scene& first = scenes.front().physics;
+  const sim::Scene& first = shape.physics;
   const std::size_t S = first.species.size();
   const std::size_t B = first.profiles ? static_cast<std::size_t>(first.profiles->bins) : 0;
 
@@ -114,19 +97,30 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const std::vector<scene::S
     overrides.push_back(words);
     SeedAverage dens(S * B), temp(S * B), scal(2 + S);
     // Two passes over the point's complete runs: the means, then the spread.
-    std::vector<std::size_t> merged;
+    std::vector<std::pair<std::size_t, std::filesystem::path>> merged;
     for (std::size_t k = 0; k < K; ++k) {
       const std::size_t r = p * K + k;
       seeds.push_back(sweep.seeds[k]);
-      if (run_state(runs[r].path, runs[r].scene) != RunState::Complete) continue;
-      merged.push_back(r);
+      const SweepRunFile file = runs(r);
+      const RunFileStatus status = run_file_status(file.path);
+      if (status.kind == RunFileKind::Damaged)
+        throw IoError(file.path.string() + ": a damaged run file (" + status.reason +
+                      "): the sweep without --merge makes it anew");
+      if (status.kind == RunFileKind::NotRunFile)
+        throw IoError(file.path.string() + ": not a granmovie run file (" + status.reason +
+                      "): remove it, and the sweep without --merge makes the run");
+      if (status.kind != RunFileKind::Complete) continue;
+      if (!status.complete_run_of(file.scene))
+        throw IoError(file.path.string() + ": a run of another scene than the sweep's (the sweep file changed since "
+                      "it was made): use another -o folder, or remove it");
+      merged.emplace_back(r, file.path);
     }
     for (int pass = 0; pass < 2; ++pass)
-      for (const std::size_t r : merged) {
-        const RunReader run(runs[r].path);
+      for (const auto& [r, path] : merged) {
+        const RunReader run(path);
         const auto profiles = run.profiles();
         if (B > 0 && (profiles.bins != static_cast<int>(B) || profiles.species != static_cast<int>(S)))
-          throw IoError(runs[r].path.string() + ": its profiles do not have the sweep's shape");
+          throw IoError(path.string() + ": its profiles do not have the sweep's shape");
         const RunScalars sc = scalars_of(run.series(), S, static_cast<double>(run.particle_count()));
         if (pass == 0) {
           dens.add(profiles.density);
@@ -151,6 +145,9 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const std::vector<scene::S
     scal.mean_into(scalars);
     scal.error_into(scalars_error);
   }
+  if (merge.complete == 0)
+    throw IoError(out.string() + ": none of the sweep's " + std::to_string(merge.runs) +
+                  " runs is complete: nothing to merge (no file written)");
   if (z.empty() && B > 0)
     for (std::size_t b = 0; b < B; ++b) z.push_back((static_cast<double>(b) + 0.5) * first.height / static_cast<double>(B));
 

@@ -1,4 +1,5 @@
 #include "granmovie/scene/scene_file.hpp"
+#include "granmovie/scene/text_file.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -542,16 +543,9 @@ SceneFile parse_scene(std::string_view text, const std::string& source, const st
 SceneFile load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw SceneError(path.string() + ": a folder, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path.string() + ": cannot open the scene file");
   // Scene files are a few kB; a bound keeps a wrong path (/dev/zero, a movie)
   // from filling memory.
-  constexpr std::size_t max_bytes = 1 << 20;
-  std::string text(max_bytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > max_bytes) throw SceneError(path.string() + ": larger than 1 MB, which no scene file is");
-  if (in.bad()) throw SceneError(path.string() + ": cannot read the scene file");
+  const std::string text = read_text_file(path, std::size_t{1} << 20, "scene file");
   return parse_scene(text, path.string(), overrides);
 }
 

@@ -1,4 +1,5 @@
 #include "granmovie/scene/sweep_file.hpp"
+#include "granmovie/scene/text_file.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -128,13 +129,7 @@ SweepFile parse_sweep(std::string_view text, const std::string& source, const st
 SweepFile load_sweep_file(const std::filesystem::path& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw SceneError(path.string() + ": a folder, not a sweep file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path.string() + ": cannot open the sweep file");
-  constexpr std::size_t max_bytes = 1 << 20;
-  std::string text(max_bytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > max_bytes) throw SceneError(path.string() + ": larger than 1 MB, which no sweep file is");
+  const std::string text = read_text_file(path, std::size_t{1} << 20, "sweep file");
   return parse_sweep(text, path.string(), path.parent_path());
 }
 
@@ -178,31 +173,31 @@ SweepRun SweepFile::run(std::size_t index) const {
   return r;
 }
 
+SceneFile load_sweep_run(const SweepFile& sweep, const SweepRun& run, const SceneFile* shape) {
+  std::string words;
+  for (const auto& w : sweep.point_overrides(run.point)) words += (words.empty() ? "" : " ") + w;
+  const std::string point = sweep.source + ": point " + std::to_string(run.point) + (words.empty() ? "" : " (" + words + ")");
+  SceneFile file;
+  try {
+    file = load_scene_file(run.scene, run.overrides, sweep.quality);
+  } catch (const SceneError& e) {
+    throw SceneError(point + ": " + e.what());
+  }
+  if (!shape) return file;
+  // One merged table needs one shape: the same species and bins at every point.
+  const auto bins = [](const sim::Scene& s) { return s.profiles ? static_cast<std::size_t>(s.profiles->bins) : 0; };
+  const sim::Scene &s = file.physics, &first = shape->physics;
+  if (bins(s) != bins(first) || s.species.size() != first.species.size())
+    throw SceneError(point + ": its scene has " + std::to_string(s.species.size()) + " species and " +
+                     std::to_string(bins(s)) + " profile bins, point 0 " + std::to_string(first.species.size()) + " and " +
+                     std::to_string(bins(first)) + ": the points of a sweep share one shape of profiles");
+  return file;
+}
+
 std::vector<SceneFile> check_sweep_scenes(const SweepFile& sweep) {
   std::vector<SceneFile> scenes;
-  std::size_t bins = 0, species = 0;
-  for (std::size_t p = 0; p < sweep.points(); ++p) {
-    const SweepRun run = sweep.run(p * sweep.seeds.size());
-    std::string words;
-    for (const auto& w : sweep.point_overrides(p)) words += (words.empty() ? "" : " ") + w;
-    const std::string point = sweep.source + ": point " + std::to_string(p) + (words.empty() ? "" : " (" + words + ")");
-    try {
-      scenes.push_back(load_scene_file(run.scene, run.overrides, sweep.quality));
-    } catch (const SceneError& e) {
-      throw SceneError(point + ": " + e.what());
-    }
-    // One merged table needs one shape: the same species and bins at every point.
-    const sim::Scene& s = scenes.back().physics;
-    const std::size_t b = s.profiles ? static_cast<std::size_t>(s.profiles->bins) : 0;
-    if (p == 0) {
-      bins = b;
-      species = s.species.size();
-    } else if (b != bins || s.species.size() != species) {
-      throw SceneError(point + ": its scene has " + std::to_string(s.species.size()) + " species and " +
-                       std::to_string(b) + " profile bins, point 0 " + std::to_string(species) + " and " +
-                       std::to_string(bins) + ": the points of a sweep share one shape of profiles");
-    }
-  }
+  for (std::size_t p = 0; p < sweep.points(); ++p)
+    scenes.push_back(load_sweep_run(sweep, sweep.run(p * sweep.seeds.size()), p == 0 ? nullptr : &scenes.front()));
   return scenes;
 }
 

@@ -39,6 +39,8 @@ class RunReader {
   sim::RunStats stats() const;
   // The scene text as stored (with the run's --set overrides applied).
   const std::string& stored_scene() const;
+  // Whether the file holds a group or dataset at this path ("stats", "profiles/density").
+  bool has(const std::string& name) const;
 
  private:
   struct Impl;

@@ -7,6 +7,7 @@
 // Written as sweep.h5.partial and renamed.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,32 +18,27 @@ namespace granmovie::io {
 
 inline constexpr int sweep_format_version = 1;
 
-// Where a run of a sweep stands, from its folder.
-enum class RunState {
-  Missing,   // no run file
-  Partial,   // only a run.h5.partial (stopped, failed, or still running)
-  Complete,  // run.h5 with complete = 1, of exactly this run's scene
-  Foreign,   // run.h5 of another scene (the sweep file changed)
-};
-// expected_scene: the scene text the run must have stored.
-RunState run_state(const std::filesystem::path& run_file, const std::string& expected_scene);
-
 struct SweepMerge {
   std::size_t runs = 0, complete = 0;  // runs of the sweep, and how many were merged
   std::filesystem::path written;
 };
 
 // What merge_sweep needs to know of each run: its run file and the scene text
-// it must have stored (with the run's overrides and seed).
+// it must have stored (with the run's overrides and seed). Asked for one run
+// at a time, so that a sweep of a million runs never holds a million scenes.
 struct SweepRunFile {
   std::filesystem::path path;
   std::string scene;
 };
+using SweepRunFiles = std::function<SweepRunFile(std::size_t run)>;
 
-// scenes: one per point (check_sweep_scenes); runs[r]: run r of the sweep.
-// workers and wall_seconds go to /stats only. Throws IoError.
-SweepMerge merge_sweep(const scene::SweepFile& sweep, const std::vector<scene::SceneFile>& scenes,
-                       const std::vector<SweepRunFile>& runs, const std::filesystem::path& out, int workers,
-                       double wall_seconds);
+// shape: point 0's scene (the species and profile bins every point shares);
+// runs(r): run r of the sweep. Runs without a complete run file are left out
+// (complete = 0 in the merged file). Throws IoError naming the run file for a
+// damaged run (a dataset missing or broken: the next sweep makes it anew) or a
+// run of another scene, and when no run at all is complete (nothing to merge,
+// no file written). workers and wall_seconds go to /stats only.
+SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& shape, const SweepRunFiles& runs,
+                       const std::filesystem::path& out, int workers, double wall_seconds);
 
 }  // namespace granmovie::io

@@ -67,6 +67,10 @@ SweepFile load_sweep_file(const std::filesystem::path& path);
 // Parses sweep text; scene paths are relative to `folder`.
 SweepFile parse_sweep(std::string_view text, const std::string& source, const std::filesystem::path& folder);
 
+// Loads one run's scene; throws SceneError naming its point and what is wrong,
+// and, given point 0's scene as `shape`, when its species or profile bins
+// differ from those (one merged table needs one shape).
+SceneFile load_sweep_run(const SweepFile& sweep, const SweepRun& run, const SceneFile* shape);
 // Loads every point's scene (with its first seed) before anything runs;
 // throws SceneError naming the point and what is wrong with it. Returns one
 // validated scene per point.
