@@ -44,6 +44,9 @@ add_test(NAME package.deb
   COMMAND ${in_temp_dir} ${PROJECT_SOURCE_DIR}/tools/package --build ${PROJECT_BINARY_DIR} -o @TMP@ --install-check)
 set_tests_properties(package.deb PROPERTIES LABELS "package;long" TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 
+# --resume, failures left visible, signals while a scene never comes, a sweep of 10^6 runs.
+add_test(NAME cli.recovery COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/recovery_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.recovery PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 600)
 

@@ -318,6 +318,8 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
         std::cout << "  checkpoints " << cost.count << " (" << static_cast<double>(cost.bytes) / 1e6 << " MB, "
                   << 1e3 * cost.seconds / cost.count << " ms each)\n";
       if (checkpoint) std::cout << "  resumed " << checkpoint->resumes + 1 << " times\n";
+      if (checkpoint && checkpoint->finished)
+        std::cout << "  the simulation had finished: the pictures were made from the stored frames\n";
     }
     return 0;
   }
