@@ -160,9 +160,15 @@ TEST_F(CheckpointCli, CheckpointsThatAreNotTheRunsAreRefused) {
   fs::resize_file(dir / "run.h5.checkpoint", size / 2);
   EXPECT_EQ(shell(run(dir, "--resume"), &out), 2);
   EXPECT_NE(out.find("damaged"), std::string::npos) << out;
-  // Another program version.
-  EXPECT_EQ(shell("/usr/bin/python3 -c \"import h5py; f = h5py.File('" + (other / "run.h5.checkpoint").string() +
-                  "', 'r+'); f.attrs['program_version'] = '0.0.1'\""), 0);
+  // Another program version: its attribute, and its copy under the checksum,
+  // as that version would have written them (the attribute alone is damage).
+  EXPECT_EQ(shell("/usr/bin/python3 -c \"import h5py, numpy as np; f = h5py.File('" + (other / "run.h5.checkpoint").string() +
+                  "', 'r+'); old = f.attrs['program_version']; old = old.decode() if isinstance(old, bytes) else old; "
+                  "f.attrs['program_version'] = '0.0.1'; "
+                  "text = f['attributes'][()].tobytes().replace(('program_version ' + old).encode(), b'program_version 0.0.1'); "
+                  "del f['attributes']; "
+                  "f.create_dataset('attributes', data=np.frombuffer(text, dtype=np.uint8), chunks=(len(text),), fletcher32=True)\""),
+            0);
   fs::copy_file(other / "run.h5.checkpoint", dir / "run.h5.checkpoint", fs::copy_options::overwrite_existing);
   EXPECT_EQ(shell(run(dir, "--resume --set run.warmup=0.1"), &out), 2);
   EXPECT_NE(out.find("was written by granmovie 0.0.1"), std::string::npos) << out;

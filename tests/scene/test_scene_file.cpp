@@ -200,7 +200,7 @@ TEST(SceneFile, MissingFile) {
     granmovie::scene::load_scene_file("no/such/scene.toml");
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_STREQ(e.what(), "no/such/scene.toml: cannot open the scene file");
+    EXPECT_STREQ(e.what(), "no/such/scene.toml: cannot open the scene file: No such file or directory");
   }
 }
 
