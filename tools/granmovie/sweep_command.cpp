@@ -95,15 +95,17 @@ std::string summary(const SweepPlan& plan, const SweepQueue& queue, const SweepR
     collisions += run.collisions;
     if (run.code == 0 || run.code == 3) ++made;
   }
-  // The runs of the shard still to make: those made or failed now, and those
-  // not reached (a stop).
-  const std::size_t to_make = queue.in_shard() - queue.complete_before();
+  // Of the runs planned (looked at), those not complete before; a stopped
+  // sweep may not have looked at all of its shard's runs.
+  const std::size_t to_make = queue.planned() - queue.complete_before(), unplanned = queue.in_shard() - queue.planned();
   std::ostringstream out;
   out << "sweep: " << plan.runs() << " runs";
   if (!merge_only) {
     if (queue.in_shard() != plan.runs()) out << ", " << queue.in_shard() << " in this shard";
     out << " (" << queue.complete_before() << " complete before), made " << made
-        << (made == to_make ? "" : " of " + std::to_string(to_make)) << " on " << results.workers << " workers in "
+        << (made == to_make ? "" : " of " + std::to_string(to_make))
+        << (unplanned > 0 ? " (" + std::to_string(unplanned) + " runs not reached)" : std::string()) << " on "
+        << results.workers << " workers in "
         << human_seconds(results.wall_seconds) << ", "
         << human_count(results.wall_seconds > 0 ? static_cast<double>(collisions) / results.wall_seconds : 0)
         << "collisions/s";
@@ -156,7 +158,9 @@ int sweep(const SweepOptions& o) {
 
   const bool progress = manager && !o.quiet;
   int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(queue->in_shard(), 1)));
+  // No more workers than runs to make (all of them known when the first batch was the whole shard).
+  const std::size_t to_make = queue->planned() == queue->in_shard() ? queue->planned() - queue->complete_before() : queue->in_shard();
+  jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(to_make, 1)));
   SweepResults results;
   if (session) results = run_sweep_over_mpi(*session, plan, *queue, progress, stop);
   else if (!o.merge_only) results = run_sweep_locally(plan, *queue, jobs, progress, stop);
