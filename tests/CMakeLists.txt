@@ -13,8 +13,9 @@ granmovie_add_test(test_sim_validation
   SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp sim/test_renumber.cpp
   LIBS granmovie::sim LABELS validation)
 granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim LABELS long)
-granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp LIBS granmovie::scene)
-granmovie_add_test(test_io SOURCES io/test_run_file.cpp io/test_trajectory.cpp LIBS granmovie::io granmovie::scene)
+granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp scene/test_text_file.cpp LIBS granmovie::scene)
+granmovie_add_test(test_io SOURCES io/test_run_file.cpp io/test_run_file_status.cpp io/test_trajectory.cpp
+  LIBS granmovie::io granmovie::scene HDF5::HDF5)
 
 add_test(NAME cli.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run PROPERTIES LABELS cli TIMEOUT 300)
