@@ -93,10 +93,13 @@ same_run "$work/ref/run.h5" "$work/damaged/run.h5"
 long="$work/long.toml"
 sed 's/duration = 0.2/duration = 3.0/' "$S" > "$long"
 for attribute in frames resumes; do
-  timeout -k 5 60 "$bin" run "$long" -o "$work/cp-$attribute" --quiet 2>/dev/null &
+  "$bin" run "$long" -o "$work/cp-$attribute" --quiet 2>/dev/null &  # the program itself: its handlers are awaited
   pid=$!
+  ( sleep 60; kill -KILL $pid 2>/dev/null ) &
+  watchdog=$!
   "$src/tests/support/signal_when_ready.sh" $pid TERM 0.5 || fail "the run to stop did not start"
   wait $pid; code=$?
+  kill $watchdog 2>/dev/null; wait $watchdog 2>/dev/null
   [ $code -eq 143 ] || fail "a stopped run exited $code"
   $py -c "import h5py; f = h5py.File('$work/cp-$attribute/run.h5.checkpoint', 'r+'); f.attrs['$attribute'] = max(0, int(f.attrs['$attribute']) - 1) if '$attribute' == 'frames' else 7"
   expect 2 "damaged (its attributes differ from their copy under the checksum)" -- \
@@ -123,6 +126,20 @@ same_run "$work/pic-ref/run.h5" "$work/pic/run.h5"
 cmp -s "$work/pic-ref/m.gif" "$work/pic/m.gif" || fail "the movie made on resume differs from the one never failed"
 cmp -s "$work/pic-ref/s.png" "$work/pic/s.png" || fail "the snapshot made on resume differs from the one never failed"
 [ ! -e "$work/pic/run.h5.checkpoint" ] || fail "the finished resume left its checkpoint"
+
+# The movie fails while the simulation goes on (an MP4, written as the frames
+# come, past a limit of 1.5 MB; the run file is 0.6 MB, the movie 3.9 MB): the
+# run is kept as a stopped run is, and --resume goes on to the end.
+streaming=(--set output.movie=m.mp4 --set render.width=1024 --set render.height=1024 --set run.duration=0.5 --set frames.interval=0.01)
+timeout -k 5 60 "$bin" run "$S" -o "$work/mp4-ref" --quiet "${streaming[@]}" || fail "the run with an MP4 exited $?"
+out=$( (ulimit -f 1500; timeout -k 5 60 "$bin" run "$S" -o "$work/mp4" --quiet "${streaming[@]}") 2>&1); code=$?
+[ $code -eq 2 ] || fail "a run whose movie failed midway exited $code: $out"
+echo "$out" | grep -q "File too large; the run so far is in .*run.h5.partial (complete = 0): the same command with --resume goes on" ||
+  fail "the message of a movie failed midway: $out"
+[ ! -e "$work/mp4/run.h5" ] && [ -e "$work/mp4/run.h5.checkpoint" ] || fail "a movie failed midway left: $(ls "$work/mp4")"
+timeout -k 5 60 "$bin" run "$S" -o "$work/mp4" --quiet --resume "${streaming[@]}" || fail "the resume after a movie failed midway exited $?"
+same_run "$work/mp4-ref/run.h5" "$work/mp4/run.h5"
+cmp -s "$work/mp4-ref/m.mp4" "$work/mp4/m.mp4" || fail "the movie finished on resume differs from the one never failed"
 
 # A sweep: a damaged run is refused by --merge, naming the dataset, and made
 # anew by the next sweep; an empty merge fails; counts are true.

@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "figures.hpp"
@@ -159,6 +160,13 @@ std::string resume_refusal(const std::filesystem::path& run_file, const io::RunF
   return "";
 }
 
+// A picture (movie frame, snapshot) that failed while the simulation went on,
+// rethrown by the pipeline at the next frame: the frame event is over, so the
+// state between two events can still be saved.
+struct PicturesFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 struct CheckpointCost {
   int count = 0;
   double seconds = 0;
@@ -273,7 +281,11 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   sim::RunCallbacks callbacks;
   if (scene.frame_interval) callbacks.frame = [&](const Frame& f) {
     writer->write_frame(f);
-    if (pictures) pictures->push(f);
+    if (pictures) try {
+        pictures->push(f);
+      } catch (const std::exception& e) {
+        throw PicturesFailed(e.what());
+      }
   };
   callbacks.progress = [&](const sim::Progress& p) { line.show(progress_text(p)); };
   callbacks.stop = &stop;
@@ -282,8 +294,23 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
 
   // A checkpoint of a finished simulation (its pictures had failed) has only
   // the pictures left to make: the stored frames above.
-  const sim::RunStatus status =
-      checkpoint && checkpoint->finished ? sim::RunStatus::Completed : simulation->run(callbacks);
+  sim::RunStatus status = sim::RunStatus::Completed;
+  try {
+    if (!checkpoint || !checkpoint->finished) status = simulation->run(callbacks);
+  } catch (const PicturesFailed& e) {
+    // Kept as a stopped run is: --resume goes on from here, pictures and all.
+    line.clear();
+    std::string kept;
+    try {
+      save();
+      const auto partial = writer->finish(simulation->profiles(), simulation->series(), simulation->stats(), false);
+      kept = "; the run so far is in " + partial.string() + " (complete = 0): the same command with --resume goes on from " +
+             checkpoint_file.string();
+    } catch (const std::exception& also) {
+      kept = std::string("; the run so far could not be kept: ") + also.what();
+    }
+    throw io::IoError(e.what() + kept);
+  }
   line.clear();
   if (status == sim::RunStatus::Completed) {
     // The pictures first: the run file is marked complete (and moved to its
