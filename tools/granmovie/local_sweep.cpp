@@ -90,7 +90,9 @@ RunResult refuse_run(const PlannedRun& run) {
     std::fprintf(log, "granmovie run: %s\n", run.error.c_str());
     std::fclose(log);
   }
-  return result_of(PlannedRun{run.run, run.folder, {}, {}, 0, false, run.error}, 2);
+  PlannedRun refused = run;
+  refused.file.clear();  // what is at its path is not this run's: no collisions to count from it
+  return result_of(refused, 2);
 }
 
 SweepProgress::SweepProgress(const SweepQueue& queue, bool show)

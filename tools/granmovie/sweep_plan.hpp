@@ -35,8 +35,6 @@ struct SweepPlan {
   std::size_t runs() const { return sweep.runs(); }
   // Run r: its scene (SceneError naming the point) and what its folder holds.
   PlannedRun plan(std::size_t r) const;
-  // The folder of run r, without its scene.
-  std::filesystem::path folder(std::size_t r) const { return dir / "runs" / sweep.run(r).name; }
   // The job that makes run r (quiet, replacing what an unfinished attempt left).
   RunJob job(const PlannedRun& run) const;
   io::SweepRunFiles run_files() const;
