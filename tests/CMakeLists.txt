@@ -13,8 +13,9 @@ granmovie_add_test(test_sim_validation
   SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp sim/test_renumber.cpp
   LIBS granmovie::sim LABELS validation)
 granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim LABELS long)
-granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp LIBS granmovie::scene)
-granmovie_add_test(test_io SOURCES io/test_run_file.cpp io/test_trajectory.cpp LIBS granmovie::io granmovie::scene)
+granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp scene/test_text_file.cpp LIBS granmovie::scene)
+granmovie_add_test(test_io SOURCES io/test_run_file.cpp io/test_run_file_status.cpp io/test_trajectory.cpp
+  LIBS granmovie::io granmovie::scene HDF5::HDF5)
 
 add_test(NAME cli.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run PROPERTIES LABELS cli TIMEOUT 300)
@@ -44,6 +45,9 @@ add_test(NAME package.deb
   COMMAND ${in_temp_dir} ${PROJECT_SOURCE_DIR}/tools/package --build ${PROJECT_BINARY_DIR} -o @TMP@ --install-check)
 set_tests_properties(package.deb PROPERTIES LABELS "package;long" TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 
+# --resume, failures left visible, signals while a scene never comes, a sweep of 10^6 runs.
+add_test(NAME cli.recovery COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/recovery_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.recovery PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 600)
 
