@@ -480,7 +480,9 @@ void match_labels(const Clusters& clusters, std::vector<std::int64_t>& labels, s
         if (const std::int64_t label = previous[k]; label >= 0) held.push_back(label);
       if (held.empty()) continue;
       // Most clusters' disks had one label: no sort for them.
-      if (std::all_of(held.begin() + 1, held.end(), [&](std::int64_t label) { return label == held.front(); })) {
+      // (The first label by value: clang before 16 cannot capture a structured binding.)
+      if (const std::int64_t first = held.front();
+          std::all_of(held.begin() + 1, held.end(), [first](std::int64_t label) { return label == first; })) {
         candidates.push_back({static_cast<std::int64_t>(held.size()), held.front(), static_cast<std::int32_t>(g)});
         continue;
       }
