@@ -48,6 +48,7 @@ endif()
 include(cmake/granmovie_helpers.cmake)
 include(cmake/granmovie_data.cmake)
 
+add_subdirectory(files)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(tools)

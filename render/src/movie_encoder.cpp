@@ -15,7 +15,13 @@ extern "C" {
 #include <cstdio>
 #include <cstring>
 
-#include "output_target.hpp"
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+
+#include "granmovie/files/output_files.hpp"
 
 namespace granmovie::render {
 namespace {
@@ -34,6 +40,37 @@ std::string lower_extension(const std::filesystem::path& path) {
 
 bool is_gif(const std::filesystem::path& path) { return lower_extension(path) == ".gif"; }
 
+// The movie's bytes go to a descriptor of our own (made new, never through a
+// link or over a file already at the partial name: files::create_new_file)
+// rather than through libav's file protocol, which opens by name. Seekable:
+// MP4 and MOV go back to the start to write their index's size.
+// FFmpeg 7 made the buffer const (FF_API_AVIO_WRITE_NONCONST).
+#if LIBAVFORMAT_VERSION_MAJOR >= 61
+using WriteBuffer = const std::uint8_t*;
+#else
+using WriteBuffer = std::uint8_t*;
+#endif
+int write_to_fd(void* opaque, WriteBuffer data, int size) {
+  const int fd = *static_cast<const int*>(opaque);
+  for (int done = 0; done < size;) {
+    const ssize_t n = ::write(fd, data + done, static_cast<std::size_t>(size - done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return AVERROR(errno);
+    done += static_cast<int>(n);
+  }
+  return size;
+}
+
+std::int64_t seek_fd(void* opaque, std::int64_t offset, int whence) {
+  const int fd = *static_cast<const int*>(opaque);
+  if (whence & AVSEEK_SIZE) {
+    struct stat st {};
+    return fstat(fd, &st) == 0 ? static_cast<std::int64_t>(st.st_size) : AVERROR(errno);
+  }
+  const off_t at = lseek(fd, static_cast<off_t>(offset), whence & ~AVSEEK_FORCE);
+  return at < 0 ? AVERROR(errno) : static_cast<std::int64_t>(at);
+}
+
 }  // namespace
 
 const std::vector<std::string>& movie_presets() {
@@ -48,13 +85,20 @@ const std::vector<std::string>& movie_tunes() {
   return tunes;
 }
 
-std::filesystem::path movie_partial_path(const std::filesystem::path& path) {
-  return path.parent_path() / (path.stem().string() + ".partial" + path.extension().string());
-}
+std::filesystem::path movie_partial_path(const std::filesystem::path& path) { return files::partial_name(path); }
 
 const std::vector<std::string>& movie_containers() {
   static const std::vector<std::string> containers{".mp4", ".mkv", ".mov", ".gif"};
   return containers;
+}
+
+MovieContainer movie_container_of(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".gif") return {"GIF", 100};  // delays in centiseconds
+  if (ext == ".mp4") return {"MP4", max_fps};
+  if (ext == ".mkv") return {"Matroska (.mkv)", max_fps};
+  if (ext == ".mov") return {"QuickTime (.mov)", max_fps};
+  return {"a movie", max_fps};
 }
 
 void check_movie_options(const std::filesystem::path& path, const MovieOptions& o) {
@@ -62,10 +106,15 @@ void check_movie_options(const std::filesystem::path& path, const MovieOptions& 
   const auto& containers = movie_containers();
   if (std::find(containers.begin(), containers.end(), ext) == containers.end())
     throw RenderError(path.string() + ": unknown movie container \"" + ext + "\" (expected .mp4, .mkv, .mov or .gif)");
-  if (!(o.fps > 0 && o.fps <= max_fps)) {
-    char got[32];
+  const MovieContainer container = movie_container_of(path);
+  if (!(o.fps > 0 && o.fps <= container.max_fps)) {
+    char got[32], most[32];
     std::snprintf(got, sizeof got, "%g", o.fps);
-    throw RenderError("fps must be in (0, 240], got " + std::string(got));
+    std::snprintf(most, sizeof most, "%g", container.max_fps);
+    throw RenderError(path.string() + ": fps must be in (0, " + most + "] for " + container.name + ", got " + got +
+                      (container.max_fps < max_fps ? " (a GIF's frame delays are whole hundredths of a second; an .mp4 holds up to " +
+                                                         std::to_string(static_cast<int>(max_fps)) + " fps)"
+                                                   : std::string()));
   }
   if (o.crf < 0 || o.crf > max_crf) throw RenderError("crf must be in [0, 51], got " + std::to_string(o.crf));
   const auto& p = movie_presets();
@@ -102,6 +151,9 @@ struct MovieEncoder::Impl {
   std::vector<std::uint8_t> padded_rgba;
   long long count = 0;
   bool header_written = false, finished = false;
+  files::UniqueFd fd;  // the partial file, written through io
+  int fd_number = -1;  // what the callbacks are handed
+  AVIOContext* io = nullptr;
 
   [[noreturn]] void fail(const std::string& what, int code) const {
     throw RenderError(final_path.string() + ": " + what + ": " + av_error(code));
@@ -115,10 +167,24 @@ struct MovieEncoder::Impl {
     av_packet_free(&packet);
     av_frame_free(&frame);
     avcodec_free_context(&codec);
-    if (format) {
-      if (format->pb) avio_closep(&format->pb);
-      avformat_free_context(format);
-    }
+    free_io();
+    avformat_free_context(format);
+  }
+
+  void free_io() {
+    if (!io) return;
+    av_freep(&io->buffer);
+    avio_context_free(&io);
+    if (format) format->pb = nullptr;
+  }
+
+  // Flushes what libav holds and closes the file; fails with the reason.
+  void close_file() {
+    avio_flush(io);
+    const int code = io->error;
+    free_io();
+    if (code < 0) fail("writing the file", code);
+    if (const int error = fd.close(); error != 0) fail("closing the file", AVERROR(error));
   }
 
   // Sends one frame (or nullptr to drain) and writes every packet that comes out.
@@ -191,9 +257,13 @@ struct MovieEncoder::Impl {
 MovieEncoder::MovieEncoder(const std::filesystem::path& path, int width, int height, const MovieOptions& options)
     : impl_(std::make_unique<Impl>()) {
   check_movie_options(path, options);
-  const std::filesystem::path target = detail::output_target(path);
-  // A movie needs a seekable file (its index is written at the end).
-  if (detail::is_special_file(target)) throw RenderError(path.string() + ": not a regular file (a movie needs one)");
+  // A movie needs a seekable regular file (its index is written at the end).
+  std::filesystem::path target;
+  try {
+    target = files::output_target(path);
+  } catch (const files::FileError& e) {
+    throw RenderError(e.what());
+  }
   auto& s = *impl_;
   s.final_path = target;
   s.partial_path = movie_partial_path(target);
@@ -250,8 +320,21 @@ MovieEncoder::MovieEncoder(const std::filesystem::path& path, int width, int hei
     if (!s.scaler) throw RenderError(path.string() + ": cannot set up the colour conversion");
   }
 
-  code = avio_open(&s.format->pb, s.partial_path.c_str(), AVIO_FLAG_WRITE);
-  if (code < 0) s.fail("cannot create " + s.partial_path.string(), code);
+  try {
+    s.fd = files::create_new_file(s.partial_path);
+  } catch (const files::FileError& e) {
+    throw RenderError(e.what());
+  }
+  s.fd_number = s.fd.get();
+  constexpr int buffer_size = 1 << 16;
+  auto* buffer = static_cast<unsigned char*>(av_malloc(buffer_size));
+  if (buffer) s.io = avio_alloc_context(buffer, buffer_size, 1, &s.fd_number, nullptr, write_to_fd, seek_fd);
+  if (!s.io) {
+    av_free(buffer);
+    throw RenderError(path.string() + ": out of memory");
+  }
+  s.format->pb = s.io;
+  s.format->flags |= AVFMT_FLAG_CUSTOM_IO;
   code = avformat_write_header(s.format, nullptr);
   if (code < 0) s.fail("writing the header", code);
   s.header_written = true;
@@ -328,12 +411,13 @@ std::filesystem::path MovieEncoder::close(bool complete) {
   s.send(nullptr);
   int code = av_write_trailer(s.format);
   if (code < 0) s.fail("writing the trailer", code);
-  code = avio_closep(&s.format->pb);
-  if (code < 0) s.fail("closing the file (disk full?)", code);
+  s.close_file();
   if (!complete) return s.partial_path;
-  std::error_code error;
-  std::filesystem::rename(s.partial_path, s.final_path, error);
-  if (error) throw RenderError(s.final_path.string() + ": cannot rename the written file: " + error.message());
+  try {
+    files::move_into_place(s.partial_path, s.final_path);
+  } catch (const files::FileError& e) {
+    throw RenderError(e.what());
+  }
   s.closed_path = s.final_path;
   return s.final_path;
 }

@@ -13,7 +13,7 @@
 #include <system_error>
 
 #include "helper_thread.hpp"
-#include "output_target.hpp"
+#include "granmovie/files/output_files.hpp"
 
 namespace granmovie::render {
 namespace {
@@ -234,15 +234,22 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
   if (image.width < 1 || image.height < 1 || image.width > max_png_side || image.height > max_png_side)
     throw RenderError(path.string() + ": cannot write a " + std::to_string(image.width) + "x" +
                       std::to_string(image.height) + " image as PNG");
-  const std::filesystem::path target = detail::output_target(path);
+  // Written under a temporary name made new in the target's folder (never a
+  // file or link already there) and renamed, so that a failed write never
+  // leaves a complete-looking PNG (granmovie/files/output_files.hpp).
+  std::filesystem::path target, temporary;
+  File file;
+  try {
+    target = files::output_target(path);
+    temporary = files::partial_name(target);
+    files::UniqueFd fd = files::create_new_file(temporary);
+    file.reset(fdopen(fd.get(), "wb"));
+    if (!file) throw RenderError(path.string() + ": cannot write: " + std::error_code(errno, std::generic_category()).message());
+    fd.release();
+  } catch (const files::FileError& e) {
+    throw RenderError(e.what());
+  }
   std::error_code error;
-  // A device or a pipe (/dev/null, a fifo) is written in place; a file is
-  // written under a temporary name and renamed, so that a failed write never
-  // leaves a complete-looking PNG.
-  const bool in_place = detail::is_special_file(target);
-  const std::filesystem::path temporary = in_place ? target : std::filesystem::path(target.string() + ".partial");
-  File file(std::fopen(temporary.c_str(), "wb"));
-  if (!file) throw RenderError(path.string() + ": cannot write: " + std::error_code(errno, std::generic_category()).message());
 
   std::vector<png_text> texts;
   for (const auto& [key, value] : options.text) {
@@ -282,15 +289,18 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
   const bool closed = std::fclose(file.release()) == 0;
   if (written && flushed && !closed) reason = errno;
   if (!written || !flushed || !closed) {
-    if (!in_place) std::filesystem::remove(temporary, error);
+    std::filesystem::remove(temporary, error);
     const std::string why = reason != 0 ? std::error_code(reason, std::generic_category()).message() : std::string();
     if (written || reason != 0)
       throw RenderError(path.string() + ": cannot write: " + (why.empty() ? "the write failed" : why));
     throw RenderError(path.string() + ": libpng: " + w.message);
   }
-  if (in_place) return;
-  std::filesystem::rename(temporary, target, error);
-  if (error) throw RenderError(path.string() + ": cannot rename the written file: " + error.message());
+  try {
+    files::move_into_place(temporary, target);
+  } catch (const files::FileError& e) {
+    std::filesystem::remove(temporary, error);
+    throw RenderError(e.what());
+  }
 }
 
 namespace {

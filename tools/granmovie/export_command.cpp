@@ -5,12 +5,14 @@
 // or stopped export never looks complete; a stopped one keeps its .partial name
 // and reads up to its last frame.
 
+#include <algorithm>
 #include <charconv>
 #include <memory>
 #include <optional>
 #include <system_error>
 
 #include "commands.hpp"
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/io/trajectory_writer.hpp"
 #include "run_files.hpp"
@@ -20,16 +22,17 @@ namespace granmovie::tools {
 namespace {
 
 // --frames K:L: frames K to L - 1, as a Python slice; either end may be left
-// out, and a lone K is frame K alone.
+// out, a negative index counts from the end (-1 is the last frame), and a
+// lone K is frame K alone.
 struct FrameRange {
-  std::size_t first = 0;
-  std::optional<std::size_t> end;
+  std::optional<long long> first, end;
+  bool single = false;
 };
 
-std::optional<std::size_t> parse_index(const std::string& text) {
-  std::size_t value = 0;
+std::optional<long long> parse_index(const std::string& text) {
+  long long value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
   return value;
 }
 
@@ -37,21 +40,22 @@ std::optional<FrameRange> parse_range(const std::string& text) {
   const auto colon = text.find(':');
   FrameRange range;
   if (colon == std::string::npos) {
-    const auto k = parse_index(text);
-    if (!k) return std::nullopt;
-    return FrameRange{*k, *k + 1};
+    range.first = parse_index(text);
+    range.single = true;
+    return range.first ? std::optional(range) : std::nullopt;
   }
   const std::string first = text.substr(0, colon), end = text.substr(colon + 1);
-  if (!first.empty()) {
-    const auto k = parse_index(first);
-    if (!k) return std::nullopt;
-    range.first = *k;
-  }
-  if (!end.empty()) {
-    range.end = parse_index(end);
-    if (!range.end) return std::nullopt;
-  }
+  if (!first.empty() && !(range.first = parse_index(first))) return std::nullopt;
+  if (!end.empty() && !(range.end = parse_index(end))) return std::nullopt;
   return range;
+}
+
+// An index of a slice of COUNT frames, as Python resolves it: negative from
+// the end, then clamped to [0, COUNT].
+std::size_t slice_index(long long index, std::size_t count) {
+  const auto n = static_cast<long long>(count);
+  if (index < 0) index += n;
+  return static_cast<std::size_t>(std::clamp(index, 0LL, n));
 }
 
 struct ExportOptions {
@@ -59,40 +63,37 @@ struct ExportOptions {
   std::size_t every = 1;
 };
 
-// Where the file goes: through a symbolic link to the file it names; a device
-// or pipe is written in place (XYZ only), anything else as NAME.partial.EXT
-// first.
+// Where the file goes: "-" is the standard output (XYZ only, written in
+// order); a name is written as NAME.partial.EXT, made new in the folder of
+// the file it names (through symbolic links), and renamed when complete.
+// Never over the run file, never into a folder, FIFO or device
+// (granmovie/files/output_files.hpp).
 struct Destination {
   std::filesystem::path target, written;
-  bool in_place = false;
+  bool standard_output = false;
 };
 
-Destination destination(const std::string& output) {
-  std::error_code error;
+Destination destination(const ExportOptions& o) {
   Destination d;
-  d.target = output;
-  const auto status = std::filesystem::status(d.target, error);  // through links
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
-      !std::filesystem::is_directory(status)) {
-    d.in_place = true;
-    d.written = d.target;
+  if (o.output == "-") {
+    d.standard_output = true;
+    d.target = d.written = "standard output";
     return d;
   }
-  // Followed link by link: the last one may name a file not yet made.
-  for (int hops = 0; hops < 40 && std::filesystem::is_symlink(d.target, error); ++hops) {
-    const auto next = std::filesystem::read_symlink(d.target, error);
-    if (error) break;
-    d.target = next.is_absolute() ? next : d.target.parent_path() / next;
-  }
-  if (!d.target.has_filename() || std::filesystem::is_directory(d.target, error))
-    throw UsageError("-o " + output + ": expected a file name, got a folder");
-  d.written = d.target.parent_path() / (d.target.stem().string() + ".partial" + d.target.extension().string());
+  files::CommandFiles checked;
+  checked.input("the run file", o.run);
+  checked.output("-o", o.output);
+  checked.check();
+  d.target = files::output_target(o.output);
+  d.written = files::partial_name(d.target);
   return d;
 }
 
 int export_run(const ExportOptions& o) {
-  const Destination d = destination(o.output);
-  const auto format = o.format.empty() ? io::trajectory_format_of(o.output) : io::parse_trajectory_format(o.format);
+  const Destination d = destination(o);
+  const auto format = !o.format.empty()      ? io::parse_trajectory_format(o.format)
+                      : d.standard_output ? std::optional(io::TrajectoryFormat::Xyz)
+                                          : io::trajectory_format_of(o.output);
   if (!format) {
     const std::string extension = std::filesystem::path(o.output).extension().string();
     throw UsageError("-o " + o.output + ": unknown format " +
@@ -106,9 +107,20 @@ int export_run(const ExportOptions& o) {
   const auto& times = run.frame_times();
   if (times.empty()) throw UsageError(o.run + ": " + no_frames_reason(run));
   const std::size_t count = times.size();
-  const std::size_t end = std::min(range->end.value_or(count), count);
-  if (range->first >= count || range->first >= end)
-    throw UsageError("--frames " + o.frames + " selects no frame: the run has frames 0 to " + std::to_string(count - 1));
+  std::size_t first = slice_index(range->first.value_or(0), count);
+  std::size_t end = range->end ? slice_index(*range->end, count) : count;
+  if (range->single) {
+    // A lone index names one frame, which must exist (as a Python index).
+    const long long k = *range->first;
+    if (k >= static_cast<long long>(count) || k < -static_cast<long long>(count))
+      throw UsageError("--frames " + o.frames + ": the run has frames 0 to " + std::to_string(count - 1) + " (-" +
+                       std::to_string(count) + " to -1 from the end)");
+    first = k < 0 ? count - static_cast<std::size_t>(-k) : static_cast<std::size_t>(k);
+    end = first + 1;
+  }
+  if (first >= end)
+    throw UsageError("--frames " + o.frames + " selects no frame: the run has frames 0 to " + std::to_string(count - 1) +
+                     " (-" + std::to_string(count) + " to -1 from the end)");
 
   io::TrajectorySpecies species;
   const auto& physics = run.scene().physics;
@@ -122,14 +134,15 @@ int export_run(const ExportOptions& o) {
     bool keep = false;
     ~Cleanup() {
       std::error_code ignored;
-      if (!keep && !d.in_place) std::filesystem::remove(d.written, ignored);
+      if (!keep && !d.standard_output) std::filesystem::remove(d.written, ignored);
     }
   } cleanup{d};
-  auto writer = io::open_trajectory(d.written, *format, species);
+  auto writer = d.standard_output ? io::open_trajectory_on_stdout(*format, species)
+                                  : io::open_trajectory(d.written, *format, species);
   const auto& stop = install_stop_handlers();
   ProgressLine line(true);
-  const std::size_t total = (end - range->first + o.every - 1) / o.every;
-  for (std::size_t k = range->first; k < end && !stop; k += o.every) {
+  const std::size_t total = (end - first + o.every - 1) / o.every;
+  for (std::size_t k = first; k < end && !stop; k += o.every) {
     writer->add(run.frame(k), k);
     if (writer->frames() % 16 == 1) line.show("frame " + std::to_string(writer->frames()) + " / " + std::to_string(total));
   }
@@ -141,13 +154,10 @@ int export_run(const ExportOptions& o) {
                          " frames; " + d.written.string() + " holds them");
     return 128 + stop_signal();
   }
-  if (!d.in_place) {
-    std::error_code error;
-    std::filesystem::rename(d.written, d.target, error);
-    if (error) {
-      cleanup.keep = false;
-      throw UsageError("cannot rename " + d.written.string() + " to " + d.target.string() + ": " + error.message());
-    }
+  if (!d.standard_output) {
+    cleanup.keep = false;
+    files::move_into_place(d.written, d.target);
+    cleanup.keep = true;
   }
   return 0;
 }
@@ -159,13 +169,21 @@ Command add_export_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("export", "Write the stored frames of a run as a GSD or extended XYZ trajectory (OVITO, HOOMD)");
   cmd->add_option("run", o->run, "Run file (HDF5)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", o->output, "Trajectory file: .gsd (HOOMD-blue's GSD) or .xyz (extended XYZ)")->required();
+  cmd->add_option("-o,--output", o->output, "Trajectory file: .gsd (HOOMD-blue's GSD) or .xyz (extended XYZ); - for XYZ on the standard output")->required();
   cmd->add_option("--format", o->format, "gsd or xyz, whatever the file name (default: from its extension)")
       ->check(CLI::IsMember({"gsd", "xyz"}));
-  cmd->add_option("--frames", o->frames, "Frames K to L-1 as K:L (either end may be left out; default: all)")
-      ->check([](const std::string& v) { return parse_range(v) ? std::string() : "expected K:L, K:, :L or K"; });
+  cmd->add_option("--frames", o->frames,
+                  "Frames K to L-1 as K:L, a Python slice (either end may be left out; negative from the end; default: all)")
+      ->check([](const std::string& v) {
+        return parse_range(v) ? std::string()
+                              : "expected a Python slice K:L, K:, :L or a lone K, of whole numbers (negative from the "
+                                "end: -10: is the last ten frames), got \"" + v + "\"";
+      });
   cmd->add_option("--every", o->every, "Every N-th of those frames, from the first (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check([](const std::string& v) {
+        const auto n = parse_index(v);
+        return n && *n >= 1 ? std::string() : "expected a whole number ≥ 1, got \"" + v + "\"";
+      });
   return [o] { return export_run(*o); };
 }
 

@@ -21,7 +21,6 @@
 
 #include <bit>
 #include <cstring>
-#include <fstream>
 #include <string_view>
 
 #include "granmovie/io/run_writer.hpp"
@@ -76,9 +75,8 @@ constexpr std::string_view chunk_names[ChunkCount] = {
 
 class GsdWriter final : public TrajectoryWriter {
  public:
-  GsdWriter(const std::filesystem::path& path, const TrajectorySpecies& species) : path_(path), species_(species) {
-    out_.open(path, std::ios::binary | std::ios::trunc);
-    if (!out_) throw IoError(path.string() + ": cannot create the file");
+  GsdWriter(TrajectoryFile file, const TrajectorySpecies& species)
+      : path_(file.name()), species_(species), out_(std::move(file)) {
     const Header zeros{};
     write_bytes(&zeros, sizeof zeros);
   }
@@ -126,8 +124,6 @@ class GsdWriter final : public TrajectoryWriter {
     }
     chunk(Time, Float64, 1, 1, &frame.time);
     ++frames_;
-    out_.flush();
-    if (!out_) throw IoError(path_.string() + ": writing failed (disk full?)");
   }
 
   void finish() override {
@@ -148,17 +144,16 @@ class GsdWriter final : public TrajectoryWriter {
     const std::string application = "granmovie " + program_version();
     std::strncpy(header.application, application.c_str(), sizeof header.application - 1);
     std::strncpy(header.schema, "hoomd", sizeof header.schema - 1);
-    out_.seekp(0);
-    out_.write(reinterpret_cast<const char*>(&header), sizeof header);
+    out_.seek_to_start();
+    out_.write(&header, sizeof header);
     out_.close();
-    if (!out_) throw IoError(path_.string() + ": writing failed (disk full?)");
   }
 
   std::size_t frames() const override { return frames_; }
 
  private:
   void write_bytes(const void* data, std::size_t bytes) {
-    out_.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
+    out_.write(data, bytes);
     offset_ += bytes;
   }
 
@@ -197,7 +192,7 @@ class GsdWriter final : public TrajectoryWriter {
 
   std::filesystem::path path_;
   TrajectorySpecies species_;
-  std::ofstream out_;
+  TrajectoryFile out_;
   std::uint64_t offset_ = 0;
   std::vector<IndexEntry> index_;
   std::uint64_t frames_ = 0;
@@ -207,8 +202,8 @@ class GsdWriter final : public TrajectoryWriter {
 
 }  // namespace
 
-std::unique_ptr<TrajectoryWriter> make_gsd_writer(const std::filesystem::path& path, const TrajectorySpecies& species) {
-  return std::make_unique<GsdWriter>(path, species);
+std::unique_ptr<TrajectoryWriter> make_gsd_writer(TrajectoryFile file, const TrajectorySpecies& species) {
+  return std::make_unique<GsdWriter>(std::move(file), species);
 }
 
 }  // namespace granmovie::io::detail

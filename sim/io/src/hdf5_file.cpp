@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/io/error.hpp"
 #include "granmovie/io/run_writer.hpp"
 
@@ -10,7 +11,15 @@ namespace granmovie::io::detail {
 
 Handle create_file(const std::filesystem::path& path, const std::string& format, long long format_version,
                    const std::string& context) {
-  Handle file = file_handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), context,
+  // A new file (H5F_ACC_EXCL opens with O_CREAT | O_EXCL, which never
+  // follows a link): whatever was at the name is unlinked first, never
+  // truncated through (granmovie/files/output_files.hpp).
+  try {
+    files::clear_for_new_file(path);
+  } catch (const files::FileError& e) {
+    throw IoError(context + ": " + e.what());
+  }
+  Handle file = file_handle(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT), context,
                             "cannot create " + path.string());
   write_attribute(file, "format", format, context);
   write_attribute(file, "format_version", format_version, context);

@@ -1,5 +1,7 @@
 #include "granmovie/io/run_writer.hpp"
 
+#include "granmovie/files/output_files.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -63,16 +65,13 @@ struct RunWriter::Impl {
   void write(const Frame& frame);
 
   // Through a symbolic link to its target (never replacing the link); never
-  // over a folder or a device (an HDF5 file needs a regular file).
+  // over a folder or a special file (an HDF5 file needs a regular file).
   void set_paths(const std::filesystem::path& path) {
-    std::error_code error;
-    final_path = path;
-    if (std::filesystem::is_symlink(path, error)) {
-      const auto resolved = std::filesystem::weakly_canonical(path, error);
-      if (!error) final_path = resolved;
+    try {
+      final_path = files::output_target(path);
+    } catch (const files::FileError& e) {
+      throw IoError(std::string(e.what()) + " (a run file needs one)");
     }
-    if (std::filesystem::exists(final_path, error) && !std::filesystem::is_regular_file(final_path, error))
-      throw IoError(path.string() + ": not a regular file (a run file needs one)");
     partial_path = final_path;
     partial_path += ".partial";
     context = path.string();
@@ -275,9 +274,13 @@ std::filesystem::path RunWriter::finish(const sim::Profiles& profiles, const sim
   check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), s.context, "flush");
   s.close();
   if (!complete) return s.partial_path;
-  std::error_code error;
-  std::filesystem::rename(s.partial_path, s.final_path, error);
-  if (error) throw IoError(s.context + ": cannot rename " + s.partial_path.string() + ": " + error.message());
+  // On the disk before it is named complete: a crash never leaves a run.h5
+  // whose data the kernel had not written.
+  try {
+    files::move_into_place(s.partial_path, s.final_path, true);
+  } catch (const files::FileError& e) {
+    throw IoError(s.context + ": " + e.what());
+  }
   return s.final_path;
 }
 

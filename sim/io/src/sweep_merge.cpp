@@ -4,6 +4,7 @@
 #include <limits>
 #include <system_error>
 
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/io/run_writer.hpp"
 #include "hdf5_file.hpp"
@@ -216,9 +217,11 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const std::vector<scene::S
     write_attribute(stats, "workers", static_cast<long long>(workers), context);
     check(H5Fflush(file, H5F_SCOPE_GLOBAL), context, "flush");
   }
-  std::error_code error;
-  std::filesystem::rename(partial, out, error);
-  if (error) throw IoError(context + ": cannot rename " + partial.string() + ": " + error.message());
+  try {
+    files::move_into_place(partial, files::output_target(out), true);
+  } catch (const files::FileError& e) {
+    throw IoError(context + ": " + e.what());
+  }
   cleanup.renamed = true;
   merge.written = out;
   return merge;

@@ -14,7 +14,6 @@
 #include <cctype>
 #include <charconv>
 #include <cstdio>
-#include <fstream>
 
 #include "trajectory_writers.hpp"
 
@@ -33,9 +32,8 @@ std::string column_name(const std::string& name, std::size_t k) {
 
 class XyzWriter final : public TrajectoryWriter {
  public:
-  XyzWriter(const std::filesystem::path& path, const TrajectorySpecies& species) : path_(path), species_(species) {
-    out_.open(path, std::ios::trunc);
-    if (!out_) throw IoError(path.string() + ": cannot create the file");
+  XyzWriter(TrajectoryFile file, const TrajectorySpecies& species)
+      : path_(file.name()), species_(species), out_(std::move(file)) {
     for (std::size_t k = 0; k < species.names.size(); ++k) names_.push_back(column_name(species.names[k], k));
   }
 
@@ -75,15 +73,12 @@ class XyzWriter final : public TrajectoryWriter {
                     frame.species_radius[k] * mm, species_.masses[k]);
       text += line;
     }
-    out_ << text;
-    out_.flush();
-    if (!out_) throw IoError(path_.string() + ": writing failed (disk full?)");
+    out_.write(text.data(), text.size());
     ++frames_;
   }
 
   void finish() override {
     out_.close();
-    if (!out_) throw IoError(path_.string() + ": writing failed (disk full?)");
   }
 
   std::size_t frames() const override { return frames_; }
@@ -92,14 +87,14 @@ class XyzWriter final : public TrajectoryWriter {
   std::filesystem::path path_;
   TrajectorySpecies species_;
   std::vector<std::string> names_;
-  std::ofstream out_;
+  TrajectoryFile out_;
   std::size_t frames_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<TrajectoryWriter> make_xyz_writer(const std::filesystem::path& path, const TrajectorySpecies& species) {
-  return std::make_unique<XyzWriter>(path, species);
+std::unique_ptr<TrajectoryWriter> make_xyz_writer(TrajectoryFile file, const TrajectorySpecies& species) {
+  return std::make_unique<XyzWriter>(std::move(file), species);
 }
 
 }  // namespace granmovie::io::detail

@@ -172,9 +172,14 @@ void read_render(TableReader& top, const Scene& scene, render::RenderStyle& styl
   style.height = static_cast<int>(r.integer("height", size, size_ok).value_or(style.height));
   style.background = r.color("background").value_or(style.background);
   style.reservoir_color = r.color("reservoir_color").value_or(style.reservoir_color);
-  style.reservoir_width = r.number_or("reservoir_width", style.reservoir_width, "a non-negative width (px)", non_negative);
+  // Lines no wider than the image's larger side: a wider one draws nothing
+  // more, and 1e9 px asked the renderer for a billion bands.
+  const int side = std::max(style.width, style.height);
+  const std::string line_width = "a width (px) in [0, " + std::to_string(side) + "], the image's larger side";
+  const auto fits = [side](double v) { return v >= 0 && v <= side; };
+  style.reservoir_width = r.number_or("reservoir_width", style.reservoir_width, line_width, fits);
   style.outline = r.color("outline");
-  style.outline_width = r.number_or("outline_width", style.outline_width, "a non-negative width (px)", non_negative);
+  style.outline_width = r.number_or("outline_width", style.outline_width, line_width, fits);
   style.antialias = r.boolean("antialias").value_or(style.antialias);
 
   // Colour by a property.
@@ -268,8 +273,12 @@ void read_output(TableReader& top, const Scene& scene, OutputSpec& out, render::
   }
   out.movie = r.string("movie", "a file name").value_or("");
   auto& movie = out.movie_options;
-  const std::string fps = "a frame rate in (0, " + format_number(render::max_fps) + "]";
-  movie.fps = r.number_or("fps", movie.fps, fps, [](double v) { return v > 0 && v <= render::max_fps; });
+  // The frame rate the chosen container can hold (a GIF's delays are whole
+  // hundredths of a second), checked before the run simulates anything.
+  const auto container = render::movie_container_of(out.movie);
+  const std::string fps = "a frame rate in (0, " + format_number(container.max_fps) + "]" +
+                          (out.movie.empty() ? std::string() : " for " + container.name);
+  movie.fps = r.number_or("fps", movie.fps, fps, [&](double v) { return v > 0 && v <= container.max_fps; });
   const std::string crf = "an integer in [0, " + std::to_string(render::max_crf) + "]";
   movie.crf = static_cast<int>(
       r.integer("crf", crf, [](std::int64_t v) { return v >= 0 && v <= render::max_crf; }).value_or(movie.crf));

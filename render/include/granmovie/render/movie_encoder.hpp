@@ -44,6 +44,15 @@ const std::vector<std::string>& movie_tunes();
 const std::vector<std::string>& movie_containers();
 inline constexpr double max_fps = 240;
 inline constexpr int max_crf = 51;
+// The container a movie's name chooses and the highest frame rate it holds:
+// a GIF's frame delays are whole hundredths of a second, so 100 fps at most;
+// MP4, MOV (time base 1/fps) and Matroska (1 ms ticks) hold every rate up
+// to max_fps. A name of no known container: "a movie", max_fps.
+struct MovieContainer {
+  std::string name;  // "GIF", "MP4", "Matroska (.mkv)", "QuickTime (.mov)"
+  double max_fps = 0;
+};
+MovieContainer movie_container_of(const std::filesystem::path& path);
 // Throws RenderError naming the problem (fps, crf, preset, tune, container).
 void check_movie_options(const std::filesystem::path& path, const MovieOptions& options);
 

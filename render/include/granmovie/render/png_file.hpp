@@ -31,7 +31,8 @@ struct PngOptions {
 inline constexpr int max_png_side = 32768;
 inline constexpr long long max_png_pixels = 1LL << 28;
 
-// Writes through a symbolic link, and in place into a device or pipe.
+// Writes through a symbolic link (the file it names is replaced); a folder,
+// a FIFO or a device is refused (granmovie/files/output_files.hpp).
 void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options = {});
 // Reads any 8-bit or 16-bit PNG (grey, RGB, palette, with or without alpha) into RGBA8.
 Image read_png(const std::filesystem::path& path);

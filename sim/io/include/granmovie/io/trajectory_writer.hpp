@@ -50,10 +50,13 @@ class TrajectoryWriter {
   virtual std::size_t frames() const = 0;
 };
 
-// Creates (or replaces) the file. GSD needs a regular file (its header is
-// written last); XYZ is written in order, also into a pipe or device.
-// Throws IoError naming the file.
+// Creates the file, new (O_CREAT | O_EXCL | O_NOFOLLOW): a file or link
+// already at the name is unlinked first, never written through; a folder or
+// special file there is refused. Throws IoError naming the file.
 std::unique_ptr<TrajectoryWriter> open_trajectory(const std::filesystem::path& path, TrajectoryFormat format,
                                                   const TrajectorySpecies& species);
+// XYZ on the standard output (written in order, so a pipe will do); GSD,
+// whose header is written last, is refused.
+std::unique_ptr<TrajectoryWriter> open_trajectory_on_stdout(TrajectoryFormat format, const TrajectorySpecies& species);
 
 }  // namespace granmovie::io
