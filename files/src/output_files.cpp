@@ -7,15 +7,15 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <system_error>
+#include <tuple>
 #include <utility>
 
 namespace granmovie::files {
 namespace {
 
 std::string reason(int error) { return std::strerror(error); }
-
-std::string quoted_path(const std::filesystem::path& path) { return path.string(); }
 
 // The folder a name is in, as a path stat(2) can take ("" -> ".").
 std::filesystem::path folder_of(const std::filesystem::path& path) {
@@ -53,11 +53,15 @@ std::string kind_of(mode_t mode) {
 std::optional<FileIdentity> identity_of(const std::filesystem::path& path) {
   struct stat st {};
   if (stat(path.c_str(), &st) == 0) return FileIdentity{st.st_dev, st.st_ino, {}};
-  // Not made yet (or a link to a name not made yet): the folder and the name.
+  // Not made yet (or a link to a name not made yet): the nearest folder that
+  // exists, and the rest of the name below it (folders not made yet included).
   const std::filesystem::path target = follow_links(path);
-  if (!target.has_filename()) return std::nullopt;
-  if (stat(folder_of(target).c_str(), &st) != 0) return std::nullopt;
-  return FileIdentity{st.st_dev, st.st_ino, target.filename().string()};
+  std::filesystem::path rest = target.filename();
+  for (std::filesystem::path folder = folder_of(target);; folder = folder_of(folder)) {
+    if (stat(folder.c_str(), &st) == 0) return FileIdentity{st.st_dev, st.st_ino, rest.lexically_normal().string()};
+    if (!folder.has_relative_path() || folder == ".") return std::nullopt;
+    rest = folder.filename() / rest;
+  }
 }
 
 std::string special_kind(const std::filesystem::path& path) {
@@ -85,27 +89,28 @@ void CommandFiles::output(std::string role, const std::filesystem::path& path) {
 }
 
 void CommandFiles::check() const {
-  std::vector<std::optional<FileIdentity>> outputs;
+  // Each identity once, with the first entry that has it: O(n log n), for
+  // the thousands of images of `render --all`.
+  using Key = std::tuple<dev_t, ino_t, std::string>;
+  std::map<Key, const Entry*> inputs;
+  for (const auto& i : inputs_)
+    if (const auto id = identity_of(i.path)) inputs.emplace(Key{id->device, id->inode, id->new_name}, &i);
+  std::map<Key, const Entry*> outputs;
   for (const auto& o : outputs_) {
     try {
       output_target(o.path);
     } catch (const FileError& e) {
       throw FileError(o.role + " " + e.what());
     }
-    outputs.push_back(identity_of(o.path));
-  }
-  std::vector<std::optional<FileIdentity>> inputs;
-  for (const auto& i : inputs_) inputs.push_back(identity_of(i.path));
-  for (std::size_t k = 0; k < outputs_.size(); ++k) {
-    if (!outputs[k]) continue;
-    for (std::size_t j = 0; j < inputs_.size(); ++j)
-      if (inputs[j] && *inputs[j] == *outputs[k])
-        throw FileError(outputs_[k].role + " " + quoted_path(outputs_[k].path) + " is the same file as " + inputs_[j].role + " " +
-                        quoted_path(inputs_[j].path) + ": writing it would destroy what is read; choose another name");
-    for (std::size_t j = 0; j < k; ++j)
-      if (outputs[j] && *outputs[j] == *outputs[k])
-        throw FileError(outputs_[j].role + " " + quoted_path(outputs_[j].path) + " and " + outputs_[k].role + " " +
-                        quoted_path(outputs_[k].path) + " name the same file: give them different names");
+    const auto id = identity_of(o.path);
+    if (!id) continue;
+    const Key key{id->device, id->inode, id->new_name};
+    if (const auto read = inputs.find(key); read != inputs.end())
+      throw FileError(o.role + " " + o.path.string() + " is the same file as " + read->second->role + " " +
+                      read->second->path.string() + ": writing it would destroy what is read; choose another name");
+    if (const auto [earlier, added] = outputs.emplace(key, &o); !added)
+      throw FileError(earlier->second->role + " " + earlier->second->path.string() + " and " + o.role + " " +
+                      o.path.string() + " name the same file: give them different names");
   }
 }
 

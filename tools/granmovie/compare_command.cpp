@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/render/image_compare.hpp"
 #include "granmovie/render/png_file.hpp"
 
@@ -19,6 +20,13 @@ struct CompareOptions {
 };
 
 int compare(const CompareOptions& o) {
+  if (!o.diff.empty()) {
+    files::CommandFiles checked;
+    checked.input("EXPECTED", o.expected);
+    checked.input("ACTUAL", o.actual);
+    checked.output("--diff", o.diff);
+    checked.check();
+  }
   // Sizes first, from the headers: images of different sizes are never decoded.
   const auto a = render::read_png_size(o.expected), b = render::read_png_size(o.actual);
   if (a != b)

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "granmovie/files/output_files.hpp"
 #include "figures.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "run_files.hpp"
@@ -32,6 +33,10 @@ int figure(const FigureOptions& o) {
   if (!o.labels.empty() && o.labels.size() != o.runs.size())
     throw UsageError(std::to_string(o.labels.size()) + " labels for " + std::to_string(o.runs.size()) + " runs");
   check_look_overrides(o.overrides, LookCommand::Figure);
+  files::CommandFiles checked;
+  for (const auto& run : o.runs) checked.input("the run file", run);
+  checked.output("-o", o.output);
+  checked.check();
   render::Renderer renderer;
   std::vector<render::Image> panels;
   std::vector<std::string> labels;

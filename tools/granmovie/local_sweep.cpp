@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "sweep_runner.hpp"
 
@@ -42,7 +43,7 @@ pid_t start_run(const SweepPlan& plan, std::size_t r) {
   setpgid(0, 0);
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (getppid() != sweep) _exit(143);  // the sweep ended before prctl
-  const int log = open((job.out_dir / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int log = open_log(job.out_dir / "log.txt");
   if (log >= 0) {
     dup2(log, STDOUT_FILENO);
     dup2(log, STDERR_FILENO);

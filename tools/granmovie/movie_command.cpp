@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "figures.hpp"
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "run_files.hpp"
 #include "terminal.hpp"
@@ -38,6 +39,11 @@ int make_movie(const MovieOptions& o) {
   if (o.preset) options.preset = *o.preset;
   if (o.tune) options.tune = *o.tune;
   render::check_movie_options(o.output, options);
+  files::CommandFiles checked;
+  checked.input("the run file", o.run);
+  checked.output("-o", o.output);
+  checked.output("-o's partial file", render::movie_partial_path(files::output_target(o.output)));
+  checked.check();
   render::Renderer renderer;
   MovieSink movie(o.output, run.scene(), options);
   const auto& stop = install_stop_handlers();

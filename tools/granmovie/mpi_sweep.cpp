@@ -22,6 +22,7 @@
 #include <cstdlib>
 
 #include "commands.hpp"
+#include "granmovie/files/output_files.hpp"
 
 #ifdef GRANMOVIE_HAVE_MPI
 #include <fcntl.h>
@@ -71,7 +72,7 @@ int make_run(const SweepPlan& plan, std::size_t r, const std::atomic<bool>& stop
   const RunJob job = plan.job(r);
   std::error_code error;
   std::filesystem::create_directories(job.out_dir, error);
-  const int log = open((job.out_dir / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int log = open_log(job.out_dir / "log.txt");
   const int saved = dup(STDERR_FILENO);
   std::fflush(stderr);
   if (log >= 0) dup2(log, STDERR_FILENO);

@@ -17,6 +17,7 @@
 
 #include "commands.hpp"
 #include "granmovie/io/run_reader.hpp"
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/render/data_files.hpp"
 #include "run_files.hpp"
 
@@ -28,10 +29,18 @@ struct ProfilesOptions {
   std::string plot, csv, title;
 };
 
+// Written as NAME.partial.csv, made new, and renamed when complete.
 int write_csv(const ProfilesOptions& o) {
-  std::ofstream out(o.csv);
-  if (!out) throw UsageError("cannot write " + o.csv);
-  out << "run,species,z_m,Z,density,density_error,temperature,temperature_error\n";
+  const auto target = files::output_target(o.csv), partial = files::partial_name(target);
+  struct RemoveUnlessRenamed {
+    const std::filesystem::path& path;
+    bool renamed = false;
+    ~RemoveUnlessRenamed() {
+      std::error_code ignored;
+      if (!renamed) std::filesystem::remove(path, ignored);
+    }
+  } cleanup{partial};
+  std::string out = "run,species,z_m,Z,density,density_error,temperature,temperature_error\n";
   for (const auto& path : o.runs) {
     io::RunReader run(path);
     const auto p = run.profiles();
@@ -44,18 +53,39 @@ int write_csv(const ProfilesOptions& o) {
                       run.scene().physics.species[static_cast<std::size_t>(k)].name.c_str(), p.z[static_cast<std::size_t>(b)],
                       p.z[static_cast<std::size_t>(b)] / unit, p.density[at], p.density_error[at], p.temperature[at],
                       p.temperature_error[at]);
-        out << line;
+        out += line;
       }
   }
-  out.close();
-  if (!out) throw UsageError("writing " + o.csv + " failed (disk full?)");
+  files::UniqueFd fd = files::create_new_file(partial);
+  for (std::size_t done = 0; done < out.size();) {
+    const ssize_t n = write(fd.get(), out.data() + done, out.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw UsageError("writing " + partial.string() + " failed: " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+  if (const int error = fd.close(); error != 0)
+    throw UsageError("writing " + partial.string() + " failed: " + std::strerror(error));
+  files::move_into_place(partial, target);
+  cleanup.renamed = true;
   return 0;
 }
 
 // Runs the plotting script without a shell (no quoting of user paths).
+// matplotlib writes the plot by name: into NAME.partial.EXT, made new here
+// (the extension chooses the format), renamed when the script succeeded.
 int plot(const ProfilesOptions& o) {
   const std::filesystem::path script = render::data_file("python/plot_profiles.py");
-  std::vector<std::string> args{"/usr/bin/python3", script.string(), o.plot};
+  const auto target = files::output_target(o.plot), partial = files::partial_name(target);
+  files::create_new_file(partial);
+  struct RemoveUnlessRenamed {
+    const std::filesystem::path& path;
+    bool renamed = false;
+    ~RemoveUnlessRenamed() {
+      std::error_code ignored;
+      if (!renamed) std::filesystem::remove(path, ignored);
+    }
+  } cleanup{partial};
+  std::vector<std::string> args{"/usr/bin/python3", script.string(), partial.string()};
   args.insert(args.end(), o.runs.begin(), o.runs.end());
   if (!o.labels.empty()) {
     args.push_back("--labels");
@@ -76,6 +106,8 @@ int plot(const ProfilesOptions& o) {
   waitpid(pid, &status, 0);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw UsageError("plotting failed (python3-matplotlib and python3-h5py are needed)");
+  files::move_into_place(partial, target);
+  cleanup.renamed = true;
   return 0;
 }
 
@@ -83,6 +115,11 @@ int profiles(const ProfilesOptions& o) {
   if (o.plot.empty() && o.csv.empty()) throw UsageError("nothing to do: give -o PLOT.png and/or --csv OUT.csv");
   if (!o.labels.empty() && o.labels.size() != o.runs.size())
     throw UsageError(std::to_string(o.labels.size()) + " labels for " + std::to_string(o.runs.size()) + " runs");
+  files::CommandFiles checked;
+  for (const auto& run : o.runs) checked.input("the run file", run);
+  if (!o.plot.empty()) checked.output("-o", o.plot);
+  if (!o.csv.empty()) checked.output("--csv", o.csv);
+  checked.check();
   for (const auto& path : o.runs) {
     io::RunReader run(path);  // a clear error for a bad file, before python sees it
     warn_if_incomplete("profiles", run, path);

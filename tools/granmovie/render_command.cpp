@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "figures.hpp"
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/render/frame_history.hpp"
 #include "granmovie/render/renderer.hpp"
@@ -49,6 +50,11 @@ int render_frames(const RenderOptions& o) {
       throw UsageError("--frame " + std::to_string(k) + ": the run has frames 0 to " + std::to_string(times.size() - 1));
     which.push_back(static_cast<std::size_t>(k));
   }
+  // Before a frame is drawn: no image over the run file, none into a special file.
+  files::CommandFiles checked;
+  checked.input("the run file", o.run);
+  for (std::size_t k : which) checked.output("-o", o.all ? numbered(o.output, k) : std::filesystem::path(o.output));
+  checked.check();
   render::Renderer renderer;
   const auto& stop = install_stop_handlers();
   // A frame looks as it does in the run's movie: the frames before it are

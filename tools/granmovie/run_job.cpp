@@ -5,6 +5,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,6 +24,7 @@
 #include "commands.hpp"
 #include "figures.hpp"
 #include "frame_pipeline.hpp"
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/io/checkpoint_file.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/io/run_writer.hpp"
@@ -37,22 +39,37 @@ namespace granmovie::tools {
 namespace {
 
 
-// The files a run of this scene writes in DIR. Another run's files there are
-// never mixed with this one's: without --force an existing one is refused,
-// with it every one is removed before the run starts.
-std::vector<std::filesystem::path> run_outputs(const scene::SceneFile& file, const std::filesystem::path& dir) {
+// The files a run of this scene writes in DIR, each with the key that names
+// it. Another run's files there are never mixed with this one's: without
+// --force an existing one is refused, with it every one is removed before
+// the run starts.
+std::vector<std::pair<std::string, std::filesystem::path>> run_outputs(const scene::SceneFile& file,
+                                                                       const std::filesystem::path& dir) {
   const auto& out = file.output;
-  std::vector<std::filesystem::path> paths{dir / out.hdf5, dir / (out.hdf5 + ".partial"), dir / (out.hdf5 + ".checkpoint"),
-                                          dir / (out.hdf5 + ".checkpoint.new")};
+  std::vector<std::pair<std::string, std::filesystem::path>> paths{
+      {"output.hdf5", dir / out.hdf5},
+      {"output.hdf5's partial file", dir / (out.hdf5 + ".partial")},
+      {"output.hdf5's checkpoint", dir / (out.hdf5 + ".checkpoint")},
+      {"output.hdf5's new checkpoint", dir / (out.hdf5 + ".checkpoint.new")}};
   if (!out.movie.empty()) {
-    paths.push_back(dir / out.movie);
-    paths.push_back(render::movie_partial_path(dir / out.movie));
+    paths.emplace_back("output.movie", dir / out.movie);
+    paths.emplace_back("output.movie's partial file", render::movie_partial_path(dir / out.movie));
   }
   if (!out.snapshot.empty()) {
-    paths.push_back(dir / out.snapshot);
-    for (std::size_t k = 0; k < out.snapshot_times.size(); ++k) paths.push_back(dir / numbered(out.snapshot, k));
+    paths.emplace_back("output.snapshot", dir / out.snapshot);
+    for (std::size_t k = 0; k < out.snapshot_times.size(); ++k)
+      paths.emplace_back("output.snapshot_times[" + std::to_string(k) + "]'s snapshot", dir / numbered(out.snapshot, k));
   }
   return paths;
+}
+
+// Before anything is written: no output is the scene file, no two outputs
+// are one file (output.snapshot = "run.h5"), none is a folder, FIFO or device.
+void check_run_files(const scene::SceneFile& file, const std::filesystem::path& scene, const std::filesystem::path& dir) {
+  files::CommandFiles checked;
+  checked.input("the scene", scene);
+  for (const auto& [role, path] : run_outputs(file, dir)) checked.output(role, path);
+  checked.check();
 }
 
 // One run at a time in a folder: an exclusive lock on DIR/.granmovie-lock for
@@ -61,27 +78,44 @@ std::vector<std::filesystem::path> run_outputs(const scene::SceneFile& file, con
 // whose last attempt is still closing its files, waits for it.
 class FolderLock {
  public:
-  FolderLock(const std::filesystem::path& dir, bool wait) {
-    const auto path = dir / ".granmovie-lock";
-    fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw UsageError("cannot create " + path.string() + ": " + std::strerror(errno));
-    for (int tries = 0; flock(fd_, LOCK_EX | LOCK_NB) != 0; ++tries) {
-      if (errno != EWOULDBLOCK) throw UsageError("cannot lock " + path.string() + ": " + std::strerror(errno));
+  FolderLock(const std::filesystem::path& dir, bool wait) : path_(dir / ".granmovie-lock") {
+    for (int tries = 0;; ++tries) {
+      fd_ = files::UniqueFd(open(path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644));
+      if (!fd_) {
+        if (errno == ELOOP)
+          throw UsageError(path_.string() + ": a symbolic link where granmovie keeps its lock; remove it");
+        throw UsageError("cannot create " + path_.string() + ": " + std::strerror(errno));
+      }
+      struct stat held {};
+      if (fstat(fd_.get(), &held) != 0 || !S_ISREG(held.st_mode))
+        throw UsageError(path_.string() + ": not a regular file (" + files::special_kind(path_) +
+                         "), where granmovie keeps its lock; remove it");
+      if (flock(fd_.get(), LOCK_EX | LOCK_NB) == 0) {
+        // The run before may have removed the file after this one opened
+        // it: a lock is only the lock while the name still is this file.
+        struct stat named {};
+        if (stat(path_.c_str(), &named) == 0 && named.st_dev == held.st_dev && named.st_ino == held.st_ino) return;
+        continue;
+      }
+      if (errno != EWOULDBLOCK) throw UsageError("cannot lock " + path_.string() + ": " + std::strerror(errno));
       if (!wait || tries >= 600)
         throw UsageError(dir.string() + " is being written by another granmovie run: wait for it, or use another -o folder");
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   }
-  ~FolderLock() { close(fd_); }
+  // Removed while still held, so that no run's lock is left in the folder
+  // (a run that opened it meanwhile sees the name gone and makes a new one).
+  ~FolderLock() { unlink(path_.c_str()); }
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
 
  private:
-  int fd_ = -1;
+  std::filesystem::path path_;
+  files::UniqueFd fd_;
 };
 
 void claim_output_folder(const scene::SceneFile& file, const std::filesystem::path& dir, bool force) {
-  for (const auto& path : run_outputs(file, dir)) {
+  for (const auto& [role, path] : run_outputs(file, dir)) {
     std::error_code error;
     if (!std::filesystem::exists(std::filesystem::symlink_status(path, error))) continue;
     if (!force)
@@ -151,6 +185,7 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   const sim::Scene& scene = file.physics;
   const auto& output = file.output;
   const std::filesystem::path dir = options.out_dir;
+  check_run_files(file, options.scene, dir);
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw UsageError("cannot create the output folder " + dir.string() + ": " + error.message());

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/io/error.hpp"
 #include "granmovie/io/sweep_merge.hpp"
 #include "sweep_runner.hpp"
@@ -128,6 +129,10 @@ int sweep(const SweepOptions& o) {
   try {
     // The plan first: a sweep file with an error leaves no folder behind.
     plan = make_sweep_plan(o.sweep, dir);
+    files::CommandFiles checked;  // each run checks its own files
+    checked.input("the sweep file", o.sweep);
+    checked.output("the merge", dir / "sweep.h5");
+    checked.check();
     if (manager) {
       std::error_code error;
       std::filesystem::create_directories(dir / "runs", error);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "granmovie/files/output_files.hpp"
 #include "sweep_plan.hpp"
 #include "terminal.hpp"
 
@@ -79,5 +80,16 @@ class MpiSession {
 // runs they are given, then return (their results are empty).
 SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, const std::vector<std::size_t>& todo,
                                 bool progress, const std::atomic<bool>& stop);
+
+// A run's log.txt, made new: a stale log or a link planted there is unlinked,
+// never written through. -1 when it cannot be made (the run's messages then
+// go to the sweep's own stderr).
+inline int open_log(const std::filesystem::path& path) {
+  try {
+    return files::create_new_file(path).release();
+  } catch (const files::FileError&) {
+    return -1;
+  }
+}
 
 }  // namespace granmovie::tools

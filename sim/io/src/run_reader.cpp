@@ -1,9 +1,14 @@
 #include "granmovie/io/run_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/io/run_writer.hpp"
 #include "hdf5_file.hpp"
 
@@ -44,6 +49,16 @@ struct RunReader::Impl {
 };
 
 namespace {
+
+// True while a writer holds the file: HDF5 locks a file it writes for its
+// lifetime (flock, exclusive), so a shared lock cannot be had (H5Fopen would
+// fail with just "Resource temporarily unavailable").
+bool being_written(const std::filesystem::path& path) {
+  files::UniqueFd fd(open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
+  if (!fd) return false;
+  if (flock(fd.get(), LOCK_SH | LOCK_NB) == 0) return false;
+  return errno == EWOULDBLOCK;
+}
 // A time as people read it, with the digits that tell two frames apart.
 std::string seconds(double t) {
   char text[40];
@@ -58,7 +73,13 @@ RunReader::RunReader(const std::filesystem::path& path, const std::vector<std::s
   auto& s = *impl_;
   s.context = path.string();
   std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) throw IoError(s.context + ": no such file");
+  if (!std::filesystem::exists(path, error)) throw IoError(s.context + ": no such file");
+  // A FIFO would block the read until a writer came; a folder or device is no run.
+  if (const std::string kind = files::special_kind(path); !kind.empty())
+    throw IoError(s.context + ": not a regular file (" + kind + "); a run file is an HDF5 file");
+  if (being_written(path))
+    throw IoError(s.context + ": being written by another granmovie run (it holds the file's lock); wait for the run "
+                  "to end, or read a copy");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw IoError(s.context + ": not an HDF5 file");
   s.file = file_handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), s.context,
                        "starts as an HDF5 file but cannot be opened (truncated or damaged?)");

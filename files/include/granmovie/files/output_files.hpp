@@ -35,8 +35,9 @@ struct FileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A file as the kernel knows it. For a name not made yet: the folder's
-// device and inode, and the name in it (so "./a.png" and "a.png" compare equal).
+// A file as the kernel knows it. For a name not made yet: the device and
+// inode of the nearest folder that exists, and the rest of the name below it
+// (so "./a.png" and "a.png", or "new/a.png" twice, compare equal).
 struct FileIdentity {
   dev_t device = 0;
   ino_t inode = 0;
@@ -44,8 +45,8 @@ struct FileIdentity {
   bool operator==(const FileIdentity&) const = default;
 };
 
-// The identity of what PATH names, or nothing when neither it nor its
-// folder exists (it cannot then be any other file).
+// The identity of what PATH names, or nothing when no folder of it exists
+// (it cannot then be any other file).
 std::optional<FileIdentity> identity_of(const std::filesystem::path& path);
 
 // "a FIFO", "a folder", "a character device", ... for a file that is not
