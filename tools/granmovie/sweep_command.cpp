@@ -129,6 +129,8 @@ int sweep(const SweepOptions& o) {
   try {
     // The plan first: a sweep file with an error leaves no folder behind.
     plan = make_sweep_plan(o.sweep, dir);
+    if (manager)
+      for (const auto& warning : scene::sweep_warnings(plan.sweep)) report("sweep", "warning: " + warning);
     files::CommandFiles checked;  // each run checks its own files
     checked.input("the sweep file", o.sweep);
     checked.output("the merge", dir / "sweep.h5");

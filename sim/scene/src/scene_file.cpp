@@ -545,6 +545,10 @@ SceneFile parse_scene(std::string_view text, const std::string& source, const st
     msg << source << ':' << e.source().begin.line << ": " << e.description();
     throw SceneError(msg.str());
   }
+  // A sweep file (a base scene, axes, seeds) is no scene: say which it is.
+  if (!root.contains("box") && root.contains("scene") && (root.contains("axes") || root.contains("seeds")))
+    throw SceneError(source + ": a sweep file (it has scene = and " + (root.contains("axes") ? "[axes]" : "seeds") +
+                     "), not a scene: run it with granmovie sweep " + source + " -o DIR");
   return build(root, source, overrides);
 }
 
