@@ -155,20 +155,26 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& run_file) {
   return run_file.string() + ".checkpoint";
 }
 
+// How to start a run over, in the words of the command that made it: `run`
+// has --force; a sweep's run starts over when its folder is removed.
+std::string start_over(const RunJob& job) {
+  return job.in_sweep ? "remove " + job.out_dir.string() + " to start the run over" : "start the run over with --force";
+}
+
 // The checkpoint of this run, or a refusal naming why it is not.
-io::Checkpoint checked_checkpoint(const std::filesystem::path& path, const scene::SceneFile& file) {
+io::Checkpoint checked_checkpoint(const std::filesystem::path& path, const scene::SceneFile& file, const RunJob& job) {
   io::Checkpoint c;
   try {
     c = io::read_checkpoint(path);
   } catch (const io::IoError& e) {
-    throw UsageError(std::string(e.what()) + "; start the run over with --force");
+    throw UsageError(std::string(e.what()) + "; " + start_over(job));
   }
   if (c.program_version != io::program_version())
     throw UsageError(path.string() + " was written by granmovie " + c.program_version + ", this is " +
-                     io::program_version() + ": a run goes on only with the program that began it; start over with --force");
+                     io::program_version() + ": a run goes on only with the program that began it; " + start_over(job));
   if (c.scene != file.text)
     throw UsageError(path.string() + " is of another scene (the scene or its --set changed since it was written, or "
-                     "it comes from another run's folder); resume with the run's own command, or start over with --force");
+                     "it comes from another run's folder); resume with the run's own command, or " + start_over(job));
   return c;
 }
 
@@ -198,7 +204,7 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
       if (!options.quiet) std::cout << "granmovie run: " << run_file.string() << " is complete already; nothing to do\n";
       return 0;
     }
-    if (std::filesystem::exists(checkpoint_file, error)) checkpoint = checked_checkpoint(checkpoint_file, file);
+    if (std::filesystem::exists(checkpoint_file, error)) checkpoint = checked_checkpoint(checkpoint_file, file, options);
   }
   // Starting afresh (no checkpoint to go on from): an earlier run's files
   // are refused, or with --force (and --resume) replaced.

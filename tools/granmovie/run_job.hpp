@@ -24,6 +24,9 @@ struct RunJob {
   // Another run writing out_dir: wait for it to end (a sweep retrying a run
   // whose stopped attempt is closing its files) rather than refuse.
   bool wait_for_folder = false;
+  // A sweep's run: messages say how to start it over in the sweep's terms
+  // (its folder removed), for a sweep has no --force.
+  bool in_sweep = false;
 };
 
 // Runs the job; returns the exit code (0 done, 3 inelastic collapse, 128 +

@@ -16,6 +16,7 @@ RunJob SweepPlan::job(std::size_t r) const {
   job.force = true;   // what an unfinished attempt left is replaced,
   job.resume = true;  // or continued from its checkpoint
   job.wait_for_folder = true;
+  job.in_sweep = true;
   return job;
 }
 

@@ -156,7 +156,9 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
     const auto stored = dataset_dims(s.file, "frames/time", s.context);
     if (stored.size() != 1 || stored[0] < resume.frames)
       throw IoError(s.partial_path.string() + ": holds " + std::to_string(stored.empty() ? 0 : stored[0]) +
-                    " frames, fewer than the checkpoint's " + std::to_string(resume.frames));
+                    " frames, fewer than the " + std::to_string(resume.frames) +
+                    " its checkpoint was written after (the file was cut or replaced since): the run cannot go on "
+                    "from this checkpoint");
     s.frames = resume.frames;
     const hsize_t one[1] = {s.frames}, three[3] = {s.frames, s.particles, 2};
     check(H5Dset_extent(s.frame_time, one), s.context, "cut frames/time");
