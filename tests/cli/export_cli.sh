@@ -29,6 +29,11 @@ check "$run" "$work/some.gsd" --frames 2 9 --every 3
 check "$run" "$work/some.xyz" --frames 2 9 --every 3
 "$bin" export "$run" -o "$work/tail.xyz" --frames 7: || fail "--frames 7:"
 check "$run" "$work/tail.xyz" --frames 7 1000
+# Negative indices count from the end, as in a Python slice (11 frames).
+"$bin" export "$run" -o "$work/neg.xyz" --frames -4:-1 || fail "--frames -4:-1"
+check "$run" "$work/neg.xyz" --frames 7 10
+"$bin" export "$run" -o "$work/last.xyz" --frames=-1 || fail "--frames=-1"
+check "$run" "$work/last.xyz" --frames 10 11
 "$bin" export "$run" -o "$work/one.GSD" --frames 4 || fail "--frames 4 (.GSD)"
 cp "$work/one.GSD" "$work/one.gsd" && check "$run" "$work/one.gsd" --frames 4 5
 "$bin" export "$run" -o "$work/named.dat" --format xyz || fail "--format xyz"
@@ -36,7 +41,7 @@ cp "$work/named.dat" "$work/named.xyz" && check "$run" "$work/named.xyz"
 ln -s "$work/target.gsd" "$work/link.gsd"
 "$bin" export "$run" -o "$work/link.gsd" || fail "export through a symbolic link"
 [ -L "$work/link.gsd" ] && [ -f "$work/target.gsd" ] || fail "the link was replaced or its target not written"
-lines=$("$bin" export "$run" -o /dev/stdout --format xyz --frames 0:2 | wc -l)
+lines=$("$bin" export "$run" -o - --frames 0:2 | wc -l)
 [ "$lines" -eq $((2 * (2 + 330))) ] || fail "XYZ into a pipe: $lines lines"
 ls "$work" | grep -q partial && fail "a .partial file was left: $(ls "$work")"
 
@@ -48,10 +53,13 @@ expect_error 2 'unknown format ".txt"' "$bin" export "$run" -o "$work/x.txt"
 expect_error 2 "unknown format (no extension)" "$bin" export "$run" -o "$work/x"
 expect_error 2 "selects no frame" "$bin" export "$run" -o "$work/x.gsd" --frames 50:
 expect_error 2 "selects no frame" "$bin" export "$run" -o "$work/x.gsd" --frames 5:3
-expect_error 2 "expected K:L" "$bin" export "$run" -o "$work/x.gsd" --frames a:b
-expect_error 2 "--every" "$bin" export "$run" -o "$work/x.gsd" --every 0
+expect_error 2 "selects no frame" "$bin" export "$run" -o "$work/x.gsd" --frames=-1:-3
+expect_error 2 "the run has frames 0 to 10 (-11 to -1 from the end)" "$bin" export "$run" -o "$work/x.gsd" --frames=-12
+expect_error 2 "expected a Python slice K:L" "$bin" export "$run" -o "$work/x.gsd" --frames a:b
+expect_error 2 "--every: expected a whole number ≥ 1" "$bin" export "$run" -o "$work/x.gsd" --every 0
 expect_error 2 "--format" "$bin" export "$run" -o "$work/x.gsd" --format pdb
-expect_error 2 "must be a regular file" "$bin" export "$run" -o /dev/null --format gsd
+expect_error 2 "must be a regular file" "$bin" export "$run" -o - --format gsd
+expect_error 2 "not a regular file (a character device)" "$bin" export "$run" -o /dev/null --format xyz
 expect_error 2 "does not exist" "$bin" export "$work/none.h5" -o "$work/x.gsd"
 expect_error 2 "got a folder" "$bin" export "$run" -o "$work/run/"
 echo "not a run" > "$work/bad.h5"

@@ -164,7 +164,7 @@ mkdir "$work/fullm"
 [ ! -e "$work/fullm/m.mp4" ] && [ ! -e "$work/fullm/run.h5" ] || fail "a full disk left complete-looking files"
 # A PNG that cannot be written says why, from errno (libpng's own message is
 # "Write Error"); past the size limit the program itself ignores SIGXFSZ.
-expect 2 "/dev/full: cannot write: No space left on device" -- "$bin" render "$work/r/run.h5" -o /dev/full
+# (A device such as /dev/full is no output at all: safe_outputs_cli.sh.)
 mkdir "$work/fullpng"
 ( ulimit -f 100; timeout -k 5 60 "$bin" render "$work/r/run.h5" -o "$work/fullpng/x.png" ) 2>"$work/fullpng.log"; code=$?
 [ $code -eq 2 ] || fail "a PNG past the size limit exited $code: $(cat "$work/fullpng.log")"

@@ -135,7 +135,7 @@ TEST(MovieCli, BadOptionsExitTwoWithAMessage) {
   const std::string movie = bin + " movie " + (dir / "run.h5").string();
   std::string out;
   EXPECT_EQ(shell(movie + " -o " + (dir / "a.mp4").string() + " --fps -3", &out), 2);
-  EXPECT_NE(out.find("fps must be in (0, 240], got -3"), std::string::npos) << out;
+  EXPECT_NE(out.find("fps must be in (0, 240] for MP4, got -3"), std::string::npos) << out;
   EXPECT_EQ(shell(movie + " -o " + (dir / "a.mp4").string() + " --preset warp", &out), 2);
   EXPECT_NE(out.find("unknown preset \"warp\""), std::string::npos) << out;
   EXPECT_EQ(shell(movie + " -o /no/such/folder/a.mp4", &out), 2);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <tuple>
 
 #include "frames.hpp"
 #include "granmovie/render/movie_encoder.hpp"
@@ -153,7 +154,18 @@ TEST(Movie, BadOptionsAreClearErrors) {
     }
     return std::string();
   };
-  EXPECT_NE(message("a.mp4", {.fps = -1, .crf = 23, .preset = "veryfast"}).find("fps must be in (0, 240], got -1"), std::string::npos);
+  EXPECT_NE(message("a.mp4", {.fps = -1, .crf = 23, .preset = "veryfast"}).find("fps must be in (0, 240] for MP4, got -1"), std::string::npos);
+  // Every container's limit, at it and just beyond: a GIF's delays are whole
+  // hundredths of a second (100 fps at most); the others hold max_fps.
+  for (const auto& [name, container, most] : {std::tuple{"a.gif", "GIF", 100.0}, std::tuple{"a.mp4", "MP4", 240.0},
+                                              std::tuple{"a.mkv", "Matroska (.mkv)", 240.0},
+                                              std::tuple{"a.mov", "QuickTime (.mov)", 240.0}}) {
+    EXPECT_EQ(message(name, {.fps = most}), "") << name;
+    const std::string beyond = message(name, {.fps = most + 0.5});
+    EXPECT_NE(beyond.find(std::string("for ") + container + ", got "), std::string::npos) << beyond;
+    EXPECT_EQ(render::movie_container_of(name).max_fps, most) << name;
+  }
+  EXPECT_NE(message("a.GIF", {.fps = 120}).find("whole hundredths of a second"), std::string::npos);
   EXPECT_NE(message("a.mp4", {.fps = 30, .crf = 60, .preset = "veryfast"}).find("crf must be in [0, 51], got 60"), std::string::npos);
   EXPECT_NE(message("a.mp4", {.fps = 30, .crf = 23, .preset = "warp"}).find("unknown preset \"warp\""), std::string::npos);
   EXPECT_NE(message("a.avi", {}).find("unknown movie container \".avi\""), std::string::npos);
