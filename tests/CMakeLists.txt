@@ -22,6 +22,12 @@ set_tests_properties(cli.run PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.reliability PROPERTIES LABELS cli TIMEOUT 300)
 
+# Outputs never destroy inputs or other files (same file by device and inode,
+# links planted at temporary names, special files, two outputs of one name);
+# values that cannot work refused before the run; messages that say what happened.
+add_test(NAME cli.safe_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/safe_outputs_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.safe_outputs PROPERTIES LABELS cli TIMEOUT 300)
+
 # --version, help COMMAND, misspelt commands and usage errors; every option of
 # every subcommand's --help documented in docs/cli.md (and no stale rows).
 add_test(NAME cli.conventions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_conventions.py $<TARGET_FILE:granmovie> ${PROJECT_SOURCE_DIR}/docs/cli.md)

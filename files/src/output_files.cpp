@@ -88,6 +88,10 @@ void CommandFiles::output(std::string role, const std::filesystem::path& path) {
   outputs_.push_back({std::move(role), path});
 }
 
+void CommandFiles::temporary(std::string role, const std::filesystem::path& path) {
+  temporaries_.push_back({std::move(role), path});
+}
+
 void CommandFiles::check() const {
   // Each identity once, with the first entry that has it: O(n log n), for
   // the thousands of images of `render --all`.
@@ -111,6 +115,27 @@ void CommandFiles::check() const {
     if (const auto [earlier, added] = outputs.emplace(key, &o); !added)
       throw FileError(earlier->second->role + " " + earlier->second->path.string() + " and " + o.role + " " +
                       o.path.string() + " name the same file: give them different names");
+  }
+  // A temporary name is cleared, never followed: a link there is the name's
+  // own (its folder and name), a file there is that file.
+  for (const auto& t : temporaries_) {
+    struct stat st {};
+    std::optional<FileIdentity> id;
+    if (lstat(t.path.c_str(), &st) == 0 && !S_ISLNK(st.st_mode)) {
+      id = FileIdentity{st.st_dev, st.st_ino, {}};
+    } else if (stat(folder_of(t.path).c_str(), &st) == 0) {
+      id = FileIdentity{st.st_dev, st.st_ino, t.path.filename().string()};
+    } else {
+      id = identity_of(t.path);  // its folder is not made yet
+    }
+    if (!id) continue;
+    const Key key{id->device, id->inode, id->new_name};
+    if (const auto read = inputs.find(key); read != inputs.end())
+      throw FileError(t.role + " " + t.path.string() + " is the same file as " + read->second->role + " " +
+                      read->second->path.string() + ": it would be removed; choose another name");
+    if (const auto [earlier, added] = outputs.emplace(key, &t); !added)
+      throw FileError(earlier->second->role + " " + earlier->second->path.string() + " and " + t.role + " " +
+                      t.path.string() + " name the same file: give them different names");
   }
 }
 

@@ -42,7 +42,6 @@ int make_movie(const MovieOptions& o) {
   files::CommandFiles checked;
   checked.input("the run file", o.run);
   checked.output("-o", o.output);
-  checked.output("-o's partial file", render::movie_partial_path(files::output_target(o.output)));
   checked.check();
   render::Renderer renderer;
   MovieSink movie(o.output, run.scene(), options);

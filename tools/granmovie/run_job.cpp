@@ -43,22 +43,26 @@ namespace {
 // it. Another run's files there are never mixed with this one's: without
 // --force an existing one is refused, with it every one is removed before
 // the run starts.
-std::vector<std::pair<std::string, std::filesystem::path>> run_outputs(const scene::SceneFile& file,
-                                                                       const std::filesystem::path& dir) {
+struct RunOutput {
+  std::string key;  // for messages: "output.snapshot"
+  std::filesystem::path path;
+  bool temporary = false;  // a partial file or checkpoint, made new (never written through)
+};
+
+std::vector<RunOutput> run_outputs(const scene::SceneFile& file, const std::filesystem::path& dir) {
   const auto& out = file.output;
-  std::vector<std::pair<std::string, std::filesystem::path>> paths{
-      {"output.hdf5", dir / out.hdf5},
-      {"output.hdf5's partial file", dir / (out.hdf5 + ".partial")},
-      {"output.hdf5's checkpoint", dir / (out.hdf5 + ".checkpoint")},
-      {"output.hdf5's new checkpoint", dir / (out.hdf5 + ".checkpoint.new")}};
+  std::vector<RunOutput> paths{{"output.hdf5", dir / out.hdf5},
+                               {"output.hdf5's partial file", dir / (out.hdf5 + ".partial"), true},
+                               {"output.hdf5's checkpoint", dir / (out.hdf5 + ".checkpoint"), true},
+                               {"output.hdf5's new checkpoint", dir / (out.hdf5 + ".checkpoint.new"), true}};
   if (!out.movie.empty()) {
-    paths.emplace_back("output.movie", dir / out.movie);
-    paths.emplace_back("output.movie's partial file", render::movie_partial_path(dir / out.movie));
+    paths.push_back({"output.movie", dir / out.movie});
+    paths.push_back({"output.movie's partial file", render::movie_partial_path(dir / out.movie), true});
   }
   if (!out.snapshot.empty()) {
-    paths.emplace_back("output.snapshot", dir / out.snapshot);
+    paths.push_back({"output.snapshot", dir / out.snapshot});
     for (std::size_t k = 0; k < out.snapshot_times.size(); ++k)
-      paths.emplace_back("output.snapshot_times[" + std::to_string(k) + "]'s snapshot", dir / numbered(out.snapshot, k));
+      paths.push_back({"output.snapshot_times[" + std::to_string(k) + "]'s snapshot", dir / numbered(out.snapshot, k)});
   }
   return paths;
 }
@@ -68,7 +72,12 @@ std::vector<std::pair<std::string, std::filesystem::path>> run_outputs(const sce
 void check_run_files(const scene::SceneFile& file, const std::filesystem::path& scene, const std::filesystem::path& dir) {
   files::CommandFiles checked;
   checked.input("the scene", scene);
-  for (const auto& [role, path] : run_outputs(file, dir)) checked.output(role, path);
+  for (const auto& o : run_outputs(file, dir)) {
+    if (o.temporary)
+      checked.temporary(o.key, o.path);
+    else
+      checked.output(o.key, o.path);
+  }
   checked.check();
 }
 
@@ -115,7 +124,7 @@ class FolderLock {
 };
 
 void claim_output_folder(const scene::SceneFile& file, const std::filesystem::path& dir, bool force) {
-  for (const auto& [role, path] : run_outputs(file, dir)) {
+  for (const auto& [key, path, temporary] : run_outputs(file, dir)) {
     std::error_code error;
     if (!std::filesystem::exists(std::filesystem::symlink_status(path, error))) continue;
     if (!force)

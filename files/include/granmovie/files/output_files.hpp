@@ -65,6 +65,9 @@ class CommandFiles {
  public:
   void input(std::string role, const std::filesystem::path& path);
   void output(std::string role, const std::filesystem::path& path);
+  // A temporary or partial name, made new (never written through): the name
+  // itself, not a file a link there points to, must not be another entry.
+  void temporary(std::string role, const std::filesystem::path& path);
   // Throws FileError when an output is not a regular file where it exists,
   // is the same file as an input, or as another output.
   void check() const;
@@ -74,7 +77,7 @@ class CommandFiles {
     std::string role;
     std::filesystem::path path;
   };
-  std::vector<Entry> inputs_, outputs_;
+  std::vector<Entry> inputs_, outputs_, temporaries_;
 };
 
 // An open file descriptor, closed by the destructor (errors of that close
