@@ -13,6 +13,7 @@ granmovie_add_test(test_sim_validation
   SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp sim/test_renumber.cpp
   LIBS granmovie::sim LABELS validation)
 granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim LABELS long)
+granmovie_add_test(test_files SOURCES files/test_output_files.cpp LIBS granmovie::files)
 granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp LIBS granmovie::scene)
 granmovie_add_test(test_io SOURCES io/test_run_file.cpp io/test_trajectory.cpp LIBS granmovie::io granmovie::scene)
 

@@ -117,17 +117,21 @@ void CommandFiles::check() const {
                       o.path.string() + " name the same file: give them different names");
   }
   // A temporary name is cleared, never followed: a link there is the name's
-  // own (its folder and name), a file there is that file.
-  for (const auto& t : temporaries_) {
+  // own (its folder and name), a file there is that file. An output that is
+  // a link has that name too (the same name cannot be both).
+  const auto own_identity = [](const std::filesystem::path& path) -> std::optional<FileIdentity> {
     struct stat st {};
-    std::optional<FileIdentity> id;
-    if (lstat(t.path.c_str(), &st) == 0 && !S_ISLNK(st.st_mode)) {
-      id = FileIdentity{st.st_dev, st.st_ino, {}};
-    } else if (stat(folder_of(t.path).c_str(), &st) == 0) {
-      id = FileIdentity{st.st_dev, st.st_ino, t.path.filename().string()};
-    } else {
-      id = identity_of(t.path);  // its folder is not made yet
-    }
+    if (lstat(path.c_str(), &st) == 0 && !S_ISLNK(st.st_mode)) return FileIdentity{st.st_dev, st.st_ino, {}};
+    if (stat(folder_of(path).c_str(), &st) == 0) return FileIdentity{st.st_dev, st.st_ino, path.filename().string()};
+    return identity_of(path);  // its folder is not made yet
+  };
+  for (const auto& o : outputs_) {
+    struct stat st {};
+    if (lstat(o.path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) continue;
+    if (const auto id = own_identity(o.path)) outputs.emplace(Key{id->device, id->inode, id->new_name}, &o);
+  }
+  for (const auto& t : temporaries_) {
+    const auto id = own_identity(t.path);
     if (!id) continue;
     const Key key{id->device, id->inode, id->new_name};
     if (const auto read = inputs.find(key); read != inputs.end())
