@@ -166,6 +166,17 @@ expect 2 "render.reservoir_width: expected a width (px) in [0, 64], the image's 
 # --- messages ----------------------------------------------------------------------
 expect 2 "sweep.toml: a sweep file (it has scene = and seeds), not a scene: run it with granmovie sweep" -- \
   "$bin" run sl/sweep.toml -o w1
+# Sweeps that would run, but not as meant (--merge: nothing is run).
+printf 'scene = "../scene.toml"\nseeds = 1\n[axes]\n"collisions.restitution" = [1.0, 0.9, 1]\n"species.small.name" = ["small", "tiny"]\n' \
+  > sl/warn.toml
+warnings=$(timeout -k 5 30 "$bin" sweep sl/warn.toml -o wm --merge -q 2>&1 >/dev/null)
+grep -qF "warning: sl/warn.toml: axes.collisions.restitution lists 1.0 twice (values 0 and 2)" <<<"$warnings" ||
+  fail "no warning for a repeated axis value: $warnings"
+grep -qF "warning: sl/warn.toml: axes.species.small.name = \"tiny\" names the species tiny, large, the base scene small, large" \
+  <<<"$warnings" || fail "no warning for an axis that renames the species: $warnings"
+printf 'scene = "../scene.toml"\nseeds = 1\n[axes]\n"collisions.restitution" = [1.0, 0.9]\n' > sl/plain.toml
+warnings=$(timeout -k 5 30 "$bin" sweep sl/plain.toml -o wp --merge -q 2>&1 >/dev/null)
+grep -q warning <<<"$warnings" && fail "a plain sweep warned: $warnings"
 # A run file being written by a live run.
 ( exec "$bin" run scene.toml -o lv --quiet --set run.duration=1000 --set frames.interval=0.5 ) &
 live=$!

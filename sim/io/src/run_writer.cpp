@@ -135,7 +135,11 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
   s.set_paths(path);
   s.particles = static_cast<std::size_t>(file.physics.particle_count());
   std::error_code error;
-  if (!std::filesystem::is_regular_file(s.partial_path, error))
+  // The partial file is this run's own, never a file a link there points to.
+  const auto partial = std::filesystem::symlink_status(s.partial_path, error);
+  if (std::filesystem::is_symlink(partial))
+    throw IoError(s.partial_path.string() + ": a symbolic link, not the run's partial file; the run cannot be resumed from it");
+  if (!std::filesystem::is_regular_file(partial))
     throw IoError(s.partial_path.string() + ": missing, so the run cannot be resumed from its checkpoint");
   s.file = file_handle(H5Fopen(s.partial_path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), s.context,
                        "cannot open " + s.partial_path.string() + " to resume");
