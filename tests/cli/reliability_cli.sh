@@ -216,10 +216,10 @@ for sig in INT:130 TERM:143 HUP:129; do
 done
 stop_within TERM 143 4 --set series.interval=1e-9
 
-# --- devices and links are written through, never replaced ---------------------------------
+# --- devices are refused (never written, never replaced); links are written through ---------
 if [ "$(id -u)" -eq 0 ]; then
   mknod "$work/null" c 1 3
-  "$bin" render "$work/r/run.h5" -o "$work/null" || fail "render into a device"
+  expect 2 "null: not a regular file (a character device)" -- "$bin" render "$work/r/run.h5" -o "$work/null"
   [ -c "$work/null" ] || fail "render replaced a device with a regular file"
 fi
 "$bin" render "$work/r/run.h5" -o "$work/target.png" || fail "render"

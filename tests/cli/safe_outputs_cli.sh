@@ -131,7 +131,10 @@ for force in "" --force; do
   expect 2 "output.snapshot ./dir.png: is a folder" -- \
     "$bin" run scene.toml -o . --set output.hdf5=new.h5 --set output.snapshot=dir.png --quiet $force
 done
-[ -p fifo.h5 ] && [ -d dir.png ] && [ ! -e new.h5 ] || fail "--force replaced a special file"
+mkdir rp && mkfifo rp/run.h5.partial
+expect 2 "output.hdf5's partial file rp/run.h5.partial: not a regular file (a FIFO)" -- \
+  "$bin" run scene.toml -o rp --quiet --force
+[ -p fifo.h5 ] && [ -d dir.png ] && [ ! -e new.h5 ] && [ -p rp/run.h5.partial ] || fail "--force replaced a special file"
 # A FIFO given as a run file is named as one (reading it would block).
 expect 2 "fifo.h5: not a regular file (a FIFO)" -- "$bin" render fifo.h5 -o z.png
 

@@ -126,7 +126,12 @@ class FolderLock {
 void claim_output_folder(const scene::SceneFile& file, const std::filesystem::path& dir, bool force) {
   for (const auto& [key, path, temporary] : run_outputs(file, dir)) {
     std::error_code error;
-    if (!std::filesystem::exists(std::filesystem::symlink_status(path, error))) continue;
+    const auto status = std::filesystem::symlink_status(path, error);
+    if (!std::filesystem::exists(status)) continue;
+    // --force replaces files and links (never what they point to), nothing else.
+    if (!std::filesystem::is_regular_file(status) && !std::filesystem::is_symlink(status))
+      throw UsageError(key + " " + path.string() + ": not a regular file (" + files::special_kind(path) +
+                       "); granmovie replaces regular files only");
     if (!force)
       throw UsageError(dir.string() + " already holds " + path.filename().string() +
                        " from an earlier run: choose another -o folder, or give --force to replace that run's files");
