@@ -22,7 +22,7 @@ struct UsageError : std::runtime_error {
 };
 
 // A check for an output that is a PNG: a name ending in another extension
-// (".jpg") is refused, one without (a device such as /dev/null) is not.
+// (".jpg") is refused, one without is not.
 std::string png_output(const std::string& path);
 
 Command add_run_command(CLI::App& app);
