@@ -336,6 +336,9 @@ class PngReader {
   PngReader(const std::filesystem::path& path, bool expand) : path_(path) {
     std::error_code error;
     if (std::filesystem::is_directory(path, error)) throw RenderError(path.string() + ": is a folder, not a PNG file");
+    // A FIFO would block the read until a writer came.
+    if (const std::string kind = files::special_kind(path); !kind.empty())
+      throw RenderError(path.string() + ": not a regular file (" + kind + "), not a PNG file");
     file_.reset(std::fopen(path.c_str(), "rb"));
     if (!file_) throw RenderError(path.string() + ": cannot open: " + std::error_code(errno, std::generic_category()).message());
     png_byte signature[8] = {};

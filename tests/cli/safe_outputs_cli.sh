@@ -135,8 +135,10 @@ mkdir rp && mkfifo rp/run.h5.partial
 expect 2 "output.hdf5's partial file rp/run.h5.partial: not a regular file (a FIFO)" -- \
   "$bin" run scene.toml -o rp --quiet --force
 [ -p fifo.h5 ] && [ -d dir.png ] && [ ! -e new.h5 ] && [ -p rp/run.h5.partial ] || fail "--force replaced a special file"
-# A FIFO given as a run file is named as one (reading it would block).
+# A FIFO given as a run file or an image is named as one (reading it would block).
 expect 2 "fifo.h5: not a regular file (a FIFO)" -- "$bin" render fifo.h5 -o z.png
+expect 2 "fifo.h5: not a regular file (a FIFO)" -- "$bin" export fifo.h5 -o z.xyz
+expect 2 "fifo.png: not a regular file (a FIFO), not a PNG file" -- "$bin" compare fifo.png a.png
 
 # --- 4. two outputs of one command with one name ---------------------------------
 expect 2 "output.hdf5 d1/run.h5 and output.snapshot d1/run.h5 name the same file" -- \
