@@ -198,7 +198,7 @@ struct MovieEncoder::Impl {
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
       code = av_interleaved_write_frame(format, packet);  // takes the packet's reference
-      if (code < 0) fail("writing the movie (disk full?)", code);
+      if (code < 0) fail("writing the movie", code);  // the reason is libav's (errno's, for a write)
     }
   }
 
