@@ -16,6 +16,7 @@
 
 #include "commands.hpp"
 #include "granmovie/files/output_files.hpp"
+#include "granmovie/scene/sweep_warnings.hpp"
 #include "granmovie/io/error.hpp"
 #include "granmovie/io/sweep_merge.hpp"
 #include "sweep_runner.hpp"

@@ -1,17 +1,35 @@
 #include "granmovie/io/checkpoint_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <system_error>
 
-#include "granmovie/files/output_files.hpp"
 #include "granmovie/io/run_writer.hpp"
 #include "hdf5_file.hpp"
 
 namespace granmovie::io {
 
 using namespace detail;
+
+namespace {
+
+// Forces a file's data to the disk (so that the rename that follows never
+// publishes a file the kernel has not written yet).
+void sync_file(const std::filesystem::path& path, const std::string& context) {
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || fsync(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    if (fd >= 0) close(fd);
+    throw IoError(context + ": cannot flush " + path.string() + " to disk: " + reason);
+  }
+  close(fd);
+}
+
+}  // namespace
 
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
   quiet_errors();
@@ -38,13 +56,10 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
     if (size > 0) check(H5Dwrite(set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.state.data()), context, "write state");
     check(H5Fflush(file, H5F_SCOPE_GLOBAL), context, "flush");
   }
-  // Forced to the disk before the rename, so that the rename never publishes
-  // a checkpoint the kernel has not written.
-  try {
-    files::move_into_place(temporary, path, true);
-  } catch (const files::FileError& e) {
-    throw IoError(context + ": " + e.what());
-  }
+  sync_file(temporary, context);
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) throw IoError(context + ": cannot rename " + temporary.string() + ": " + error.message());
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& path) {

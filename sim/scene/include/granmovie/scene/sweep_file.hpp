@@ -72,10 +72,4 @@ SweepFile parse_sweep(std::string_view text, const std::string& source, const st
 // validated scene per point.
 std::vector<SceneFile> check_sweep_scenes(const SweepFile& sweep);
 
-// What would run, but likely not as meant: an axis listing a value twice
-// (1 and 1.0 too: its points would run twice), an axis whose values change
-// the species' names (sweep.h5 matches species by their order). One line
-// each, "SOURCE: axes.KEY ...", for the sweep to print as warnings.
-std::vector<std::string> sweep_warnings(const SweepFile& sweep);
-
 }  // namespace granmovie::scene
