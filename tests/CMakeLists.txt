@@ -13,6 +13,7 @@ granmovie_add_test(test_sim_validation
   SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp sim/test_renumber.cpp
   LIBS granmovie::sim LABELS validation)
 granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim LABELS long)
+granmovie_add_test(test_files SOURCES files/test_output_files.cpp LIBS granmovie::files)
 granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp scene/test_text_file.cpp LIBS granmovie::scene)
 granmovie_add_test(test_io SOURCES io/test_run_file.cpp io/test_run_file_status.cpp io/test_trajectory.cpp
   LIBS granmovie::io granmovie::scene HDF5::HDF5)
@@ -22,6 +23,12 @@ set_tests_properties(cli.run PROPERTIES LABELS cli TIMEOUT 300)
 
 add_test(NAME cli.reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.reliability PROPERTIES LABELS cli TIMEOUT 300)
+
+# Outputs never destroy inputs or other files (same file by device and inode,
+# links planted at temporary names, special files, two outputs of one name);
+# values that cannot work refused before the run; messages that say what happened.
+add_test(NAME cli.safe_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/safe_outputs_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.safe_outputs PROPERTIES LABELS cli TIMEOUT 300)
 
 # --version, help COMMAND, misspelt commands and usage errors; every option of
 # every subcommand's --help documented in docs/cli.md (and no stale rows).

@@ -5,6 +5,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,6 +25,7 @@
 #include "commands.hpp"
 #include "figures.hpp"
 #include "frame_pipeline.hpp"
+#include "granmovie/files/output_files.hpp"
 #include "granmovie/io/checkpoint_file.hpp"
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/io/run_writer.hpp"
@@ -39,22 +41,46 @@ namespace granmovie::tools {
 namespace {
 
 
-// The files a run of this scene writes in DIR. Another run's files there are
-// never mixed with this one's: without --force an existing one is refused,
-// with it every one is removed before the run starts.
-std::vector<std::filesystem::path> run_outputs(const scene::SceneFile& file, const std::filesystem::path& dir) {
+// The files a run of this scene writes in DIR, each with the key that names
+// it. Another run's files there are never mixed with this one's: without
+// --force an existing one is refused, with it every one is removed before
+// the run starts.
+struct RunOutput {
+  std::string key;  // for messages: "output.snapshot"
+  std::filesystem::path path;
+  bool temporary = false;  // a partial file or checkpoint, made new (never written through)
+};
+
+std::vector<RunOutput> run_outputs(const scene::SceneFile& file, const std::filesystem::path& dir) {
   const auto& out = file.output;
-  std::vector<std::filesystem::path> paths{dir / out.hdf5, dir / (out.hdf5 + ".partial"), dir / (out.hdf5 + ".checkpoint"),
-                                          dir / (out.hdf5 + ".checkpoint.new")};
+  std::vector<RunOutput> paths{{"output.hdf5", dir / out.hdf5},
+                               {"output.hdf5's partial file", dir / (out.hdf5 + ".partial"), true},
+                               {"output.hdf5's checkpoint", dir / (out.hdf5 + ".checkpoint"), true},
+                               {"output.hdf5's new checkpoint", dir / (out.hdf5 + ".checkpoint.new"), true}};
   if (!out.movie.empty()) {
-    paths.push_back(dir / out.movie);
-    paths.push_back(render::movie_partial_path(dir / out.movie));
+    paths.push_back({"output.movie", dir / out.movie});
+    paths.push_back({"output.movie's partial file", render::movie_partial_path(dir / out.movie), true});
   }
   if (!out.snapshot.empty()) {
-    paths.push_back(dir / out.snapshot);
-    for (std::size_t k = 0; k < out.snapshot_times.size(); ++k) paths.push_back(dir / numbered(out.snapshot, k));
+    paths.push_back({"output.snapshot", dir / out.snapshot});
+    for (std::size_t k = 0; k < out.snapshot_times.size(); ++k)
+      paths.push_back({"output.snapshot_times[" + std::to_string(k) + "]'s snapshot", dir / numbered(out.snapshot, k)});
   }
   return paths;
+}
+
+// Before anything is written: no output is the scene file, no two outputs
+// are one file (output.snapshot = "run.h5"), none is a folder, FIFO or device.
+void check_run_files(const scene::SceneFile& file, const std::filesystem::path& scene, const std::filesystem::path& dir) {
+  files::CommandFiles checked;
+  checked.input("the scene", scene);
+  for (const auto& o : run_outputs(file, dir)) {
+    if (o.temporary)
+      checked.temporary(o.key, o.path);
+    else
+      checked.output(o.key, o.path);
+  }
+  checked.check();
 }
 
 // One run at a time in a folder: an exclusive lock on DIR/.granmovie-lock for
@@ -63,29 +89,51 @@ std::vector<std::filesystem::path> run_outputs(const scene::SceneFile& file, con
 // whose last attempt is still closing its files, waits for it.
 class FolderLock {
  public:
-  FolderLock(const std::filesystem::path& dir, bool wait) {
-    const auto path = dir / ".granmovie-lock";
-    fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw UsageError("cannot create " + path.string() + ": " + std::strerror(errno));
-    for (int tries = 0; flock(fd_, LOCK_EX | LOCK_NB) != 0; ++tries) {
-      if (errno != EWOULDBLOCK) throw UsageError("cannot lock " + path.string() + ": " + std::strerror(errno));
+  FolderLock(const std::filesystem::path& dir, bool wait) : path_(dir / ".granmovie-lock") {
+    for (int tries = 0;; ++tries) {
+      fd_ = files::UniqueFd(open(path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644));
+      if (!fd_) {
+        if (errno == ELOOP)
+          throw UsageError(path_.string() + ": a symbolic link where granmovie keeps its lock; remove it");
+        throw UsageError("cannot create " + path_.string() + ": " + std::strerror(errno));
+      }
+      struct stat held {};
+      if (fstat(fd_.get(), &held) != 0 || !S_ISREG(held.st_mode))
+        throw UsageError(path_.string() + ": not a regular file (" + files::special_kind(path_) +
+                         "), where granmovie keeps its lock; remove it");
+      if (flock(fd_.get(), LOCK_EX | LOCK_NB) == 0) {
+        // The run before may have removed the file after this one opened
+        // it: a lock is only the lock while the name still is this file.
+        struct stat named {};
+        if (stat(path_.c_str(), &named) == 0 && named.st_dev == held.st_dev && named.st_ino == held.st_ino) return;
+        continue;
+      }
+      if (errno != EWOULDBLOCK) throw UsageError("cannot lock " + path_.string() + ": " + std::strerror(errno));
       if (!wait || tries >= 600)
         throw UsageError(dir.string() + " is being written by another granmovie run: wait for it, or use another -o folder");
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   }
-  ~FolderLock() { close(fd_); }
+  // Removed while still held, so that no run's lock is left in the folder
+  // (a run that opened it meanwhile sees the name gone and makes a new one).
+  ~FolderLock() { unlink(path_.c_str()); }
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
 
  private:
-  int fd_ = -1;
+  std::filesystem::path path_;
+  files::UniqueFd fd_;
 };
 
 void claim_output_folder(const scene::SceneFile& file, const std::filesystem::path& dir, bool force) {
-  for (const auto& path : run_outputs(file, dir)) {
+  for (const auto& [key, path, temporary] : run_outputs(file, dir)) {
     std::error_code error;
-    if (!std::filesystem::exists(std::filesystem::symlink_status(path, error))) continue;
+    const auto status = std::filesystem::symlink_status(path, error);
+    if (!std::filesystem::exists(status)) continue;
+    // --force replaces files and links (never what they point to), nothing else.
+    if (!std::filesystem::is_regular_file(status) && !std::filesystem::is_symlink(status))
+      throw UsageError(key + " " + path.string() + ": not a regular file (" + files::special_kind(path) +
+                       "); granmovie replaces regular files only");
     if (!force)
       throw UsageError(dir.string() + " already holds " + path.filename().string() +
                        " from an earlier run: choose another -o folder, or give --force to replace that run's files");
@@ -123,27 +171,35 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& run_file) {
   return run_file.string() + ".checkpoint";
 }
 
+// How to start a run over, in the words of the command that made it: `run`
+// has --force; a sweep's run starts over when its folder is removed.
+std::string start_over(const RunJob& job) {
+  return job.in_sweep ? "remove " + job.out_dir.string() + " to start the run over" : "start the run over with --force";
+}
+
 // The checkpoint of this run, or a refusal naming why it is not.
-io::Checkpoint checked_checkpoint(const std::filesystem::path& path, const scene::SceneFile& file) {
+io::Checkpoint checked_checkpoint(const std::filesystem::path& path, const scene::SceneFile& file, const RunJob& job) {
   io::Checkpoint c;
   try {
     c = io::read_checkpoint(path);
   } catch (const io::IoError& e) {
-    throw UsageError(std::string(e.what()) + "; start the run over with --force");
+    throw UsageError(std::string(e.what()) + "; " + start_over(job));
   }
   if (c.program_version != io::program_version())
     throw UsageError(path.string() + " was written by granmovie " + c.program_version + ", this is " +
-                     io::program_version() + ": a run goes on only with the program that began it; start over with --force");
+                     io::program_version() + ": a run goes on only with the program that began it; " + start_over(job));
   if (c.scene != file.text)
     throw UsageError(path.string() + " is of another scene (the scene or its --set changed since it was written, or "
-                     "it comes from another run's folder); resume with the run's own command, or start over with --force");
+                     "it comes from another run's folder); resume with the run's own command, or " + start_over(job));
   return c;
 }
 
 // Why --resume leaves the file at the run file's path alone (it is not this
 // run's own, unfinished file), or "" when it may go on.
-std::string resume_refusal(const std::filesystem::path& run_file, const io::RunFileStatus& found) {
-  const std::string file = run_file.string(), give = "give --force to replace it, or choose another -o folder";
+std::string resume_refusal(const std::filesystem::path& run_file, const io::RunFileStatus& found, const RunJob& job) {
+  const std::string file = run_file.string(),
+                    give = job.in_sweep ? "remove " + job.out_dir.string() + " to make the run anew"
+                                        : "give --force to replace it, or choose another -o folder";
   switch (found.kind) {
     case io::RunFileKind::Missing: return "";
     case io::RunFileKind::NotRunFile:
@@ -186,6 +242,7 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   const sim::Scene& scene = file.physics;
   const auto& output = file.output;
   const std::filesystem::path dir = options.out_dir;
+  check_run_files(file, options.scene, dir);
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw UsageError("cannot create the output folder " + dir.string() + ": " + error.message());
@@ -201,10 +258,10 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
       if (!options.quiet) std::cout << "granmovie run: " << run_file.string() << " is complete already; nothing to do\n";
       return 0;
     }
-    if (const std::string refusal = resume_refusal(run_file, found); !refusal.empty() && !options.force)
+    if (const std::string refusal = resume_refusal(run_file, found, options); !refusal.empty() && !options.force)
       throw UsageError(refusal);
     if (std::filesystem::exists(checkpoint_file, error)) try {
-        checkpoint = checked_checkpoint(checkpoint_file, file);
+        checkpoint = checked_checkpoint(checkpoint_file, file, options);
       } catch (const UsageError&) {
         if (!options.force) throw;  // --force: start over instead
       }

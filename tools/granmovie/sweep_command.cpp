@@ -15,6 +15,8 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "granmovie/files/output_files.hpp"
+#include "granmovie/scene/sweep_warnings.hpp"
 #include "granmovie/io/error.hpp"
 #include "granmovie/io/sweep_merge.hpp"
 #include "granmovie/scene/text_file.hpp"
@@ -139,6 +141,12 @@ int sweep(const SweepOptions& o) {
     // The plan and the first batch of runs first: a sweep file with an error
     // leaves no folder behind.
     plan = make_sweep_plan(o.sweep, dir);
+    if (manager)
+      for (const auto& warning : scene::sweep_warnings(plan.sweep)) report("sweep", "warning: " + warning);
+    files::CommandFiles checked;  // each run checks its own files
+    checked.input("the sweep file", o.sweep);
+    checked.output("the merge", dir / "sweep.h5");
+    checked.check();
     // --merge makes no run: its queue is empty (it starts past the last run).
     queue = o.merge_only ? std::make_unique<SweepQueue>(plan, plan.runs(), 1) : std::make_unique<SweepQueue>(plan, shard, shards);
     if (manager && !o.merge_only) queue->plan_batch();

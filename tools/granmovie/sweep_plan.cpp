@@ -43,6 +43,7 @@ RunJob SweepPlan::job(const PlannedRun& run) const {
   job.force = true;   // what an unfinished or damaged attempt left is replaced,
   job.resume = true;  // or continued from its checkpoint
   job.wait_for_folder = true;
+  job.in_sweep = true;
   return job;
 }
 

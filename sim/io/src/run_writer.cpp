@@ -1,5 +1,7 @@
 #include "granmovie/io/run_writer.hpp"
 
+#include "granmovie/files/output_files.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -63,16 +65,13 @@ struct RunWriter::Impl {
   void write(const Frame& frame);
 
   // Through a symbolic link to its target (never replacing the link); never
-  // over a folder or a device (an HDF5 file needs a regular file).
+  // over a folder or a special file (an HDF5 file needs a regular file).
   void set_paths(const std::filesystem::path& path) {
-    std::error_code error;
-    final_path = path;
-    if (std::filesystem::is_symlink(path, error)) {
-      const auto resolved = std::filesystem::weakly_canonical(path, error);
-      if (!error) final_path = resolved;
+    try {
+      final_path = files::output_target(path);
+    } catch (const files::FileError& e) {
+      throw IoError(std::string(e.what()) + " (a run file needs one)");
     }
-    if (std::filesystem::exists(final_path, error) && !std::filesystem::is_regular_file(final_path, error))
-      throw IoError(path.string() + ": not a regular file (a run file needs one)");
     partial_path = final_path;
     partial_path += ".partial";
     context = path.string();
@@ -136,7 +135,11 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
   s.set_paths(path);
   s.particles = static_cast<std::size_t>(file.physics.particle_count());
   std::error_code error;
-  if (!std::filesystem::is_regular_file(s.partial_path, error))
+  // The partial file is this run's own, never a file a link there points to.
+  const auto partial = std::filesystem::symlink_status(s.partial_path, error);
+  if (std::filesystem::is_symlink(partial))
+    throw IoError(s.partial_path.string() + ": a symbolic link, not the run's partial file; the run cannot be resumed from it");
+  if (!std::filesystem::is_regular_file(partial))
     throw IoError(s.partial_path.string() + ": missing, so the run cannot be resumed from its checkpoint");
   s.file = file_handle(H5Fopen(s.partial_path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), s.context,
                        "cannot open " + s.partial_path.string() + " to resume");
@@ -157,7 +160,9 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
     const auto stored = dataset_dims(s.file, "frames/time", s.context);
     if (stored.size() != 1 || stored[0] < resume.frames)
       throw IoError(s.partial_path.string() + ": holds " + std::to_string(stored.empty() ? 0 : stored[0]) +
-                    " frames, fewer than the checkpoint's " + std::to_string(resume.frames));
+                    " frames, fewer than the " + std::to_string(resume.frames) +
+                    " its checkpoint was written after (the file was cut or replaced since): the run cannot go on "
+                    "from this checkpoint");
     s.frames = resume.frames;
     const hsize_t one[1] = {s.frames}, three[3] = {s.frames, s.particles, 2};
     check(H5Dset_extent(s.frame_time, one), s.context, "cut frames/time");
@@ -275,9 +280,13 @@ std::filesystem::path RunWriter::finish(const sim::Profiles& profiles, const sim
   check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), s.context, "flush");
   s.close();
   if (!complete) return s.partial_path;
-  std::error_code error;
-  std::filesystem::rename(s.partial_path, s.final_path, error);
-  if (error) throw IoError(s.context + ": cannot rename " + s.partial_path.string() + ": " + error.message());
+  // On the disk before it is named complete: a crash never leaves a run.h5
+  // whose data the kernel had not written.
+  try {
+    files::move_into_place(s.partial_path, s.final_path, true);
+  } catch (const files::FileError& e) {
+    throw IoError(s.context + ": " + e.what());
+  }
   return s.final_path;
 }
 
