@@ -13,6 +13,9 @@ add_library(granmovie_sim SHARED
   src/scene.cpp
   src/series_recorder.cpp
   src/event_loop.cpp
+  src/event_loop_state.cpp
+  src/walls.cpp
+  src/wall_contact_root.cpp
   src/renumber.cpp
   src/simulation.cpp)
 granmovie_public_headers(granmovie_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -6,6 +6,10 @@ granmovie_add_test(test_sim
   SOURCES sim/test_collision.cpp sim/test_event_queue.cpp sim/test_thermostat.cpp sim/test_simulation.cpp
           sim/test_checkpoint.cpp
   LIBS granmovie::sim)
+# Walls and gravity in whole simulations, and (white-box) their contact times
+# and collision rules alone.
+granmovie_add_test(test_walls SOURCES sim/test_walls.cpp sim/test_wall_rules.cpp LIBS granmovie::sim)
+target_include_directories(test_walls PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 # White-box: the vector kernel of the predictions, against contact_time.
 granmovie_add_test(test_contact_times SOURCES sim/test_contact_times.cpp LIBS granmovie::sim)
 target_include_directories(test_contact_times PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)

@@ -20,6 +20,7 @@
 // history of the run, which keeps runs bit-identical.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -73,6 +74,13 @@ class CellGrid {
     for (std::size_t k = 0; k < static_cast<std::size_t>(n_off_z_); ++k) out[k] = wrap_z(z + off_z_[k]);
     return static_cast<std::size_t>(n_off_z_);
   }
+  // The same without wrapping: the columns (rows) within one of x (z) that
+  // exist, in ascending order (a side closed by walls has no neighbour
+  // beyond its edge).
+  std::size_t columns_within(std::int32_t x, std::array<std::int32_t, 3>& out) const {
+    return within(x, nx_, out);
+  }
+  std::size_t rows_within(std::int32_t z, std::array<std::int32_t, 3>& out) const { return within(z, nz_, out); }
   // At least 3 cells both ways: a move to the next cell brings exactly one new
   // row (or column) of 3 cells into the neighbourhood.
   bool full_stencil() const { return nx_ >= 3 && nz_ >= 3; }
@@ -132,6 +140,11 @@ class CellGrid {
 
  private:
   void grow();
+  static std::size_t within(std::int32_t at, std::int32_t count, std::array<std::int32_t, 3>& out) {
+    std::size_t k = 0;
+    for (std::int32_t c = std::max(0, at - 1); c <= std::min(count - 1, at + 1); ++c) out[k++] = c;
+    return k;
+  }
 
   int nx_ = 1, nz_ = 1;
   double cell_w_ = 0, cell_h_ = 0;

@@ -5,12 +5,14 @@
 // contacts, TC clocks, the particles' numbering, each particle's cell and its
 // place in it: the order of a cell's members decides ties in a scan), each
 // particle's band, the random generator, the clock and its origin, the
-// counters, the collapse window, the schedule and both accumulators. Not
+// counters, the collapse window, the schedule and both accumulators (with
+// walls, each wall's contacts and work so far). Not
 // saved, because they follow from the rest exactly: the event queue (its
 // order is a function of the slot times alone: the earliest time, the lowest
 // slot among equals), the slot times (the earlier of each particle's
 // predictions; the schedule's times), the cell grid (from each particle's
-// cell and place), masses (from species), the lines. A restored loop
+// cell and place), masses (from species), the lines, the walls' phases at
+// the local clock's zero (from the origin). A restored loop
 // therefore makes the same events in the same order, to the bit, as the one
 // that was saved. About 120 bytes per particle.
 
@@ -23,7 +25,7 @@
 namespace granmovie::sim {
 namespace {
 
-constexpr std::uint32_t state_version = 3;
+constexpr std::uint32_t state_version = 4;
 
 // Kinematics as plain values (Eigen's vectors are not trivially copyable).
 struct KinematicsRecord {
@@ -80,16 +82,17 @@ std::vector<std::byte> EventLoop::save() const {
   out.put(series_state.energy_time);
   out.put(series_state.virial);
   out.put(series_state.start);
+  out.put(series_state.wall_collisions);
+  out.put(series_state.wall_work);
   out.put(series_state.series.time);
   out.put(series_state.series.temperature);
   out.put(series_state.series.collisions);
   out.put(series_state.series.pressure);
+  out.put(series_state.series.wall_collisions);
+  out.put(series_state.series.wall_work);
+  out.put(series_state.series.potential_energy);
   return out.take();
 }
-
-EventLoop::EventLoop(const Scene& s, Restored)
-    : scene(s), box{s.width, s.height}, n(static_cast<std::size_t>(s.particle_count())),
-      queue(n + scheduled_kinds), rng(0), clock_events(scene) {}
 
 void EventLoop::restore(const std::vector<std::byte>& state) {
   EventLoop& e = *this;
@@ -166,7 +169,10 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
   e.lines.restore_bands(std::move(bands));
   for (const Prediction& q : parts.pred) {
     const bool line = q.crossing == Crossing::LineUp || q.crossing == Crossing::LineDown;
-    if (q.crossing > Crossing::LineUp || (line && e.lines.empty())) damaged("a predicted crossing");
+    const bool wall = q.crossing == Crossing::Wall || q.crossing == Crossing::WallCheck;
+    if (q.crossing > Crossing::WallCheck || (line && e.lines.empty()) ||
+        (wall && (q.wall >= wall_sides || !e.walls.present(static_cast<WallSide>(q.wall)))))
+      damaged("a predicted crossing");
   }
 
   std::string generator;
@@ -174,6 +180,7 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
   if (!e.rng.restore(generator)) damaged("the random generator");
   in.get(e.now);
   in.get(e.origin);
+  e.walls.set_origin(e.origin);
   in.get(e.events_since_reorigin);
   in.get(e.stats);
   const auto window_start = in.get<std::int64_t>();
@@ -204,12 +211,18 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
   in.get(series_state.energy_time);
   in.get(series_state.virial);
   in.get(series_state.start);
+  in.get(series_state.wall_collisions);
+  in.get(series_state.wall_work);
   in.get(series_state.series.time);
   in.get(series_state.series.temperature);
   in.get(series_state.series.collisions);
   in.get(series_state.series.pressure);
+  in.get(series_state.series.wall_collisions);
+  in.get(series_state.series.wall_work);
+  in.get(series_state.series.potential_energy);
   series_state.series.species = species_count;
-  e.series = SeriesRecorder(species_count, scene.series_interval.has_value(), 0.0);
+  e.series = SeriesRecorder(species_count, scene.series_interval.has_value(), 0.0, scene.has_walls(),
+                            scene.has_gravity());
   e.series.restore(std::move(series_state));
   if (!in.done()) damaged("bytes left over");
 

@@ -152,6 +152,17 @@ void contact_times(const Kinematics& a, const Kinematics* kin, std::span<const s
   contact_times_without_avx2(a, kin, candidates, now, box, times);
 }
 
+void contact_times_under_gravity(const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates,
+                                 double now, const PeriodicBox& box, const Eigen::Vector2d& g, double* times) {
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const Kinematics& b = kin[candidates[k]];
+    const double dt = now - b.t;
+    const Eigen::Vector2d r = b.r + b.v * dt + (0.5 * dt * dt) * g;
+    const Eigen::Vector2d v = b.v + g * dt;
+    times[k] = contact_time(box.minimum_image(a.r - r), a.v - v, a.radius + b.radius);
+  }
+}
+
 void contact_times_without_avx2(const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates,
                                 double now, const PeriodicBox& box, double* times) {
   std::size_t done = 0;

@@ -32,4 +32,11 @@ void contact_times(const Kinematics& a, const Kinematics* kin, std::span<const s
 void contact_times_without_avx2(const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates,
                                 double now, const PeriodicBox& box, double* times);
 
+// The same under a uniform gravity g (m/s^2): each candidate brought to `now`
+// along its parabola, position and velocity (the relative motion of a pair
+// is straight from there, so contact_time is exact). One pair at a time; the
+// paper's scenes, without gravity, never come here.
+void contact_times_under_gravity(const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates,
+                                 double now, const PeriodicBox& box, const Eigen::Vector2d& g, double* times);
+
 }  // namespace granmovie::sim

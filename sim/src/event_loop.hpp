@@ -17,16 +17,28 @@
 //    stay small and keep their precision in arbitrarily long runs.
 // The rules of the model live in their own files: pair collisions and the TC
 // model (collision.hpp), the reservoir lines and Eqs. 2-4 (reservoir_lines),
-// the linked cells (cell_grid), the periodic box (periodic_box.hpp), the
-// scheduled events (schedule.hpp), the accumulators (profile_accumulator,
-// series_recorder) and the collapse watch (collapse_detector).
+// the linked cells (cell_grid), the periodic box (periodic_box.hpp), walls
+// (walls, wall_contact_root), parabolic flight under gravity
+// (parabolic_flight.hpp), the scheduled events (schedule.hpp), the
+// accumulators (profile_accumulator, series_recorder) and the collapse watch
+// (collapse_detector).
+//
+// Model only what a scene asks for: the hot half of the loop (predictions and
+// resolutions, EventLoopOf) is compiled once per set of Rules — walls or not,
+// gravity or not — and the set is chosen when the run is set up
+// (make_event_loop). The paper's box (no walls, no gravity) runs the code it
+// always ran, without a test for walls or gravity in any event; the state and
+// the cold half (frames, samples, re-origin, checkpoints) are shared
+// (EventLoop, event_loop_state.cpp).
 //
 // Cost per event: one queue update, and for a collision or a cell crossing a
-// scan of the 3x3 (or, after a crossing, the 3 new) neighbouring cells.
+// scan of the 3x3 (or, after a crossing, the 3 new) neighbouring cells; with
+// walls, the contact time with each wall at every prediction of a crossing.
 
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -36,15 +48,31 @@
 #include "granmovie/sim/random.hpp"
 #include "granmovie/sim/simulation.hpp"
 #include "particles.hpp"
+#include "parabolic_flight.hpp"
 #include "periodic_box.hpp"
 #include "profile_accumulator.hpp"
 #include "reservoir_lines.hpp"
 #include "schedule.hpp"
 #include "series_recorder.hpp"
+#include "walls.hpp"
 
 namespace granmovie::sim {
 
+// What a scene asks of the engine beyond the paper's box.
+struct Rules {
+  bool walls = false;    // a side closed by walls
+  bool gravity = false;  // parabolic flight
+};
+
+// The state of a run and the events that do not depend on the Rules.
 struct EventLoop {
+  virtual ~EventLoop() = default;
+  EventLoop(const EventLoop&) = delete;
+  EventLoop& operator=(const EventLoop&) = delete;
+
+  // Runs until the absolute time `until` (or the scene's end).
+  virtual RunStatus run(double until, const RunCallbacks& callbacks) = 0;
+
   // For checkpoints (checkpoint.cpp): the whole state as bytes, and the event
   // loop those bytes describe, which goes on exactly as the saved one would.
   std::vector<std::byte> save() const;
@@ -54,6 +82,11 @@ struct EventLoop {
 
   Scene scene;
   PeriodicBox box;
+  // The periods of the minimum image: the box's sides, infinite along a side
+  // closed by walls (no image there).
+  PeriodicBox images;
+  ParabolicFlight flight;  // g = 0 without gravity
+  Walls walls;
   std::size_t n = 0;
   Particles p;
   CellGrid cells;
@@ -76,22 +109,73 @@ struct EventLoop {
   ProfileAccumulator profile;
   SeriesRecorder series;
 
-  EventLoop(const Scene& s, std::vector<Eigen::Vector2d> position, std::vector<Eigen::Vector2d> velocity,
-            std::vector<std::int32_t> species);
-
   Frame make_frame() const;
-
-  RunStatus run(double until, const RunCallbacks& callbacks);
 
   std::vector<std::int64_t> species_counts() const;
 
-  // --- predictions, resolutions, the clock ----------------------------------------
+  // A particle where it is at now, and its velocity then (with gravity the
+  // stored velocity is that of the particle's own clock); read only.
+  Eigen::Vector2d position_now(std::size_t i) const;
+  Eigen::Vector2d velocity_now(std::size_t i) const;
+  double total_kinetic_energy_now() const;
+  std::vector<double> species_temperature_now() const;
+  Eigen::Vector2d momentum_now() const;
+  // -sum m g.r (mass-unit m^2/s^2), the zero at the box's origin.
+  double potential_energy_now() const;
 
   double initial_free_time() const;
 
   void insert(std::size_t i, CellGrid::Cell c);
-
   void remove(std::size_t i);
+
+  void set_collision(std::size_t i, double dt, std::int32_t partner);
+
+  // Every change of a velocity is a trajectory change: the counter moves, so
+  // predictions made with the old velocity, and the particle's last contact,
+  // are no longer trusted.
+  void change_velocity(std::size_t i, const Eigen::Vector2d& v);
+
+  void reschedule(Scheduled kind);
+  void sample_profiles();
+  // Returns true at the end (or at a requested stop).
+  bool resolve_scheduled(Scheduled kind, const RunCallbacks& callbacks);
+  bool collapsing();
+  // Collisions with disks and walls, what the collapse watch counts.
+  std::int64_t contacts() const { return stats.collisions + stats.wall_collisions; }
+  void reorigin();
+
+  // The queue anew from the predictions and the schedule (after a restore).
+  void rebuild_queue();
+  void renumber();
+  void schedule(std::size_t i) { queue.update(i, std::min(p.pred[i].collision_time, p.pred[i].crossing_time)); }
+
+  struct Restored {};
+
+ protected:
+  // Everything but the particles' predictions, which the Rules' loop makes.
+  EventLoop(const Scene& s, std::vector<Eigen::Vector2d> position, std::vector<Eigen::Vector2d> velocity,
+            std::vector<std::int32_t> species);
+  EventLoop(const Scene& s, Restored);  // the scene's parts only; restore() fills in the rest
+};
+
+// The predictions and resolutions of every event kind, for one set of Rules.
+template <Rules R>
+struct EventLoopOf final : EventLoop {
+  EventLoopOf(const Scene& s, std::vector<Eigen::Vector2d> position, std::vector<Eigen::Vector2d> velocity,
+              std::vector<std::int32_t> species);
+  EventLoopOf(const Scene& s, Restored tag) : EventLoop(s, tag) {}
+
+  RunStatus run(double until, const RunCallbacks& callbacks) override;
+
+  // Free flight of particle i to now: straight, or parabolic.
+  void advance(std::size_t i) {
+    if constexpr (R.gravity) flight.advance(p.kin[i], now);
+    else p.advance(i, now);
+  }
+  const PeriodicBox& periods() const {
+    if constexpr (R.walls) return images;
+    else return box;
+  }
 
   // Best contact of particle i (at now) with the candidates, with the members
   // of the cells (x, z) for x in xs and z in zs, or with those of the cells
@@ -101,53 +185,30 @@ struct EventLoop {
   void scan_cells(std::size_t i, std::span<const std::int32_t> xs, std::span<const std::int32_t> zs, double& best,
                   std::int32_t& partner);
   void scan_neighbourhood(std::size_t i, CellGrid::Cell c, double& best, std::int32_t& partner);
+  // The columns (rows) of cells within one of x (z): wrapped, or cut at walls.
+  std::size_t columns_around(std::int32_t x, std::array<std::int32_t, 3>& out) const;
+  std::size_t rows_around(std::int32_t z, std::array<std::int32_t, 3>& out) const;
   std::vector<std::int32_t> candidates;  // scratch for scan_cells
   std::vector<double> times;             // scratch for scan
 
-  void set_collision(std::size_t i, double dt, std::int32_t partner);
-
-  // The next cell edge or band line the particle reaches.
+  // The next cell edge, band line or wall the particle reaches.
   void predict_crossing(std::size_t i);
-
   // Everything about particle i anew; i must be at now.
   void predict(std::size_t i);
 
-  // Every change of a velocity is a trajectory change: the counter moves, so
-  // predictions made with the old velocity, and the particle's last contact,
-  // are no longer trusted.
-  void change_velocity(std::size_t i, const Eigen::Vector2d& v);
-
   void resolve_collision(std::size_t i, std::size_t j);
-
   // Eq. (2) right after a collision, near a reservoir line.
   void kick_near_line(std::size_t i);
-
   void resolve_cell_crossing(std::size_t i, Crossing what);
-
   void resolve_line_crossing(std::size_t i, Crossing what);
-
-  void reschedule(Scheduled kind);
-
-  void sample_profiles();
-
-  // Returns true at the end (or at a requested stop).
-  bool resolve_scheduled(Scheduled kind, const RunCallbacks& callbacks);
-
-  bool collapsing();
-
-  void reorigin();
-
+  void resolve_wall(std::size_t i, WallSide side);
   // The particle event of slot s, due now.
   void resolve_particle(std::size_t s);
-
-  struct Restored {};
-  EventLoop(const Scene& s, Restored);  // the scene's parts only; restore() fills in the rest
-  // The queue anew from the predictions and the schedule (after a restore).
-  void rebuild_queue();
-
-  void renumber();
-
-  void schedule(std::size_t i) { queue.update(i, std::min(p.pred[i].collision_time, p.pred[i].crossing_time)); }
 };
+
+// The event loop of a scene, compiled for its Rules.
+std::unique_ptr<EventLoop> make_event_loop(const Scene& s, std::vector<Eigen::Vector2d> position,
+                                           std::vector<Eigen::Vector2d> velocity, std::vector<std::int32_t> species);
+std::unique_ptr<EventLoop> make_restored_event_loop(const Scene& s);
 
 }  // namespace granmovie::sim

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 #include <numeric>
 #include <sstream>
 
@@ -19,6 +21,60 @@ std::vector<std::int32_t> species_list(const Scene& scene) {
   return species;
 }
 
+namespace {
+
+// The periods of the minimum image: infinite along a side closed by walls.
+PeriodicBox periods_of(const Scene& scene) {
+  const double none = std::numeric_limits<double>::infinity();
+  return {scene.boundary_x == Boundary::Walls ? none : scene.width,
+          scene.boundary_z == Boundary::Walls ? none : scene.height};
+}
+
+// Where the centre of a disk of species k may be at t = 0: [lo, lo + span]
+// along each axis — the whole side of a periodic box, clear of the walls'
+// surfaces, and inside the species' region (the whole disk) if it has one.
+struct Room {
+  double x_lo = 0, x_span = 0, z_lo = 0, z_span = 0;
+};
+
+Room room_of(const Scene& scene, std::size_t k) {
+  const SpeciesSpec& sp = scene.species[k];
+  const double a = sp.radius;
+  double x0 = 0, x1 = scene.width, z0 = 0, z1 = scene.height;
+  auto surface = [&](WallSide side) { return scene.walls[static_cast<std::size_t>(side)].value_or(WallSpec{}).offset(0); };
+  if (scene.boundary_x == Boundary::Walls) {
+    x0 = surface(WallSide::Left) + a;
+    x1 = scene.width - surface(WallSide::Right) - a;
+  }
+  if (scene.boundary_z == Boundary::Walls) {
+    z0 = surface(WallSide::Bottom) + a;
+    z1 = scene.height - surface(WallSide::Top) - a;
+  }
+  if (sp.region) {
+    const auto& g = *sp.region;
+    x0 = std::max(x0, g[0] + a);
+    z0 = std::max(z0, g[1] + a);
+    x1 = std::min(x1, g[2] - a);
+    z1 = std::min(z1, g[3] - a);
+  }
+  if (!(x1 >= x0) || !(z1 >= z0)) {
+    std::ostringstream msg;
+    msg << "species \"" << sp.name << "\": no room for a disk of radius " << a
+        << (sp.region ? " inside its region" : "") << " clear of the walls";
+    throw SimulationError(msg.str());
+  }
+  return {x0, x1 - x0, z0, z1 - z0};
+}
+
+bool paper_box(const Scene& scene) {
+  if (scene.has_walls()) return false;
+  for (const auto& sp : scene.species)
+    if (sp.region) return false;
+  return true;
+}
+
+}  // namespace
+
 std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vector<std::int32_t>& species,
                                               Rng& rng) {
   const double nu = scene.area_fraction();
@@ -30,10 +86,15 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
   }
   const std::size_t n = species.size();
   std::vector<Eigen::Vector2d> position(n);
-  const PeriodicBox box{scene.width, scene.height};
+  const PeriodicBox box = periods_of(scene);
+  const bool anywhere = paper_box(scene);
+  std::vector<Room> rooms;
+  if (!anywhere)
+    for (std::size_t k = 0; k < scene.species.size(); ++k) rooms.push_back(room_of(scene, k));
   // Cells no smaller than the largest contact distance: any disk that could
-  // overlap a candidate sits in the cells around it.
-  CellGrid grid(box, 2.0 * scene.largest_radius(), n, scene.smallest_radius());
+  // overlap a candidate sits in the cells around it (the cells wrap even
+  // along a side closed by walls: a neighbour too many costs nothing here).
+  CellGrid grid(PeriodicBox{scene.width, scene.height}, 2.0 * scene.largest_radius(), n, scene.smallest_radius());
   auto radius_of = [&](std::size_t i) { return scene.species[static_cast<std::size_t>(species[i])].radius; };
 
   // Largest disks first: they are the hardest to fit.
@@ -47,7 +108,14 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
     const double ai = radius_of(i);
     bool ok = false;
     for (std::int64_t attempt = 0; attempt < attempts_per_disk && !ok; ++attempt) {
-      const Eigen::Vector2d r(rng.uniform() * scene.width, rng.uniform() * scene.height);
+      Eigen::Vector2d r;
+      if (anywhere) {
+        r = Eigen::Vector2d(rng.uniform() * scene.width, rng.uniform() * scene.height);
+      } else {
+        const Room& room = rooms[static_cast<std::size_t>(species[i])];
+        const double x = room.x_lo + rng.uniform() * room.x_span;
+        r = Eigen::Vector2d(x, room.z_lo + rng.uniform() * room.z_span);
+      }
       ok = true;
       grid.for_each_neighbour(grid.cell_of(r), [&](std::int32_t cell) {
         if (!ok) return;
@@ -93,8 +161,12 @@ std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std:
   const double inflate = 1.0 + 1e-6;
   std::vector<double> a(n);
   for (std::size_t i = 0; i < n; ++i) a[i] = scene.species[static_cast<std::size_t>(species[i])].radius * inflate;
-  const PeriodicBox box{scene.width, scene.height};
-  CellGrid grid(box, 2.0 * scene.largest_radius() * inflate, n, scene.smallest_radius() * shrink);
+  const PeriodicBox box = periods_of(scene), wrapping{scene.width, scene.height};
+  const bool anywhere = paper_box(scene);
+  std::vector<Room> rooms;
+  if (!anywhere)
+    for (std::size_t k = 0; k < scene.species.size(); ++k) rooms.push_back(room_of(scene, k));
+  CellGrid grid(wrapping, 2.0 * scene.largest_radius() * inflate, n, scene.smallest_radius() * shrink);
   std::vector<Eigen::Vector2d> push(n);
 
   const int max_sweeps = 200000;
@@ -125,7 +197,16 @@ std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std:
             }
           });
     if (!overlap) return r;
-    for (std::size_t i = 0; i < n; ++i) r[i] = box.wrap(r[i] + push[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      r[i] = wrapping.wrap(r[i] + push[i]);
+      if (anywhere) continue;
+      // Held within its room: against the walls and its region's edges.
+      const Room& room = rooms[static_cast<std::size_t>(species[i])];
+      if (scene.boundary_x == Boundary::Walls || scene.species[static_cast<std::size_t>(species[i])].region)
+        r[i].x() = std::clamp(r[i].x(), room.x_lo, room.x_lo + room.x_span);
+      if (scene.boundary_z == Boundary::Walls || scene.species[static_cast<std::size_t>(species[i])].region)
+        r[i].y() = std::clamp(r[i].y(), room.z_lo, room.z_lo + room.z_span);
+    }
   }
   std::ostringstream msg;
   msg << "compression to area fraction " << nu << " did not converge in " << max_sweeps
@@ -186,7 +267,84 @@ void sort_by_cell(const Scene& scene, InitialState& state) {
   state.species = std::move(sorted.species);
 }
 
+InitialState given_initial_state(const Scene& scene) {
+  const GivenState& given = *scene.initial_state;
+  const std::size_t n = given.position.size();
+  auto fail = [](std::size_t i, const std::string& what) {
+    std::ostringstream msg;
+    msg << "initial state: disk " << i << " (row " << i + 1 << " of the state) " << what;
+    throw SimulationError(msg.str());
+  };
+  if (given.velocity.size() != n || given.species.size() != n)
+    throw SimulationError("initial state: positions, velocities and species differ in length");
+  if (static_cast<std::int64_t>(n) != scene.particle_count()) {
+    std::ostringstream msg;
+    msg << "initial state: " << n << " disks, but the species count " << scene.particle_count();
+    throw SimulationError(msg.str());
+  }
+  InitialState state;
+  std::vector<std::int64_t> counts(scene.species.size(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t k = given.species[i];
+    if (k < 0 || static_cast<std::size_t>(k) >= scene.species.size()) fail(i, "has no species of the scene");
+    ++counts[static_cast<std::size_t>(k)];
+    const Eigen::Vector2d r(given.position[i][0], given.position[i][1]);
+    const Eigen::Vector2d v(given.velocity[i][0], given.velocity[i][1]);
+    if (!r.allFinite() || !v.allFinite()) fail(i, "has a position or velocity that is not a finite number");
+    state.position.push_back(r);
+    state.velocity.push_back(v);
+    state.species.push_back(k);
+  }
+  for (std::size_t k = 0; k < counts.size(); ++k)
+    if (counts[k] != scene.species[k].count) {
+      std::ostringstream msg;
+      msg << "initial state: " << counts[k] << " disks of species \"" << scene.species[k].name << "\", but its count is "
+          << scene.species[k].count;
+      throw SimulationError(msg.str());
+    }
+  // In the box, clear of the walls (a side closed by walls: the whole disk
+  // between their surfaces at t = 0).
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(state.species[i]);
+    const double a = scene.species[k].radius;
+    const Eigen::Vector2d& r = state.position[i];
+    auto surface = [&](WallSide side) { return scene.walls[static_cast<std::size_t>(side)].value_or(WallSpec{}).offset(0); };
+    std::ostringstream at;
+    at << "at (" << r.x() << ", " << r.y() << ")";
+    if (!(r.x() >= 0 && r.x() < scene.width && r.y() >= 0 && r.y() < scene.height))
+      fail(i, at.str() + " lies outside the box");
+    if (scene.boundary_x == Boundary::Walls &&
+        (r.x() - a < surface(WallSide::Left) || r.x() + a > scene.width - surface(WallSide::Right)))
+      fail(i, at.str() + " reaches into the left or right wall");
+    if (scene.boundary_z == Boundary::Walls &&
+        (r.y() - a < surface(WallSide::Bottom) || r.y() + a > scene.height - surface(WallSide::Top)))
+      fail(i, at.str() + " reaches into the floor or the ceiling");
+  }
+  // No two disks overlapping: each against the disks of the cells around it.
+  const PeriodicBox box = periods_of(scene);
+  CellGrid grid(PeriodicBox{scene.width, scene.height}, 2.0 * scene.largest_radius(), n, scene.smallest_radius());
+  for (std::size_t i = 0; i < n; ++i) grid.insert(static_cast<std::int32_t>(i), grid.index(grid.cell_of(state.position[i])));
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ai = scene.species[static_cast<std::size_t>(state.species[i])].radius;
+    grid.for_each_neighbour(grid.cell_of(state.position[i]), [&](std::int32_t cell) {
+      for (const std::int32_t j : grid.members(cell)) {
+        const auto jj = static_cast<std::size_t>(j);
+        if (jj <= i) continue;
+        const double sigma = ai + scene.species[static_cast<std::size_t>(state.species[jj])].radius;
+        if (box.minimum_image(state.position[i] - state.position[jj]).squaredNorm() < sigma * sigma) {
+          std::ostringstream what;
+          what << "overlaps disk " << jj << " (row " << jj + 1 << ")";
+          fail(i, what.str());
+        }
+      }
+    });
+  }
+  return state;
+}
+
 InitialState make_initial_state(const Scene& scene) {
+  // A given state is used as it is, in its own order (disk i is row i).
+  if (scene.initial_state) return given_initial_state(scene);
   Rng rng(scene.seed);
   InitialState state;
   state.species = species_list(scene);

@@ -28,8 +28,10 @@ struct alignas(64) Kinematics {
 };
 
 // What a particle's next crossing is. Cell crossings are bookkeeping; line
-// crossings may be reservoir lines (Eq. 2) or passive band lines.
-enum class Crossing : std::uint8_t { None, XMinus, XPlus, ZMinus, ZPlus, LineDown, LineUp };
+// crossings may be reservoir lines (Eq. 2) or passive band lines; Wall is a
+// contact with a wall (walls.hpp), WallCheck the time up to which a
+// vibrating wall is known not to be met (its search goes on from there).
+enum class Crossing : std::uint8_t { None, XMinus, XPlus, ZMinus, ZPlus, LineDown, LineUp, Wall, WallCheck };
 
 // The particle's pending event: its best collision and its next crossing.
 struct Prediction {
@@ -38,6 +40,7 @@ struct Prediction {
   std::uint32_t partner_counter = 0;  // the partner's counter when predicted
   double crossing_time = never;
   Crossing crossing = Crossing::None;
+  std::uint8_t wall = 0;              // the WallSide of a Wall or WallCheck crossing
 };
 
 // The last collision of a particle: with whom, and both counters right after

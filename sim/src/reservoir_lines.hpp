@@ -41,6 +41,17 @@ class ReservoirLines {
     return vz > 0 ? (b.half - rel) / vz : (rel + b.half) / -vz;
   }
 
+  // Where a particle at height z is in its band: its height relative to the
+  // band's centre and the band's half height (m); it leaves the band when
+  // the first reaches +-half (under gravity, first_exit of parabolic_flight.hpp).
+  struct Place {
+    double height, half;
+  };
+  Place place(std::size_t particle, double z) const {
+    const Band& b = band_shape_[static_cast<std::size_t>(band_[particle])];
+    return {PeriodicBox::minimum_image(z - b.centre, height_), b.half};
+  }
+
   // Particle i leaves its band through its upper (up) or lower line, with
   // velocity v. A passive line changes only its band and returns nothing; a
   // reservoir line applies Eq. (2) and returns the new velocity (the particle

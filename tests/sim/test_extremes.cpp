@@ -139,7 +139,7 @@ TEST(SizeRatio, TenToOneConservesEnergyWithoutOverlaps) {
   // Cells sized for the largest pair; small disks fill them by the hundred.
   sim::Scene scene = test::monodisperse(4000, 0.1, 1.0, 3);
   scene.species[0].radius = 0.002;
-  scene.species.push_back({"large", 0.02, 40, {}});
+  scene.species.push_back({"large", 0.02, 40, {}, {}});
   const auto state = sim::make_initial_state(scene);
   sim::Simulation simulation(scene, state.position, state.velocity, state.species);
   const double e0 = simulation.kinetic_energy();

@@ -67,7 +67,7 @@ double resident_bytes() {
 sim::Scene one_size(std::int64_t n) {
   sim::Scene s;
   s.width = s.height = 1.0;
-  s.species.push_back({"disk", std::sqrt(0.2 / (static_cast<double>(n) * std::numbers::pi)), n, {}});
+  s.species.push_back({"disk", std::sqrt(0.2 / (static_cast<double>(n) * std::numbers::pi)), n, {}, {}});
   s.restitution = 1.0;
   s.duration = 1e9;
   return s;
@@ -77,8 +77,8 @@ sim::Scene one_size(std::int64_t n) {
 sim::Scene mixture(std::int64_t n) {
   sim::Scene s;
   const auto large = std::max<std::int64_t>(1, n * 120 / 1296);
-  s.species.push_back({"small", 2.5e-4, n - large, {}});
-  s.species.push_back({"large", 5.0e-4, large, {}});
+  s.species.push_back({"small", 2.5e-4, n - large, {}, {}});
+  s.species.push_back({"large", 5.0e-4, large, {}, {}});
   const double covered = std::numbers::pi * (static_cast<double>(n - large) * 2.5e-4 * 2.5e-4 +
                                              static_cast<double>(large) * 5e-4 * 5e-4);
   s.width = s.height = std::sqrt(covered / 0.2032);

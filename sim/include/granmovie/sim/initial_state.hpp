@@ -1,5 +1,6 @@
 #pragma once
-// The initial state: random non-overlapping positions and Maxwellian velocities.
+// The initial state: random non-overlapping positions and Maxwellian
+// velocities, or a given state, checked.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -49,6 +50,14 @@ std::vector<std::int32_t> species_list(const Scene& scene);
 // Random positions (random insertion, or compression for dense starts) and
 // Maxwellian velocities; particles numbered along the
 // cells in Z-order (for memory locality), so species are interleaved in the numbering.
+// Disks are placed clear of the walls' surfaces at t = 0 and, for a species
+// with a region, wholly inside it. With a given state (Scene::initial_state),
+// that state as it is, in its order (given_initial_state).
 InitialState make_initial_state(const Scene& scene);
+
+// The scene's given state, checked: as many disks of each species as the
+// scene counts, every disk in the box and clear of the walls, no two
+// overlapping; SimulationError naming the disk (its row) otherwise.
+InitialState given_initial_state(const Scene& scene);
 
 }  // namespace granmovie::sim

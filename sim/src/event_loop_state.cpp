@@ -1,0 +1,252 @@
+// EventLoop: the state of a run and its cold half, shared by the loops of
+// every set of Rules (event_loop.hpp): the set-up, frames and samples, the
+// scheduled events, the collapse watch and the clock re-origin.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "event_loop.hpp"
+#include "granmovie/sim/error.hpp"
+
+namespace granmovie::sim {
+
+using Eigen::Vector2d;
+
+namespace {
+
+PeriodicBox periods_of(const Scene& s) {
+  const double none = std::numeric_limits<double>::infinity();
+  return {s.boundary_x == Boundary::Walls ? none : s.width, s.boundary_z == Boundary::Walls ? none : s.height};
+}
+
+}  // namespace
+
+EventLoop::EventLoop(const Scene& s, std::vector<Vector2d> position, std::vector<Vector2d> velocity,
+                     std::vector<std::int32_t> species)
+    : scene(s), box{s.width, s.height}, images(periods_of(s)), flight{Vector2d(s.gravity[0], s.gravity[1])},
+      walls(s), n(position.size()), queue(position.size() + scheduled_kinds), rng(s.seed ^ 0x9e3779b97f4a7c15ULL),
+      clock_events(scene) {
+  if (velocity.size() != n || species.size() != n)
+    throw SimulationError("Simulation: positions, velocities and species differ in length");
+  p.kin.resize(n);
+  p.mass.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(species[i]);
+    if (k >= scene.species.size()) throw SimulationError("Simulation: species index out of range");
+    p.kin[i] = {box.wrap(position[i]), velocity[i], 0.0, scene.species[k].radius, 0, 0, 0, 0};
+    p.mass[i] = scene.species_mass(k);
+  }
+  p.species = std::move(species);
+  p.id.resize(n);
+  for (std::size_t i = 0; i < n; ++i) p.id[i] = static_cast<std::int32_t>(i);
+  p.index_of = p.id;
+  p.last_collision.assign(n, -never);
+  p.pred.assign(n, Prediction{});
+  p.last_contact.assign(n, LastContact{});
+  cells = CellGrid(box, 2.0 * scene.largest_radius(), n, scene.smallest_radius());
+  for (std::size_t i = 0; i < n; ++i) insert(i, cells.cell_of(p.kin[i].r));
+  std::vector<double> z(n);
+  for (std::size_t i = 0; i < n; ++i) z[i] = p.kin[i].r.y();
+  lines = ReservoirLines(scene, z);
+  const auto species_count = static_cast<int>(scene.species.size());
+  if (scene.profiles) profile = ProfileAccumulator(*scene.profiles, species_count, scene.duration, box.height);
+  const bool tracking = scene.series_interval.has_value();
+  series = SeriesRecorder(species_count, tracking, tracking ? p.total_kinetic_energy() : 0.0, scene.has_walls(),
+                          scene.has_gravity());
+  // Re-origin after a few events per particle: times then stay within some
+  // mean free times of zero, and the O(N) shift costs nothing on average.
+  reorigin_every = 8 * static_cast<std::int64_t>(n) + 4096;
+  collapse = CollapseDetector(scene.smallest_radius(), initial_free_time());
+}
+
+EventLoop::EventLoop(const Scene& s, Restored)
+    : scene(s), box{s.width, s.height}, images(periods_of(s)), flight{Vector2d(s.gravity[0], s.gravity[1])},
+      walls(s), n(static_cast<std::size_t>(s.particle_count())), queue(n + scheduled_kinds), rng(0),
+      clock_events(scene) {}
+
+double EventLoop::initial_free_time() const {
+  double radius_sum = 0, inverse_mass = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    radius_sum += p.kin[i].radius;
+    inverse_mass += 1 / p.mass[i];
+  }
+  return enskog_free_time(radius_sum, inverse_mass, p.total_kinetic_energy(), static_cast<double>(n), box.area(),
+                          scene.area_fraction());
+}
+
+void EventLoop::insert(std::size_t i, CellGrid::Cell c) {
+  p.kin[i].cx = c.x;
+  p.kin[i].cz = c.z;
+  p.kin[i].slot = cells.insert(static_cast<std::int32_t>(i), cells.index(c));
+}
+
+void EventLoop::remove(std::size_t i) {
+  const std::int32_t moved = cells.remove(cells.index(p.kin[i].cx, p.kin[i].cz), p.kin[i].slot);
+  if (moved >= 0) p.kin[static_cast<std::size_t>(moved)].slot = p.kin[i].slot;
+}
+
+void EventLoop::set_collision(std::size_t i, double dt, std::int32_t partner) {
+  Prediction& q = p.pred[i];
+  q.partner = partner;
+  if (partner < 0) {
+    q.collision_time = never;
+    return;
+  }
+  q.collision_time = now + dt;
+  q.partner_counter = p.kin[static_cast<std::size_t>(partner)].counter;
+}
+
+void EventLoop::change_velocity(std::size_t i, const Vector2d& v) {
+  if (series.tracking()) series.change_energy(now, 0.5 * p.mass[i] * (v.squaredNorm() - p.kin[i].v.squaredNorm()));
+  p.kin[i].v = v;
+  ++p.kin[i].counter;
+}
+
+void EventLoop::reschedule(Scheduled kind) {
+  const double t = clock_events.next(kind);
+  queue.update(n + static_cast<std::size_t>(kind), t == never ? never : t - origin);
+}
+
+Vector2d EventLoop::position_now(std::size_t i) const {
+  return scene.has_gravity() ? flight.position_at(p.kin[i], now) : p.position_at(i, now);
+}
+
+Vector2d EventLoop::velocity_now(std::size_t i) const {
+  return scene.has_gravity() ? flight.velocity_at(p.kin[i], now) : p.kin[i].v;
+}
+
+double EventLoop::total_kinetic_energy_now() const {
+  if (!scene.has_gravity()) return p.total_kinetic_energy();
+  double e = 0;
+  for (std::size_t i = 0; i < n; ++i) e += 0.5 * p.mass[i] * velocity_now(i).squaredNorm();
+  return e;
+}
+
+std::vector<double> EventLoop::species_temperature_now() const {
+  if (!scene.has_gravity()) return p.species_temperature(scene.species.size());
+  Particles now_particles = p;  // a copy at now (cold: samples only)
+  for (std::size_t i = 0; i < n; ++i) now_particles.kin[i].v = velocity_now(i);
+  return now_particles.species_temperature(scene.species.size());
+}
+
+Vector2d EventLoop::momentum_now() const {
+  if (!scene.has_gravity()) return p.momentum();
+  Vector2d total = Vector2d::Zero();
+  for (std::size_t i = 0; i < n; ++i) total += p.mass[i] * velocity_now(i);
+  return total;
+}
+
+double EventLoop::potential_energy_now() const {
+  double e = 0;
+  for (std::size_t i = 0; i < n; ++i) e -= p.mass[i] * flight.g.dot(box.wrap(position_now(i)));
+  return e;
+}
+
+Frame EventLoop::make_frame() const {
+  Frame f;
+  f.time = origin + now;
+  f.box = {box.width, box.height};
+  f.position.resize(n);
+  f.velocity.resize(n);
+  f.species.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {  // in the particles' own numbering (id)
+    const Vector2d r = box.wrap(position_now(i));
+    const Vector2d v = velocity_now(i);
+    const auto at = static_cast<std::size_t>(p.id[i]);
+    f.position[at] = {r.x(), r.y()};
+    f.velocity[at] = {v.x(), v.y()};
+    f.species[at] = p.species[i];
+  }
+  for (const auto& s : scene.species) f.species_radius.push_back(s.radius);
+  for (std::size_t k = 0; k < scene.species.size(); ++k) f.species_mass.push_back(scene.species_mass(k));
+  for (const auto& r : scene.reservoirs) f.reservoir_z.push_back(r.z);
+  f.walls = scene.frame_walls(origin + now);
+  return f;
+}
+
+void EventLoop::sample_profiles() {
+  const bool gravity = scene.has_gravity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double energy = gravity ? 0.5 * p.mass[i] * velocity_now(i).squaredNorm() : p.kinetic_energy(i);
+    profile.add(p.species[i], PeriodicBox::wrap(position_now(i).y(), box.height), energy);
+  }
+  profile.finish_sample();
+  ++stats.profile_samples;
+}
+
+bool EventLoop::resolve_scheduled(Scheduled kind, const RunCallbacks& callbacks) {
+  switch (kind) {
+    case Scheduled::Frame: {
+      // The event is over before its callback runs, so that a callback sees
+      // (and may save) the state between two events.
+      ++stats.frames;
+      const Frame frame = callbacks.frame ? make_frame() : Frame{};
+      clock_events.done(kind);
+      reschedule(kind);
+      if (callbacks.frame) callbacks.frame(frame);
+      return false;
+    }
+    case Scheduled::Profile: sample_profiles(); break;
+    case Scheduled::Series: {
+      const bool record = clock_events.index(kind) > 0;
+      series.sample(record, now, origin, record ? species_temperature_now() : std::vector<double>{}, stats.collisions,
+                    box.area(), total_kinetic_energy_now(),
+                    record && scene.has_gravity() ? potential_energy_now() : 0.0);
+      if (record) ++stats.series_samples;
+      break;
+    }
+    case Scheduled::End:
+      // A pause of run_until() before the scene's end is not an event of the
+      // run: a run paused and resumed counts what one never paused does.
+      if (clock_events.next(Scheduled::End) < scene.end_time()) --stats.events;
+      return true;
+    case Scheduled::Count: break;
+  }
+  clock_events.done(kind);
+  reschedule(kind);
+  return false;
+}
+
+bool EventLoop::collapsing() {
+  double speed_sum = 0;
+  if (scene.has_gravity()) {
+    for (std::size_t i = 0; i < n; ++i) speed_sum += velocity_now(i).norm();
+  } else {
+    for (std::size_t i = 0; i < n; ++i) speed_sum += p.kin[i].v.norm();
+  }
+  return collapse.check(contacts(), speed_sum, now, origin + now);
+}
+
+void EventLoop::reorigin() {
+  collapse.restart(contacts());
+  const double dt = now;
+  for (std::size_t i = 0; i < n; ++i) {
+    p.kin[i].t -= dt;
+    p.last_collision[i] -= dt;
+    p.pred[i].collision_time -= dt;
+    p.pred[i].crossing_time -= dt;
+  }
+  series.shift(dt);
+  origin += dt;
+  now = 0;
+  if (!walls.empty()) walls.set_origin(origin);
+  events_since_reorigin = 0;
+  ++stats.reorigins;
+  if (n >= renumber_from && stats.reorigins % renumber_every == 0) {
+    renumber();
+    return;
+  }
+  queue.shift(dt);
+  // Scheduled times anew from their absolute values, not shifted: events due
+  // at the same absolute time then stay exactly equal and keep their order.
+  for (std::size_t k = 0; k < scheduled_kinds; ++k) reschedule(static_cast<Scheduled>(k));
+}
+
+std::vector<std::int64_t> EventLoop::species_counts() const {
+  std::vector<std::int64_t> counts;
+  for (const auto& s : scene.species) counts.push_back(s.count);
+  return counts;
+}
+
+}  // namespace granmovie::sim
