@@ -224,3 +224,54 @@ TEST(Gravity, ElasticGasUnderGravityKeepsKineticPlusPotentialEnergy) {
     EXPECT_LE(r[0] + a, 1 + 1e-12);
   }
 }
+
+TEST(ThermalWalls, BringAnElasticGasToTheirTemperature) {
+  // Elastic disks between a thermal floor and a thermal ceiling at T = 2
+  // (x periodic), started at T = 0.5: in equilibrium the gas has the walls'
+  // temperature, <m v^2 / 2> = T. Measured over the second half of 16 s
+  // (blocks of 1 s), within 4 standard errors and 3 %.
+  sim::Scene s = test::monodisperse(200, 0.1, 1.0, 21);
+  s.initial_temperature = 0.5;
+  test::close_with_walls(s, false, true, sim::WallSpec{1.0, 0, 0, 0, 2.0});
+  s.series_interval = 0.1;
+  s.duration = 16.0;
+  sim::Simulation simulation(s);
+  simulation.run();
+  const auto& t = simulation.series().temperature;
+  ASSERT_EQ(t.size(), 160u);
+  const std::vector<double> late(t.begin() + 80, t.end());
+  const test::Estimate e = test::block_estimate(late, 8);
+  EXPECT_NEAR(e.mean, 2.0, std::max(4 * e.error, 0.0));
+  EXPECT_NEAR(e.mean, 2.0, 0.06);
+  // The walls did the heating: work in at floor and ceiling.
+  const auto& work = simulation.series().wall_work;
+  EXPECT_GT(work[4 * 159 + 0] + work[4 * 159 + 1], 0.0);
+  EXPECT_EQ(work[4 * 159 + 2], 0.0);  // no side walls
+}
+
+TEST(VibratingWalls, ElasticGasOnAShakenFloorStaysInsideAndGainsEnergy) {
+  // An elastic gas under gravity on a floor shaken at Gamma = 10, f = 500 Hz:
+  // the floor's work is the gas's gain in E_kin + E_pot, no disk is ever
+  // found inside the floor.
+  sim::Scene s = test::monodisperse(200, 0.1, 1.0, 13);
+  test::close_with_walls(s, false, true);
+  const double omega = 2 * M_PI * 500;
+  test::wall(s, sim::WallSide::Bottom) = sim::WallSpec{1.0, 10 * 9.81 / (omega * omega), 500.0, 0.0, {}};
+  s.gravity = {0, -9.81};
+  s.series_interval = 0.05;
+  s.duration = 1.0;
+  s.frame_interval = 0.01;
+  sim::Simulation simulation(s);
+  const double e0 = simulation.kinetic_energy() + potential_energy(simulation.frame(), s);
+  double lowest = 1;
+  const double a = s.species[0].radius;
+  simulation.run(test::on_frame([&](const Frame& f) {
+    for (const auto& r : f.position) lowest = std::min(lowest, r[1] - a - f.walls[0].offset);
+  }));
+  EXPECT_GE(lowest, -1e-12);
+  const double e1 = simulation.kinetic_energy() + potential_energy(simulation.frame(), s);
+  const auto& work = simulation.series().wall_work;
+  EXPECT_GT(simulation.stats().wall_collisions, 300);  // 200 disks falling about 0.5 m for 1 s
+  EXPECT_NEAR(e1 - e0, work[work.size() - 4], 1e-9 * std::abs(e0));
+  EXPECT_NE(work[work.size() - 4], 0.0);
+}
