@@ -185,7 +185,8 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
   in.get(e.stats);
   const auto window_start = in.get<std::int64_t>();
   const auto initial_free_time = in.get<double>();
-  e.collapse = CollapseDetector(scene.smallest_radius(), initial_free_time);
+  e.collapse = CollapseDetector(scene.smallest_radius(), initial_free_time, scene.has_gravity() ? scene.tc : 0.0,
+                                 static_cast<double>(count));
   e.collapse.restart(window_start);
   std::array<std::int64_t, scheduled_kinds> indices{};
   in.get(indices);

@@ -7,9 +7,16 @@ namespace granmovie::sim {
 
 bool CollapseDetector::check(std::int64_t collisions, double speed_sum, double window, double time) {
   const std::int64_t c = collisions - collisions_at_start_;
+  if (window <= 0) {
+    // A whole window of events without the clock moving: stalled (a disk
+    // held at a wall by gravity with no speed left, collisions or not).
+    report_ = {time, c, window, 0.0, initial_free_time_};
+    return true;
+  }
   if (c == 0) return false;
   const double free_path = speed_sum * window / (2.0 * static_cast<double>(c)) / smallest_radius_;
   if (free_path >= threshold) return false;
+  if (resting_tc_ > 0 && static_cast<double>(c) * resting_tc_ / (disks_ * window) < tc_rate_limit) return false;
   report_ = {time, c, window, free_path, initial_free_time_};
   return true;
 }

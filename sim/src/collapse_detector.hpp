@@ -8,7 +8,16 @@
 // fraction of the gaps between disks (about 0.03 diameters at area fraction
 // 0.8); a collapse drives it to zero geometrically. A path a million times
 // below the smallest radius is four orders of magnitude beyond any dense but
-// healthy gas.
+// healthy gas. Collisions with walls count as collisions (a bed settling on
+// a floor collapses there too), and a window in which the clock did not move
+// at all is a collapse whatever its count.
+//
+// A bed resting under gravity with the TC model is not collapsing, though
+// its free path may be as short: its disks rattle at about g tc with gaps of
+// about g tc^2, yet each collides only about once per tc. With gravity and
+// tc > 0 a short free path is a collapse only when the disks also collide
+// more than `tc_rate_limit` times per tc on average (a collapse drives that
+// rate to infinity; the resting beds of the tests stay below 10).
 
 #include <cstdint>
 
@@ -19,11 +28,14 @@ namespace granmovie::sim {
 class CollapseDetector {
  public:
   static constexpr double threshold = 1e-6;  // mean free path / smallest radius
+  static constexpr double tc_rate_limit = 1e3;  // contacts per disk per tc
 
   CollapseDetector() = default;
   // initial_free_time: Enskog's mean free time of the initial state (s), a scale for tc in the report.
-  CollapseDetector(double smallest_radius, double initial_free_time)
-      : smallest_radius_(smallest_radius), initial_free_time_(initial_free_time) {}
+  // resting_tc: tc (s) in a scene with gravity, where beds may rest; 0 otherwise.
+  CollapseDetector(double smallest_radius, double initial_free_time, double resting_tc = 0, double disks = 1)
+      : smallest_radius_(smallest_radius), initial_free_time_(initial_free_time), resting_tc_(resting_tc),
+        disks_(disks) {}
 
   // At the end of a window of `window` s (local clock) with `collisions` in all
   // so far and sum_i |v_i| = speed_sum (m/s): true (and the report filled) on a collapse.
@@ -36,7 +48,7 @@ class CollapseDetector {
   double initial_free_time() const { return initial_free_time_; }
 
  private:
-  double smallest_radius_ = 0, initial_free_time_ = 0;
+  double smallest_radius_ = 0, initial_free_time_ = 0, resting_tc_ = 0, disks_ = 1;
   std::int64_t collisions_at_start_ = 0;
   CollapseReport report_;
 };

@@ -57,7 +57,8 @@ EventLoop::EventLoop(const Scene& s, std::vector<Vector2d> position, std::vector
   // Re-origin after a few events per particle: times then stay within some
   // mean free times of zero, and the O(N) shift costs nothing on average.
   reorigin_every = 8 * static_cast<std::int64_t>(n) + 4096;
-  collapse = CollapseDetector(scene.smallest_radius(), initial_free_time());
+  collapse = CollapseDetector(scene.smallest_radius(), initial_free_time(), scene.has_gravity() ? scene.tc : 0.0,
+                              static_cast<double>(n));
 }
 
 EventLoop::EventLoop(const Scene& s, Restored)

@@ -275,3 +275,53 @@ TEST(VibratingWalls, ElasticGasOnAShakenFloorStaysInsideAndGainsEnergy) {
   EXPECT_NEAR(e1 - e0, work[work.size() - 4], 1e-9 * std::abs(e0));
   EXPECT_NE(work[work.size() - 4], 0.0);
 }
+
+namespace {
+
+// A bed settling under gravity on an inelastic floor: 150 disks at area
+// fraction 0.15 of a unit box (x periodic), r = r_w = 0.7.
+sim::Scene settling_bed(double tc) {
+  sim::Scene s = test::monodisperse(150, 0.15, 0.7, 17);
+  test::close_with_walls(s, false, true, sim::WallSpec{0.7, 0, 0, 0, {}});
+  s.gravity = {0, -9.81};
+  s.tc = tc;
+  s.duration = 4.0;
+  return s;
+}
+
+}  // namespace
+
+TEST(RestingBeds, WithoutTcASettlingBedEndsAsACollapseAndNeverHangs) {
+  // Infinitely many bounces in a finite time: the collapse watch (contacts
+  // with the floor counted) stops the run long before its end.
+  sim::Simulation simulation(settling_bed(0.0));
+  const auto status = simulation.run();
+  EXPECT_EQ(status, sim::RunStatus::Collapsed);
+  EXPECT_LT(simulation.time(), 4.0);
+  EXPECT_GT(simulation.stats().wall_collisions, 0);
+  EXPECT_LT(simulation.collapse().free_path, 1e-6);
+}
+
+TEST(RestingBeds, WithTcASettlingBedComesToRestAtABoundedEventRate) {
+  // With tc = 1e-3 s, contacts (with disks or the floor) less than tc after
+  // the disk's previous one are elastic: the bed keeps a residual motion of
+  // about g tc, and each disk collides a few times per tc (about 11 times at
+  // tc = 1e-4 over 20 s: the rate scales with 1 / tc, never diverges).
+  const double tc = 1e-3;
+  sim::Simulation simulation(settling_bed(tc));
+  const double e0 = simulation.kinetic_energy();
+  const auto status = simulation.run();
+  ASSERT_EQ(status, sim::RunStatus::Completed);
+  const auto& stats = simulation.stats();
+  EXPECT_GT(stats.tc_elastic, 0);
+  EXPECT_GT(stats.wall_collisions, 1000);
+  // Contacts per disk and second: bounded by some 1 / tc.
+  const double rate = static_cast<double>(stats.collisions * 2 + stats.wall_collisions) / (150 * 4.0);
+  EXPECT_LT(rate, 30.0 / tc);
+  // At rest: the kinetic energy fell by orders of magnitude, the disks lie low.
+  EXPECT_LT(simulation.kinetic_energy(), 1e-3 * e0);
+  const Frame f = simulation.frame();
+  double mean_height = 0;
+  for (const auto& r : f.position) mean_height += r[1] / 150;
+  EXPECT_LT(mean_height, 0.15);
+}
