@@ -41,6 +41,13 @@ std::vector<KinematicsRecord> records_of(const std::vector<Kinematics>& kin) {
   return out;
 }
 
+// Which sides are walls and whether there is gravity: a state belongs to
+// one set of rules.
+std::uint8_t rules_of(const Scene& scene) {
+  return static_cast<std::uint8_t>((scene.boundary_x == Boundary::Walls ? 1 : 0) |
+                                   (scene.boundary_z == Boundary::Walls ? 2 : 0) | (scene.has_gravity() ? 4 : 0));
+}
+
 [[noreturn]] void damaged(const std::string& what) {
   throw SimulationError("checkpoint: the simulation state does not fit the scene: " + what);
 }
@@ -56,6 +63,7 @@ std::vector<std::byte> EventLoop::save() const {
               series.series().time.size() * (3 + scene.species.size()) * sizeof(double) + 4096);
   out.put(state_version);
   out.put(static_cast<std::uint64_t>(n));
+  out.put(rules_of(scene));
   out.put(records_of(p.kin));
   out.put(p.pred);
   out.put(p.species);
@@ -99,6 +107,7 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
   StateReader in(state);
   if (in.get<std::uint32_t>() != state_version) damaged("it was written by another version of the engine");
   if (in.get<std::uint64_t>() != e.n) damaged("another number of disks");
+  if (in.get<std::uint8_t>() != rules_of(scene)) damaged("other walls or another gravity");
   Particles& parts = e.p;
   std::vector<KinematicsRecord> kin;
   in.get(kin);

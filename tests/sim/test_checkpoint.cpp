@@ -47,6 +47,11 @@ void expect_same(const Outcome& a, const Outcome& b) {
   EXPECT_EQ(a.series.temperature, b.series.temperature);
   EXPECT_EQ(a.series.pressure, b.series.pressure);
   EXPECT_EQ(a.series.collisions, b.series.collisions);
+  EXPECT_EQ(a.series.wall_collisions, b.series.wall_collisions);
+  EXPECT_EQ(a.series.wall_work, b.series.wall_work);
+  EXPECT_EQ(a.series.potential_energy, b.series.potential_energy);
+  EXPECT_EQ(a.stats.wall_collisions, b.stats.wall_collisions);
+  EXPECT_EQ(a.stats.wall_checks, b.stats.wall_checks);
   EXPECT_EQ(a.stats.events, b.stats.events);
   EXPECT_EQ(a.stats.collisions, b.stats.collisions);
   EXPECT_EQ(a.stats.cell_crossings, b.stats.cell_crossings);
@@ -110,6 +115,48 @@ TEST(Checkpoint, RestoredRunsAreBitIdenticalWhereverTheyWereSaved) {
       expect_same({all, continued.profiles, continued.series, continued.stats}, reference);
     }
   }
+}
+
+TEST(Checkpoint, WallsAndGravityResumeBitIdentically) {
+  // The paper's lines in a box with walls: a floor vibrating at 200 Hz, a
+  // thermal ceiling, inelastic side walls, gravity, tc; saved at frames
+  // before and after re-origins (the floor's phase follows the origin).
+  sim::Scene scene = scene_with_everything();
+  scene.boundary_x = scene.boundary_z = sim::Boundary::Walls;
+  scene.walls[0] = sim::WallSpec{0.9, 2e-4, 200.0, 0.5, {}};
+  scene.walls[1] = sim::WallSpec{1.0, 0, 0, 0, 2.0};
+  scene.walls[2] = scene.walls[3] = sim::WallSpec{0.8, 0, 0, 0, {}};
+  scene.gravity = {0.5, -5.0};
+  sim::Simulation whole(scene);
+  const Outcome reference = finish(whole, {});
+  ASSERT_GT(reference.stats.reorigins, 2);
+  ASSERT_GT(reference.stats.wall_collisions, 1000);
+  ASSERT_EQ(reference.series.potential_energy.size(), reference.series.time.size());
+  for (int at : {2, 9}) {
+    sim::Simulation first(scene);
+    std::vector<Frame> frames;
+    std::vector<std::byte> state;
+    std::atomic<bool> stop{false};
+    sim::RunCallbacks callbacks;
+    callbacks.frame = [&](const Frame& f) {
+      frames.push_back(f);
+      if (static_cast<int>(frames.size()) == at) {
+        state = first.save_state();
+        stop = true;
+      }
+    };
+    callbacks.stop = &stop;
+    ASSERT_EQ(first.run(callbacks), sim::RunStatus::Stopped);
+    frames.resize(static_cast<std::size_t>(at));
+    auto restored = sim::Simulation::restore(scene, state);
+    expect_same(finish(*restored, frames), reference);
+    for (std::size_t k = 0; k < reference.frames.size(); ++k)
+      ASSERT_EQ(reference.frames[k].walls.size(), 4u);
+  }
+  // A state of the walled scene is not one of the periodic scene.
+  sim::Simulation simulation(scene);
+  simulation.run_until(0.06);
+  EXPECT_THROW(sim::Simulation::restore(scene_with_everything(), simulation.save_state()), sim::SimulationError);
 }
 
 TEST(Checkpoint, BytesThatAreNotAStateOfTheSceneAreRefused) {
