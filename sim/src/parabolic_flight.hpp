@@ -58,10 +58,12 @@ struct ParabolicFlight {
   Eigen::Vector2d g{0, 0};  // m/s^2
 
   // Particle k brought to the clock `now`: position and velocity.
+  // (In the order of operations of contact_times_under_gravity, which
+  // brings candidates to now the same way.)
   void advance(Kinematics& k, double now) const {
     const double dt = now - k.t;
-    k.r += k.v * dt + (0.5 * dt * dt) * g;
-    k.v += g * dt;
+    k.r = k.r + k.v * dt + (0.5 * dt * dt) * g;
+    k.v = k.v + g * dt;
     k.t = now;
   }
   Eigen::Vector2d position_at(const Kinematics& k, double now) const {

@@ -3,7 +3,7 @@
 // two agree when the machine is quiet), and the memory per particle. Prints a
 // table; asserts nothing.
 //
-//   build/bin/bench_sim [--gas one-size|mixture|both] [--sizes 1296,12960,...]
+//   build/bin/bench_sim [--gas one-size|mixture|both|walls|RULE,RULE,...] [--sizes 1296,12960,...]
 //                       [--after C] [--window W] [--repeat K]
 //
 // Gases (no frames, no samples: the engine alone):
@@ -11,7 +11,16 @@
 //   mixture   the paper's mixture (size ratio 2, mass ratio 8, N_L / N = 120 /
 //             1296, area fraction 0.2032) at r = 0.9 with its two reservoir
 //             lines (T2/T1 = 1), the box scaled with N: at N = 1296 it is the
-//             paper's scene assets/scenes/paper/r0.90_T1.toml.
+//             paper's scene assets/scenes/paper/r0.90_T1.toml;
+//   walls     the mixture in a box closed by walls all round (r_w = 0.9) under
+//             gravity g = 50 m/s^2 (a scale height T / m_S g of half the box),
+//             its floor vibrating at f = 100 Hz, Gamma = A omega^2 / g = 2: the
+//             walls + gravity gas, every new rule at once.
+// --gas also takes a list of the mixture's variants, one rule added at a
+// time, to price each: static-walls (walls all round, no gravity), gravity
+// (the periodic box under gravity), walls-gravity (both), vibrated (the walls
+// gas above), thermal (walls all round, the floor and ceiling thermal at
+// T = 1, no gravity).
 // It links granmovie::sim alone (it runs under valgrind, which the render
 // libraries' dependencies do not).
 // The rate is sustained: measured over a window of W collisions per particle
@@ -90,10 +99,31 @@ sim::Scene mixture(std::int64_t n) {
   return s;
 }
 
+// The mixture with one or more of the rules beyond the paper's box.
+sim::Scene mixture_with(std::int64_t n, const std::string& rules) {
+  sim::Scene s = mixture(n);
+  const bool walls = rules != "gravity", gravity = rules == "gravity" || rules == "walls-gravity" || rules == "vibrated";
+  if (walls) {
+    s.boundary_x = s.boundary_z = sim::Boundary::Walls;
+    for (auto& w : s.walls) w = sim::WallSpec{0.9, 0, 0, 0, {}};
+  }
+  if (gravity) s.gravity = {0, -50.0};
+  if (rules == "vibrated") {
+    const double omega = 2 * std::numbers::pi * 100;
+    s.walls[0] = sim::WallSpec{0.9, 2 * 50.0 / (omega * omega), 100.0, 0.0, {}};
+  }
+  if (rules == "thermal") s.walls[0] = s.walls[1] = sim::WallSpec{1.0, 0, 0, 0, 1.0};
+  return s;
+}
+
+bool is_rule(const std::string& r) {
+  return r == "static-walls" || r == "gravity" || r == "walls-gravity" || r == "vibrated" || r == "thermal";
+}
+
 struct Measurement {
   double collisions_per_second, collisions_per_cpu_second, events_per_second, bytes_per_particle;
   // Per collision, over the window: what the other events were.
-  double cell_crossings, line_crossings, stale_events;
+  double cell_crossings, line_crossings, stale_events, wall_contacts;
 };
 
 double thread_cpu_seconds() {
@@ -142,13 +172,14 @@ Measurement measure(const sim::Scene& scene, double after, double window) {
           (after_setup - before) / n,
           per_collision(s0.cell_crossings, s1.cell_crossings),
           per_collision(s0.reservoir_crossings, s1.reservoir_crossings),
-          per_collision(s0.stale_events, s1.stale_events)};
+          per_collision(s0.stale_events, s1.stale_events),
+          per_collision(s0.wall_collisions, s1.wall_collisions)};
 }
 
 void print(const char* gas, std::int64_t n, const Measurement& m) {
-  std::printf("| %s | %lld | %.3g | %.3g | %.3g | %.2f / %.3f / %.2f | %.0f |\n", gas, static_cast<long long>(n),
+  std::printf("| %s | %lld | %.3g | %.3g | %.3g | %.2f / %.3f / %.2f / %.3f | %.0f |\n", gas, static_cast<long long>(n),
               m.collisions_per_second, m.collisions_per_cpu_second, m.events_per_second, m.cell_crossings,
-              m.line_crossings, m.stale_events, m.bytes_per_particle);
+              m.line_crossings, m.stale_events, m.wall_contacts, m.bytes_per_particle);
   std::fflush(stdout);
 }
 
@@ -199,7 +230,8 @@ int main(int argc, char** argv) {
       for (char* tok = std::strtok(argv[++a], ","); tok; tok = std::strtok(nullptr, ",")) sizes.push_back(std::atoll(tok));
     } else {
       std::fprintf(stderr,
-                   "usage: bench_sim [--gas one-size|mixture|both] [--sizes N,N,...] [--after C] [--window W] "
+                   "usage: bench_sim [--gas one-size|mixture|both|walls|RULE,...] [--sizes N,N,...] [--after C] "
+                   "[--window W] "
                    "[--repeat K]\n       bench_sim --memory-latency [--sizes N,N,...]\n");
       return 2;
     }
@@ -214,9 +246,19 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  if (gas != "one-size" && gas != "mixture" && gas != "both") {
-    std::fprintf(stderr, "bench_sim: --gas must be one-size, mixture or both\n");
-    return 2;
+  // The mixture's variants asked for (--gas walls is the vibrated one).
+  std::vector<std::string> rules;
+  if (gas == "walls") rules.push_back("vibrated");
+  if (gas != "one-size" && gas != "mixture" && gas != "both" && gas != "walls") {
+    std::string list = gas;
+    for (char* tok = std::strtok(list.data(), ","); tok; tok = std::strtok(nullptr, ",")) rules.push_back(tok);
+    for (const auto& r : rules)
+      if (!is_rule(r)) {
+        std::fprintf(stderr,
+                     "bench_sim: --gas must be one-size, mixture, both, walls or a list of static-walls, gravity, "
+                     "walls-gravity, vibrated, thermal\n");
+        return 2;
+      }
   }
   if (repeat < 1) {
     std::fprintf(stderr, "bench_sim: --repeat must be 1 or more\n");
@@ -224,22 +266,27 @@ int main(int argc, char** argv) {
   }
   std::printf("collisions per particle: %g before, %g measured\n\n", after, window);
   std::printf("| gas | N | collisions/s | collisions/CPU-s | events/s | per collision: cell / line crossings / stale "
-              "| bytes/particle |\n|---|---:|---:|---:|---:|---:|---:|\n");
+              "/ wall contacts | bytes/particle |\n|---|---:|---:|---:|---:|---:|---:|\n");
   struct Case {
-    const char* gas;
+    std::string gas;
     std::int64_t n;
     bool mixed;
+    std::string rule;  // a variant of the mixture, or empty
     std::vector<double> rates;
   };
   std::vector<Case> cases;
   for (auto n : sizes) {
-    if (gas != "mixture") cases.push_back({"one size, area fraction 0.2", n, false, {}});
-    if (gas != "one-size") cases.push_back({"paper mixture, r = 0.9", n, true, {}});
+    if (rules.empty()) {
+      if (gas != "mixture") cases.push_back({"one size, area fraction 0.2", n, false, "", {}});
+      if (gas != "one-size") cases.push_back({"paper mixture, r = 0.9", n, true, "", {}});
+    }
+    for (const auto& r : rules) cases.push_back({"mixture, " + r, n, true, r, {}});
   }
   for (int round = 0; round < repeat; ++round)
     for (Case& c : cases) {
-      const Measurement m = measure(c.mixed ? mixture(c.n) : one_size(c.n), after, window);
-      print(c.gas, c.n, m);
+      const sim::Scene scene = !c.rule.empty() ? mixture_with(c.n, c.rule) : c.mixed ? mixture(c.n) : one_size(c.n);
+      const Measurement m = measure(scene, after, window);
+      print(c.gas.c_str(), c.n, m);
       c.rates.push_back(m.collisions_per_second);
     }
   if (repeat == 1) return 0;
@@ -247,8 +294,8 @@ int main(int argc, char** argv) {
               "|---|---:|---:|---:|---:|---:|\n",
               repeat, static_cast<long long>(sizes.front()));
   for (const Case& c : cases) {
-    const auto first = std::find_if(cases.begin(), cases.end(), [&](const Case& d) { return d.mixed == c.mixed; });
-    std::printf("| %s | %lld | %.4g | %.4g | %.4g | %.3f |\n", c.gas, static_cast<long long>(c.n), median(c.rates),
+    const auto first = std::find_if(cases.begin(), cases.end(), [&](const Case& d) { return d.gas == c.gas; });
+    std::printf("| %s | %lld | %.4g | %.4g | %.4g | %.3f |\n", c.gas.c_str(), static_cast<long long>(c.n), median(c.rates),
                 *std::min_element(c.rates.begin(), c.rates.end()), *std::max_element(c.rates.begin(), c.rates.end()),
                 median(c.rates) / median(first->rates));
   }
