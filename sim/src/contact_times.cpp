@@ -121,6 +121,53 @@ __attribute__((target("avx2"))) std::size_t contact_times_avx2(const Kinematics&
   return k;
 }
 
+// The same under gravity g: each candidate's position and velocity brought
+// to now on its parabola, r + v dt + (dt^2 / 2) g and v + g dt, in the order
+// of contact_times_under_gravity's scalar loop. A kernel of its own, so that
+// the one above stays as it is for the scenes without gravity.
+__attribute__((target("avx2"))) std::size_t contact_times_avx2_under_gravity(
+    const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates, double now,
+    const PeriodicBox& box, const Eigen::Vector2d& g, double* times) {
+  const __m256d now4 = _mm256_set1_pd(now), zero = _mm256_setzero_pd(), none = _mm256_set1_pd(never);
+  const __m256d half = _mm256_set1_pd(0.5), gx = _mm256_set1_pd(g.x()), gz = _mm256_set1_pd(g.y());
+  const __m256d ax = _mm256_set1_pd(a.r.x()), az = _mm256_set1_pd(a.r.y());
+  const __m256d avx = _mm256_set1_pd(a.v.x()), avz = _mm256_set1_pd(a.v.y()), ar = _mm256_set1_pd(a.radius);
+  const __m256d w = _mm256_set1_pd(box.width), h = _mm256_set1_pd(box.height);
+  const __m256d half_w = _mm256_set1_pd(0.5 * box.width), half_h = _mm256_set1_pd(0.5 * box.height);
+  std::size_t k = 0;
+  for (; k + 4 <= candidates.size(); k += 4) {
+    const Kinematics& b0 = kin[candidates[k]];
+    const Kinematics& b1 = kin[candidates[k + 1]];
+    const Kinematics& b2 = kin[candidates[k + 2]];
+    const Kinematics& b3 = kin[candidates[k + 3]];
+    const __m256d r02 = pairs4(b0.r.data(), b2.r.data()), r13 = pairs4(b1.r.data(), b3.r.data());
+    const __m256d v02 = pairs4(b0.v.data(), b2.v.data()), v13 = pairs4(b1.v.data(), b3.v.data());
+    const __m256d t02 = pairs4(&b0.t, &b2.t), t13 = pairs4(&b1.t, &b3.t);
+    const __m256d vx = _mm256_unpacklo_pd(v02, v13), vz = _mm256_unpackhi_pd(v02, v13);
+    const __m256d dt = _mm256_sub_pd(now4, _mm256_unpacklo_pd(t02, t13));
+    const __m256d fall = _mm256_mul_pd(_mm256_mul_pd(half, dt), dt);
+    const __m256d rx = _mm256_add_pd(_mm256_add_pd(_mm256_unpacklo_pd(r02, r13), _mm256_mul_pd(vx, dt)),
+                                     _mm256_mul_pd(fall, gx));
+    const __m256d rz = _mm256_add_pd(_mm256_add_pd(_mm256_unpackhi_pd(r02, r13), _mm256_mul_pd(vz, dt)),
+                                     _mm256_mul_pd(fall, gz));
+    const __m256d vx_now = _mm256_add_pd(vx, _mm256_mul_pd(gx, dt)), vz_now = _mm256_add_pd(vz, _mm256_mul_pd(gz, dt));
+    const __m256d drx = nearest4(_mm256_sub_pd(ax, rx), w, half_w), drz = nearest4(_mm256_sub_pd(az, rz), h, half_h);
+    const __m256d dvx = _mm256_sub_pd(avx, vx_now), dvz = _mm256_sub_pd(avz, vz_now);
+    const __m256d sigma = _mm256_add_pd(ar, _mm256_unpackhi_pd(t02, t13));
+    const __m256d b = _mm256_add_pd(_mm256_mul_pd(drx, dvx), _mm256_mul_pd(drz, dvz));
+    const __m256d gap = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(drx, drx), _mm256_mul_pd(drz, drz)),
+                                      _mm256_mul_pd(sigma, sigma));
+    const __m256d dv2 = _mm256_add_pd(_mm256_mul_pd(dvx, dvx), _mm256_mul_pd(dvz, dvz));
+    const __m256d disc = _mm256_sub_pd(_mm256_mul_pd(b, b), _mm256_mul_pd(dv2, gap));
+    const __m256d time =
+        _mm256_div_pd(gap, _mm256_add_pd(_mm256_sub_pd(zero, b), _mm256_sqrt_pd(_mm256_max_pd(disc, zero))));
+    const __m256d approaching = _mm256_cmp_pd(b, zero, _CMP_LT_OQ), apart = _mm256_cmp_pd(gap, zero, _CMP_GT_OQ);
+    const __m256d hit = _mm256_blendv_pd(none, time, _mm256_cmp_pd(disc, zero, _CMP_GT_OQ));
+    _mm256_storeu_pd(times + k, _mm256_blendv_pd(none, _mm256_blendv_pd(zero, hit, apart), approaching));
+  }
+  return k;
+}
+
 // Read once, at load (before main, hence the explicit init).
 const bool has_avx2 = [] {
   __builtin_cpu_init();
@@ -154,6 +201,25 @@ void contact_times(const Kinematics& a, const Kinematics* kin, std::span<const s
 
 void contact_times_under_gravity(const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates,
                                  double now, const PeriodicBox& box, const Eigen::Vector2d& g, double* times) {
+#if defined(__x86_64__)
+  if (has_avx2) {
+    const std::size_t done = contact_times_avx2_under_gravity(a, kin, candidates, now, box, g, times);
+    if (const std::size_t rest = candidates.size() - done; rest > 0) {  // as in contact_times
+      std::int32_t four[4];
+      double four_times[4];
+      for (std::size_t l = 0; l < 4; ++l) four[l] = candidates[done + (l < rest ? l : rest - 1)];
+      contact_times_avx2_under_gravity(a, kin, {four, 4}, now, box, g, four_times);
+      for (std::size_t l = 0; l < rest; ++l) times[done + l] = four_times[l];
+    }
+    return;
+  }
+#endif
+  contact_times_under_gravity_scalar(a, kin, candidates, now, box, g, times);
+}
+
+void contact_times_under_gravity_scalar(const Kinematics& a, const Kinematics* kin,
+                                        std::span<const std::int32_t> candidates, double now, const PeriodicBox& box,
+                                        const Eigen::Vector2d& g, double* times) {
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     const Kinematics& b = kin[candidates[k]];
     const double dt = now - b.t;

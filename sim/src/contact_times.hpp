@@ -34,9 +34,13 @@ void contact_times_without_avx2(const Kinematics& a, const Kinematics* kin, std:
 
 // The same under a uniform gravity g (m/s^2): each candidate brought to `now`
 // along its parabola, position and velocity (the relative motion of a pair
-// is straight from there, so contact_time is exact). One pair at a time; the
-// paper's scenes, without gravity, never come here.
+// is straight from there, so contact_time is exact). Four pairs at a time
+// with AVX2 (a kernel of its own: the paper's scenes, without gravity, never
+// come here), one at a time otherwise, the same bits either way.
 void contact_times_under_gravity(const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates,
                                  double now, const PeriodicBox& box, const Eigen::Vector2d& g, double* times);
+void contact_times_under_gravity_scalar(const Kinematics& a, const Kinematics* kin,
+                                        std::span<const std::int32_t> candidates, double now, const PeriodicBox& box,
+                                        const Eigen::Vector2d& g, double* times);
 
 }  // namespace granmovie::sim

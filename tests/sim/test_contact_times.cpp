@@ -11,6 +11,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -101,4 +102,36 @@ TEST(ContactTimes, ItselfAndIndicesInAnyOrder) {
   EXPECT_DOUBLE_EQ(times[1], (0.4 - 0.02) / 1.0);  // falling onto it from above
   EXPECT_EQ(times[4], never);                      // at rest beside its path
   expect_same_bits(kin[0], kin, ids, 0.0, box);
+}
+
+TEST(ContactTimes, UnderGravitySameBitsAsTheScalarLoopForEveryBatchLength) {
+  // The gravity kernel (AVX2 where the processor has it) against its scalar
+  // loop, bit for bit, with candidates whose clocks lag (they are brought to
+  // now on their parabolas) and boxes closed along a side (infinite period).
+  std::mt19937_64 rng(43);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), speed(-1.0, 1.0);
+  int hits = 0;
+  for (const PeriodicBox box : {PeriodicBox{1.0, 0.7}, PeriodicBox{1.0, std::numeric_limits<double>::infinity()}})
+    for (int trial = 0; trial < 2000; ++trial) {
+      const Eigen::Vector2d g(0.3 * speed(rng), -9.81 * unit(rng));
+      const double now = unit(rng);
+      const Kinematics a = disk(unit(rng), 0.7 * unit(rng), speed(rng), speed(rng), now, 0.02 + 0.02 * unit(rng));
+      const std::size_t count = static_cast<std::size_t>(trial % 14);
+      std::vector<Kinematics> kin{a};
+      std::vector<std::int32_t> ids;
+      for (std::size_t k = 0; k < count; ++k) {
+        // Near a, so that many pairs meet.
+        kin.push_back(disk(a.r.x() + 0.2 * speed(rng), a.r.y() + 0.2 * speed(rng), speed(rng), speed(rng),
+                           now - 0.1 * unit(rng), 0.02 + 0.02 * unit(rng)));
+        ids.push_back(static_cast<std::int32_t>(k + 1));
+      }
+      std::vector<double> fast(count, -1.0), slow(count, -2.0);
+      contact_times_under_gravity(kin[0], kin.data(), ids, now, box, g, fast.data());
+      contact_times_under_gravity_scalar(kin[0], kin.data(), ids, now, box, g, slow.data());
+      for (std::size_t k = 0; k < count; ++k) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(fast[k]), std::bit_cast<std::uint64_t>(slow[k])) << k << " of " << count;
+        if (slow[k] < never) ++hits;
+      }
+    }
+  EXPECT_GT(hits, 1000);
 }
