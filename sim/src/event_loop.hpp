@@ -125,15 +125,36 @@ struct EventLoop {
 
   double initial_free_time() const;
 
-  void insert(std::size_t i, CellGrid::Cell c);
-  void remove(std::size_t i);
+  // (Inline, with the others the hot half calls: it lives in another file.)
+  void insert(std::size_t i, CellGrid::Cell c) {
+    p.kin[i].cx = c.x;
+    p.kin[i].cz = c.z;
+    p.kin[i].slot = cells.insert(static_cast<std::int32_t>(i), cells.index(c));
+  }
+  void remove(std::size_t i) {
+    const std::int32_t moved = cells.remove(cells.index(p.kin[i].cx, p.kin[i].cz), p.kin[i].slot);
+    if (moved >= 0) p.kin[static_cast<std::size_t>(moved)].slot = p.kin[i].slot;
+  }
 
-  void set_collision(std::size_t i, double dt, std::int32_t partner);
+  void set_collision(std::size_t i, double dt, std::int32_t partner) {
+    Prediction& q = p.pred[i];
+    q.partner = partner;
+    if (partner < 0) {
+      q.collision_time = never;
+      return;
+    }
+    q.collision_time = now + dt;
+    q.partner_counter = p.kin[static_cast<std::size_t>(partner)].counter;
+  }
 
   // Every change of a velocity is a trajectory change: the counter moves, so
   // predictions made with the old velocity, and the particle's last contact,
   // are no longer trusted.
-  void change_velocity(std::size_t i, const Eigen::Vector2d& v);
+  void change_velocity(std::size_t i, const Eigen::Vector2d& v) {
+    if (series.tracking()) series.change_energy(now, 0.5 * p.mass[i] * (v.squaredNorm() - p.kin[i].v.squaredNorm()));
+    p.kin[i].v = v;
+    ++p.kin[i].counter;
+  }
 
   void reschedule(Scheduled kind);
   void sample_profiles();

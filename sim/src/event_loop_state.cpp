@@ -76,34 +76,6 @@ double EventLoop::initial_free_time() const {
                           scene.area_fraction());
 }
 
-void EventLoop::insert(std::size_t i, CellGrid::Cell c) {
-  p.kin[i].cx = c.x;
-  p.kin[i].cz = c.z;
-  p.kin[i].slot = cells.insert(static_cast<std::int32_t>(i), cells.index(c));
-}
-
-void EventLoop::remove(std::size_t i) {
-  const std::int32_t moved = cells.remove(cells.index(p.kin[i].cx, p.kin[i].cz), p.kin[i].slot);
-  if (moved >= 0) p.kin[static_cast<std::size_t>(moved)].slot = p.kin[i].slot;
-}
-
-void EventLoop::set_collision(std::size_t i, double dt, std::int32_t partner) {
-  Prediction& q = p.pred[i];
-  q.partner = partner;
-  if (partner < 0) {
-    q.collision_time = never;
-    return;
-  }
-  q.collision_time = now + dt;
-  q.partner_counter = p.kin[static_cast<std::size_t>(partner)].counter;
-}
-
-void EventLoop::change_velocity(std::size_t i, const Vector2d& v) {
-  if (series.tracking()) series.change_energy(now, 0.5 * p.mass[i] * (v.squaredNorm() - p.kin[i].v.squaredNorm()));
-  p.kin[i].v = v;
-  ++p.kin[i].counter;
-}
-
 void EventLoop::reschedule(Scheduled kind) {
   const double t = clock_events.next(kind);
   queue.update(n + static_cast<std::size_t>(kind), t == never ? never : t - origin);
