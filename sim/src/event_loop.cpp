@@ -90,8 +90,8 @@ void EventLoopOf<R>::predict_crossing(std::size_t i) {
   double best = never;
   Crossing what = Crossing::None;
   const double cw = cells.cell_width(), ch = cells.cell_height();
-  if constexpr (!R.walls && !R.gravity) {
-    // Straight flight in the periodic box: one edge ahead along each axis.
+  if constexpr (!R.gravity) {
+    // Straight flight: one edge ahead along each axis.
     if (k.v.x() > 0) {
       best = ((k.cx + 1 == cells.nx() ? box.width : (k.cx + 1) * cw) - k.r.x()) / k.v.x();
       what = Crossing::XPlus;
@@ -115,8 +115,8 @@ void EventLoopOf<R>::predict_crossing(std::size_t i) {
       }
     }
   } else {
-    // Either edge may come first along an axis (a particle thrown up falls
-    // back through the edge below): the first exit from the cell, each way.
+    // Parabolic flight: either edge may come first along an axis (a particle
+    // thrown up falls back through the edge below), the first exit each way.
     const Vector2d& g = flight.g;
     const Exit x = first_exit(k.r.x(), k.v.x(), g.x(), k.cx * cw, k.cx + 1 == cells.nx() ? box.width : (k.cx + 1) * cw);
     if (x.time < never) {
@@ -136,16 +136,16 @@ void EventLoopOf<R>::predict_crossing(std::size_t i) {
         what = line.up ? Crossing::LineUp : Crossing::LineDown;
       }
     }
-    if constexpr (R.walls) {
-      // A vibrating wall's contact is looked for only up to the particle's
-      // next other event, which predicts it again.
-      const double horizon = std::min(best, p.pred[i].collision_time - now);
-      const Walls::Contact wall = walls.next_contact(k.r, k.v, k.radius, g, now, horizon);
-      if (wall.time < best) {
-        best = wall.time;
-        what = wall.contact ? Crossing::Wall : Crossing::WallCheck;
-        p.pred[i].wall = static_cast<std::uint8_t>(wall.side);
-      }
+  }
+  if constexpr (R.walls) {
+    // A vibrating wall's contact is looked for only up to the particle's
+    // next other event, which predicts it again.
+    const double horizon = std::min(best, p.pred[i].collision_time - now);
+    const Walls::Contact wall = walls.next_contact(k.r, k.v, k.radius, flight.g, now, horizon);
+    if (wall.time < best) {
+      best = wall.time;
+      what = wall.contact ? Crossing::Wall : Crossing::WallCheck;
+      p.pred[i].wall = static_cast<std::uint8_t>(wall.side);
     }
   }
   p.pred[i].crossing_time = what == Crossing::None ? never : now + std::max(best, 0.0);

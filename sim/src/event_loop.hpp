@@ -82,11 +82,6 @@ struct EventLoop {
 
   Scene scene;
   PeriodicBox box;
-  // The periods of the minimum image: the box's sides, infinite along a side
-  // closed by walls (no image there).
-  PeriodicBox images;
-  ParabolicFlight flight;  // g = 0 without gravity
-  Walls walls;
   std::size_t n = 0;
   Particles p;
   CellGrid cells;
@@ -108,6 +103,13 @@ struct EventLoop {
 
   ProfileAccumulator profile;
   SeriesRecorder series;
+
+  // Beyond the paper's box (after the paper's state, whose layout the
+  // paper's scenes keep). The periods of the minimum image: the box's sides,
+  // infinite along a side closed by walls (no image there).
+  PeriodicBox images;
+  ParabolicFlight flight;  // g = 0 without gravity
+  Walls walls;
 
   Frame make_frame() const;
 

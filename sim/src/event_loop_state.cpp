@@ -24,9 +24,9 @@ PeriodicBox periods_of(const Scene& s) {
 
 EventLoop::EventLoop(const Scene& s, std::vector<Vector2d> position, std::vector<Vector2d> velocity,
                      std::vector<std::int32_t> species)
-    : scene(s), box{s.width, s.height}, images(periods_of(s)), flight{Vector2d(s.gravity[0], s.gravity[1])},
-      walls(s), n(position.size()), queue(position.size() + scheduled_kinds), rng(s.seed ^ 0x9e3779b97f4a7c15ULL),
-      clock_events(scene) {
+    : scene(s), box{s.width, s.height}, n(position.size()), queue(position.size() + scheduled_kinds),
+      rng(s.seed ^ 0x9e3779b97f4a7c15ULL), clock_events(scene), images(periods_of(s)),
+      flight{Vector2d(s.gravity[0], s.gravity[1])}, walls(s) {
   if (velocity.size() != n || species.size() != n)
     throw SimulationError("Simulation: positions, velocities and species differ in length");
   p.kin.resize(n);
@@ -62,9 +62,8 @@ EventLoop::EventLoop(const Scene& s, std::vector<Vector2d> position, std::vector
 }
 
 EventLoop::EventLoop(const Scene& s, Restored)
-    : scene(s), box{s.width, s.height}, images(periods_of(s)), flight{Vector2d(s.gravity[0], s.gravity[1])},
-      walls(s), n(static_cast<std::size_t>(s.particle_count())), queue(n + scheduled_kinds), rng(0),
-      clock_events(scene) {}
+    : scene(s), box{s.width, s.height}, n(static_cast<std::size_t>(s.particle_count())), queue(n + scheduled_kinds),
+      rng(0), clock_events(scene), images(periods_of(s)), flight{Vector2d(s.gravity[0], s.gravity[1])}, walls(s) {}
 
 double EventLoop::initial_free_time() const {
   double radius_sum = 0, inverse_mass = 0;

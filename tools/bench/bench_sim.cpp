@@ -17,7 +17,7 @@
 //             its floor vibrating at f = 100 Hz, Gamma = A omega^2 / g = 2: the
 //             walls + gravity gas, every new rule at once.
 // --gas also takes a list of the mixture's variants, one rule added at a
-// time, to price each: static-walls (walls all round, no gravity), gravity
+// time, to price each: paper (the mixture as it is), static-walls (walls all round, no gravity), gravity
 // (the periodic box under gravity), walls-gravity (both), vibrated (the walls
 // gas above), thermal (walls all round, the floor and ceiling thermal at
 // T = 1, no gravity).
@@ -102,6 +102,7 @@ sim::Scene mixture(std::int64_t n) {
 // The mixture with one or more of the rules beyond the paper's box.
 sim::Scene mixture_with(std::int64_t n, const std::string& rules) {
   sim::Scene s = mixture(n);
+  if (rules == "paper") return s;
   const bool walls = rules != "gravity", gravity = rules == "gravity" || rules == "walls-gravity" || rules == "vibrated";
   if (walls) {
     s.boundary_x = s.boundary_z = sim::Boundary::Walls;
@@ -117,7 +118,7 @@ sim::Scene mixture_with(std::int64_t n, const std::string& rules) {
 }
 
 bool is_rule(const std::string& r) {
-  return r == "static-walls" || r == "gravity" || r == "walls-gravity" || r == "vibrated" || r == "thermal";
+  return r == "paper" || r == "static-walls" || r == "gravity" || r == "walls-gravity" || r == "vibrated" || r == "thermal";
 }
 
 struct Measurement {
@@ -256,7 +257,7 @@ int main(int argc, char** argv) {
       if (!is_rule(r)) {
         std::fprintf(stderr,
                      "bench_sim: --gas must be one-size, mixture, both, walls or a list of static-walls, gravity, "
-                     "walls-gravity, vibrated, thermal\n");
+                     "walls-gravity, vibrated, thermal, paper\n");
         return 2;
       }
   }
