@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "granmovie/sim/error.hpp"
@@ -256,30 +257,35 @@ TEST(ThermalWalls, BringAnElasticGasToTheirTemperature) {
 }
 
 TEST(VibratingWalls, ElasticGasOnAShakenFloorStaysInsideAndGainsEnergy) {
-  // An elastic gas under gravity on a floor shaken at Gamma = 10, f = 500 Hz:
-  // the floor's work is the gas's gain in E_kin + E_pot, no disk is ever
-  // found inside the floor.
-  sim::Scene s = test::monodisperse(200, 0.1, 1.0, 13);
-  test::close_with_walls(s, false, true);
-  const double omega = 2 * M_PI * 500;
-  test::wall(s, sim::WallSide::Bottom) = sim::WallSpec{1.0, 10 * 9.81 / (omega * omega), 500.0, 0.0, {}};
-  s.gravity = {0, -9.81};
-  s.series_interval = 0.05;
-  s.duration = 1.0;
-  s.frame_interval = 0.01;
-  sim::Simulation simulation(s);
-  const double e0 = simulation.kinetic_energy() + potential_energy(simulation.frame(), s);
-  double lowest = 1;
-  const double a = s.species[0].radius;
-  simulation.run(test::on_frame([&](const Frame& f) {
-    for (const auto& r : f.position) lowest = std::min(lowest, r[1] - a - f.walls[0].offset);
-  }));
-  EXPECT_GE(lowest, -1e-12);
-  const double e1 = simulation.kinetic_energy() + potential_energy(simulation.frame(), s);
-  const auto& work = simulation.series().wall_work;
-  EXPECT_GT(simulation.stats().wall_collisions, 300);  // 200 disks falling about 0.5 m for 1 s
-  EXPECT_NEAR(e1 - e0, work[work.size() - 4], 1e-9 * std::abs(e0));
-  EXPECT_NE(work[work.size() - 4], 0.0);
+  // An elastic gas under gravity on a floor shaken at Gamma = A omega^2 / g
+  // from 0.1 to 100 and f from 10 Hz to 10 kHz: the floor's work is the gain
+  // in E_kin + E_pot, no disk is ever found inside the floor.
+  for (const auto& [gamma, frequency] :
+       {std::pair{10.0, 500.0}, std::pair{0.1, 10.0}, std::pair{100.0, 100.0}, std::pair{100.0, 10000.0}}) {
+    SCOPED_TRACE(testing::Message() << "Gamma " << gamma << ", f " << frequency << " Hz");
+    sim::Scene s = test::monodisperse(200, 0.1, 1.0, 13);
+    test::close_with_walls(s, false, true);
+    const double omega = 2 * M_PI * frequency;
+    test::wall(s, sim::WallSide::Bottom) = sim::WallSpec{1.0, gamma * 9.81 / (omega * omega), frequency, 0.0, {}};
+    s.gravity = {0, -9.81};
+    s.series_interval = 0.05;
+    s.duration = 1.0;
+    s.frame_interval = 0.01;
+    sim::Simulation simulation(s);
+    const double e0 = simulation.kinetic_energy() + potential_energy(simulation.frame(), s);
+    double lowest = 1;
+    const double a = s.species[0].radius;
+    simulation.run(test::on_frame([&](const Frame& f) {
+      for (const auto& r : f.position) lowest = std::min(lowest, r[1] - a - f.walls[0].offset);
+    }));
+    EXPECT_GE(lowest, -1e-12);
+    const double e1 = simulation.kinetic_energy() + potential_energy(simulation.frame(), s);
+    const auto& work = simulation.series().wall_work;
+    EXPECT_GT(simulation.stats().wall_collisions, 300);  // 200 disks falling about 0.5 m for 1 s
+    EXPECT_NEAR(e1 - e0, work[work.size() - 4], 1e-9 * std::abs(e0));
+    EXPECT_NE(work[work.size() - 4], 0.0);
+    EXPECT_GE(simulation.min_contact_ratio(), 1 - 1e-9);
+  }
 }
 
 namespace {
