@@ -5,7 +5,7 @@
 //
 // Design, after Lubachevsky and after Smallenburg's EDMD:
 //  - one pending event per particle: the earliest of its best collision and
-//    its next crossing (cell edge or band line), kept in the calendar
+//    its next crossing (cell edge, band line or wall), kept in the calendar
 //    EventQueue with one slot per particle and one per scheduled kind;
 //  - local clocks: a particle is advanced only when an event touches it;
 //  - stale predictions are found by counters: a particle's counter grows

@@ -416,3 +416,27 @@ TEST(InitialStates, AGivenStateIsUsedAsItIsAndCheckedDiskByDisk) {
   short_one.species.pop_back();
   refused(short_one, "2 disks, but the species count 3");
 }
+
+TEST(Gravity, ADiskThatTurnsBelowALineNeverCrossesIt) {
+  // Bouncing elastically on a floor under a reservoir line at z = 0.5: with
+  // its peak at 0.45 it never crosses the line; with its peak at 0.55 it does,
+  // at the parabola's time (it reaches 0.5 at t = (v0 - sqrt(v0^2 - 2 g 0.2)) / g).
+  const double g = 9.81, a = 0.01, z0 = 0.3;
+  for (const double peak : {0.45, 0.55}) {
+    sim::Scene s = test::one_disk(1.0, 1.0, a);
+    test::close_with_walls(s, false, true);
+    s.gravity = {0, -g};
+    s.reservoirs.push_back({0.5, 1.0, sim::SignMode::Keep, 0.0});
+    const double v0 = std::sqrt(2 * g * (peak - z0));
+    sim::Simulation simulation(s, {Vector2d(0.5, z0)}, {Vector2d(0.0, v0)}, {0});
+    const double reach = (v0 - std::sqrt(v0 * v0 - 2 * g * std::min(0.2, peak - z0))) / g;
+    simulation.run_until(peak < 0.5 ? 3.0 : reach * (1 - 1e-9));
+    EXPECT_EQ(simulation.stats().reservoir_crossings, 0) << peak;
+    if (peak > 0.5) {
+      simulation.run_until(reach * (1 + 1e-9));
+      EXPECT_EQ(simulation.stats().reservoir_crossings, 1) << peak;
+    } else {
+      EXPECT_GE(simulation.stats().wall_collisions, 4);  // a bounce every 0.6 s
+    }
+  }
+}

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   for (const long long n : sizes) {
     sim::Scene s;
     s.width = s.height = 1.0;
-    s.species.push_back({"disk", std::sqrt(0.2 / (static_cast<double>(n) * std::numbers::pi)), n, {}});
+    s.species.push_back({"disk", std::sqrt(0.2 / (static_cast<double>(n) * std::numbers::pi)), n, {}, {}});
     s.duration = 1e9;
     s.profiles = sim::ProfileSpec{80, 1e-3, 16};
     measure("elastic, area fraction 0.2", s, 2e-4, repeat, dir);

@@ -48,8 +48,8 @@ Frame random_frame(std::int64_t n) {
   sim::Scene scene;
   scene.width = scene.height = 1.0;
   const double a = std::sqrt(0.2 / (static_cast<double>(n) * std::numbers::pi));
-  scene.species.push_back({"small", a, n - n / 10, {}});
-  scene.species.push_back({"large", 2 * a, n / 10, {}});
+  scene.species.push_back({"small", a, n - n / 10, {}, {}});
+  scene.species.push_back({"large", 2 * a, n / 10, {}, {}});
   // Keep the paper's area fraction with 10 % large disks.
   const double scale = std::sqrt(0.2 / scene.area_fraction());
   for (auto& s : scene.species) s.radius *= scale;
