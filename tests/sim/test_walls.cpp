@@ -440,3 +440,20 @@ TEST(Gravity, ADiskThatTurnsBelowALineNeverCrossesIt) {
     }
   }
 }
+
+TEST(RestingBeds, AnInelasticBedOnAVibratingFloorLocksWithoutTcAndRunsWithIt) {
+  // The settling bed on a floor shaken at 30 Hz, Gamma = 3: without tc a
+  // disk locks onto the floor (contacts at an ever faster rate as it rides
+  // the plate: DynamO's "locked" oscillating wall), and the run stops as a
+  // collapse; with tc = 1e-3 s the bed is driven for its 2 s.
+  for (const double tc : {0.0, 1e-3}) {
+    sim::Scene s = settling_bed(tc);
+    const double omega = 2 * M_PI * 30;
+    test::wall(s, sim::WallSide::Bottom) = sim::WallSpec{0.7, 3 * 9.81 / (omega * omega), 30.0, 0.0, {}};
+    s.duration = 2.0;
+    sim::Simulation simulation(s);
+    const auto status = simulation.run();
+    EXPECT_EQ(status, tc > 0 ? sim::RunStatus::Completed : sim::RunStatus::Collapsed) << tc;
+    EXPECT_GT(simulation.stats().wall_collisions, 1000) << tc;
+  }
+}
