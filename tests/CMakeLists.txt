@@ -8,7 +8,7 @@ granmovie_add_test(test_sim
   LIBS granmovie::sim)
 # Walls and gravity in whole simulations, and (white-box) their contact times
 # and collision rules alone.
-granmovie_add_test(test_walls SOURCES sim/test_walls.cpp sim/test_wall_rules.cpp LIBS granmovie::sim)
+granmovie_add_test(test_walls SOURCES sim/test_walls.cpp sim/test_wall_rules.cpp sim/test_initial_states.cpp LIBS granmovie::sim)
 target_include_directories(test_walls PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 # White-box: the vector kernel of the predictions, against contact_time.
 granmovie_add_test(test_contact_times SOURCES sim/test_contact_times.cpp LIBS granmovie::sim)
