@@ -72,7 +72,7 @@ for d in text h5; do
   expect 2 "is not a granmovie run file" -- "$bin" run "$S" -o "$work/$d" --resume
   unchanged "$work/$d/run.h5"
 done
-expect 2 "not a regular file" -- "$bin" run "$S" -o "$work/dir" --resume
+expect 2 "run.h5: is a folder" -- "$bin" run "$S" -o "$work/dir" --resume
 [ -d "$work/dir/run.h5" ] || fail "--resume removed a folder in its way"
 expect 2 "not a regular file" -- "$bin" run "$S" -o "$work/fifo" --resume
 [ -p "$work/fifo/run.h5" ] || fail "--resume removed a FIFO in its way"
