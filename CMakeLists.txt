@@ -51,6 +51,8 @@ include(cmake/granmovie_data.cmake)
 add_subdirectory(files)
 add_subdirectory(sim)
 add_subdirectory(render)
+# The scene files compose the physics (sim) with the looks (render): above both.
+add_subdirectory(scene)
 add_subdirectory(tools)
 
 include(cmake/granmovie_install.cmake)

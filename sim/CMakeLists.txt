@@ -26,5 +26,4 @@ target_link_libraries(granmovie_sim PUBLIC granmovie::frame Eigen3::Eigen PRIVAT
 target_compile_options(granmovie_sim PRIVATE -ffp-contract=off)
 granmovie_library(granmovie_sim sim)
 
-add_subdirectory(scene)
 add_subdirectory(io)
