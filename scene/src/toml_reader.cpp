@@ -81,4 +81,15 @@ std::string toml_value_text(const toml::node& node) {
   return out.str();
 }
 
+// An array of `count` numbers, each checked by number_of.
+std::optional<std::vector<double>> read_numbers(TableReader& r, const char* key, std::size_t count, const std::string& expected) {
+  const toml::node* n = r.node(key);
+  if (!n) return std::nullopt;
+  const toml::array* a = n->as_array();
+  if (!a || a->size() != count) r.fail_at(n, key, "expected " + expected + ", got " + (a ? "an array of " + std::to_string(a->size()) : type_name(*n)));
+  std::vector<double> values;
+  for (const toml::node& e : *a) values.push_back(r.number_of(e, key, expected, {}));
+  return values;
+}
+
 }  // namespace granmovie::scene

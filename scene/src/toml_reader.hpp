@@ -148,5 +148,8 @@ class TableReader {
   std::set<std::string> used_;
 };
 
+// An array of `count` numbers, each checked by number_of; nullopt if absent.
+std::optional<std::vector<double>> read_numbers(TableReader& r, const char* key, std::size_t count,
+                                                const std::string& expected);
 
 }  // namespace granmovie::scene
