@@ -27,10 +27,15 @@ void read_box(TableReader& top, Scene& scene, const std::string& source) {
   r.require("height", "a positive number (m)");
   scene.width = *r.number("width", "a positive number (m)", positive);
   scene.height = *r.number("height", "a positive number (m)", positive);
-  r.finish({"width", "height"});
+  scene.boundary_x = read_boundary(r, "boundary_x");
+  scene.boundary_z = read_boundary(r, "boundary_z");
+  r.finish({"width", "height", "boundary_x", "boundary_z"});
 }
 
-void read_species(TableReader& top, Scene& scene, render::RenderStyle& style, const std::string& source) {
+// With a state that is read (counts_from_state), a count is optional: it is
+// taken from the state (read_initial), which a given one must match.
+void read_species(TableReader& top, Scene& scene, render::RenderStyle& style, const std::string& source,
+                  bool counts_from_state, bool state_given) {
   const toml::array* list = top.array_of_tables("species");
   if (!list || list->empty())
     top.fail_at(top.node("species"), "species", "missing; expected at least one [[species]] with radius and count");
@@ -44,14 +49,21 @@ void read_species(TableReader& top, Scene& scene, render::RenderStyle& style, co
       r.fail_at(r.node("name"), "name", "expected a unique, non-empty name, got \"" + s.name + "\"");
     r.require("radius", "a positive number (m)");
     s.radius = *r.number("radius", "a positive number (m)", positive);
-    r.require("count", "a non-negative integer");
-    s.count = *r.integer("count", "a non-negative integer below 2^31", [](std::int64_t v) { return v >= 0 && v < (1LL << 31); });
+    if (!counts_from_state)
+      r.require("count", state_given ? "a non-negative integer (a state is read only with the scene loaded from its file)"
+                                     : "a non-negative integer");
+    s.count = r.integer("count", "a non-negative integer below 2^31", [](std::int64_t v) { return v >= 0 && v < (1LL << 31); })
+                  .value_or(0);
     s.mass = r.number("mass", "a positive number (mass units)", positive);
+    read_region(r, scene, s, state_given);
     style.species_color.push_back(r.color("color").value_or(render::RenderStyle::default_species_color(k)));
     style.species_name.push_back(s.name);
-    r.finish({"name", "radius", "count", "mass", "color"});
+    r.finish({"name", "radius", "count", "mass", "color", "region"});
     scene.species.push_back(s);
   }
+}
+
+void check_total(TableReader& top, const Scene& scene) {
   const auto total = scene.particle_count();
   if (total < 1) top.fail_at(top.node("species"), "species", "expected at least one particle in all, got 0");
   if (total >= (1LL << 31)) top.fail_at(top.node("species"), "species", "expected fewer than 2^31 particles in all");
@@ -93,12 +105,6 @@ void read_reservoirs(TableReader& top, Scene& scene, const std::string& source) 
 }
 
 void read_run(TableReader& top, Scene& scene, const std::string& source) {
-  if (const toml::table* t = top.table("initial")) {
-    TableReader r(*t, "initial", source);
-    scene.seed = static_cast<std::uint64_t>(r.integer("seed", "a non-negative integer", [](std::int64_t v) { return v >= 0; }).value_or(1));
-    scene.initial_temperature = r.number_or("temperature", 1.0, "a positive temperature", positive);
-    r.finish({"seed", "temperature"});
-  }
   const toml::table* t = top.table("run");
   if (!t) top.fail_at(nullptr, "run", "missing; expected a table [run] with duration (s)");
   TableReader r(*t, "run", source);
@@ -135,7 +141,8 @@ void read_sampling(TableReader& top, Scene& scene, const std::string& source) {
   }
 }
 
-SceneFile build(toml::table& root, const std::string& source, const std::vector<std::string>& overrides) {
+SceneFile build(toml::table& root, const std::string& source, const std::vector<std::string>& overrides,
+                const std::optional<std::filesystem::path>& folder) {
   for (const auto& spec : overrides) apply_override(root, spec);
   SceneFile file;
   file.source = source;
@@ -143,9 +150,15 @@ SceneFile build(toml::table& root, const std::string& source, const std::vector<
   TableReader top(root, "", source);
   file.title = top.string("title", "a string").value_or("");
   read_box(top, scene, source);
-  read_species(top, scene, file.style, source);
+  read_walls(top, scene, source);
+  read_gravity(top, scene, source);
+  const bool state_given = state_named(root);
+  read_species(top, scene, file.style, source, state_given && folder, state_given);
+  read_initial(top, root, scene, source, folder);
+  check_total(top, scene);
   read_collisions(top, scene, source);
   read_reservoirs(top, scene, source);
+  check_lines_between_walls(top, scene, source);
   read_run(top, scene, source);
   read_sampling(top, scene, source);
   read_render(top, scene, file.style, source);
@@ -153,16 +166,16 @@ SceneFile build(toml::table& root, const std::string& source, const std::vector<
   check_fit(top, scene);
   check_representable(top, scene);
   check_limits(top, scene, source);
-  top.finish({"title", "box", "species", "collisions", "reservoir", "initial", "run", "frames", "profiles", "series",
-              "render", "output", "limits"});
+  top.finish({"title", "box", "walls", "gravity", "species", "collisions", "reservoir", "initial", "run", "frames",
+              "profiles", "series", "render", "output", "limits"});
   file.text = scene_text(root);
   return file;
 }
 
 
-}  // namespace
 
-SceneFile parse_scene(std::string_view text, const std::string& source, const std::vector<std::string>& overrides) {
+SceneFile parse_scene_in(std::string_view text, const std::string& source, const std::vector<std::string>& overrides,
+                         const std::optional<std::filesystem::path>& folder) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -175,7 +188,13 @@ SceneFile parse_scene(std::string_view text, const std::string& source, const st
   if (!root.contains("box") && root.contains("scene") && (root.contains("axes") || root.contains("seeds")))
     throw SceneError(source + ": a sweep file (it has scene = and " + (root.contains("axes") ? "[axes]" : "seeds") +
                      "), not a scene: run it with granmovie sweep " + source + " -o DIR");
-  return build(root, source, overrides);
+  return build(root, source, overrides, folder);
+}
+
+}  // namespace
+
+SceneFile parse_scene(std::string_view text, const std::string& source, const std::vector<std::string>& overrides) {
+  return parse_scene_in(text, source, overrides, std::nullopt);
 }
 
 SceneFile load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
@@ -184,7 +203,7 @@ SceneFile load_scene_file(const std::filesystem::path& path, const std::vector<s
   // Scene files are a few kB; a bound keeps a wrong path (/dev/zero, a movie)
   // from filling memory.
   const std::string text = read_text_file(path, std::size_t{1} << 20, "scene file");
-  return parse_scene(text, path.string(), overrides);
+  return parse_scene_in(text, path.string(), overrides, path.parent_path());
 }
 
 }  // namespace granmovie::scene

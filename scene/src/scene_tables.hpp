@@ -3,10 +3,14 @@
 // scene_file.cpp, which reads a scene in the order of build(): each reads its
 // tables from the root (`top`) with every key validated (toml_reader.hpp).
 //   scene_file.cpp       the physics: box, species, collisions, reservoirs, initial, run, sampling
+//   scene_walls.cpp      the box's boundaries, [walls], [gravity]
+//   scene_initial.cpp    [initial] with a given state, [[species]] region
 //   scene_looks.cpp      the looks and the files: [render], [output]
 //   scene_checks.cpp     what the whole scene must satisfy: disks fit, numbers representable, limits
 //   scene_overrides.cpp  --set overrides, the scene text stored in run files, quality presets
 
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <toml++/toml.h>
 
@@ -17,6 +21,24 @@ namespace granmovie::scene {
 
 inline constexpr auto positive = [](double v) { return v > 0; };
 inline constexpr auto non_negative = [](double v) { return v >= 0; };
+
+// scene_walls.cpp: box.boundary_x / boundary_z; [walls] (after [box]);
+// reservoir lines inside the walls' reach (after [[reservoir]]); [gravity].
+sim::Boundary read_boundary(TableReader& box, const char* key);
+void read_walls(TableReader& top, sim::Scene& scene, const std::string& source);
+void check_lines_between_walls(TableReader& top, const sim::Scene& scene, const std::string& source);
+void read_gravity(TableReader& top, sim::Scene& scene, const std::string& source);
+
+// scene_initial.cpp. Whether the scene names a state ([initial] state).
+bool state_named(const toml::table& root);
+// [[species]] region, inside the box and its walls at t = 0, with room for
+// the species' disks; refused with a state (state_given).
+void read_region(TableReader& r, const sim::Scene& scene, sim::SpeciesSpec& s, bool state_given);
+// [initial]: after [[species]]. With a folder (the scene file's), a named
+// state is read: positions, velocities and the species' counts, written into
+// the tree's [[species]] tables too.
+void read_initial(TableReader& top, toml::table& root, sim::Scene& scene, const std::string& source,
+                  const std::optional<std::filesystem::path>& folder);
 
 void read_render(TableReader& top, const sim::Scene& scene, render::RenderStyle& style, const std::string& source);
 void read_output(TableReader& top, const sim::Scene& scene, OutputSpec& out, render::RenderStyle& style,

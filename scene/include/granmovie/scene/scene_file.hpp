@@ -15,7 +15,9 @@
 // `reservoir.0.temperature=9`. A value is read as TOML (`0.9`, `true`,
 // `[0.1, 0.2]`, `"text"`) and, if it is not valid TOML, taken as a string.
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -53,7 +55,22 @@ struct SceneFile {
   OutputSpec output;
 };
 
-// Reads and validates a scene file. Throws SceneError.
+// A state stored outside the scene: its disks, with species indices into
+// species_names (the state's own list, matched to the scene's by name).
+struct StoredState {
+  sim::GivenState state;
+  std::vector<std::string> species_names;
+  std::vector<std::size_t> line;  // per disk, its line in a text file (for messages); empty otherwise
+};
+// Reads frame K (nullopt: the last) of a run file as a state, for
+// `[initial] state = "RUN.h5"`. granmovie::io builds on this library and so
+// cannot be called from it: the program sets the reader
+// (io::read_run_state); without one, a run file as a state is refused.
+using RunStateReader = std::function<StoredState(const std::filesystem::path& run_file, std::optional<std::int64_t> frame)>;
+void set_run_state_reader(RunStateReader reader);
+
+// Reads and validates a scene file. Throws SceneError. A state the scene
+// names ([initial] state) is read relative to the file's folder.
 SceneFile load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
 
 // Quality presets: points on the cost-against-error curves of the trade-off
@@ -69,7 +86,10 @@ std::optional<Quality> parse_quality(std::string_view name);  // "draft", "stand
 SceneFile load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides,
                           Quality quality);
 
-// Parses scene text; `source` names it in messages. Throws SceneError.
+// Parses scene text; `source` names it in messages. Throws SceneError. Text
+// alone has no folder: a state it names is not read (physics.initial_state
+// stays empty) and the species' counts must be given, as in the scene text a
+// run file stores.
 SceneFile parse_scene(std::string_view text, const std::string& source, const std::vector<std::string>& overrides = {});
 
 }  // namespace granmovie::scene
