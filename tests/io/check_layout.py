@@ -15,6 +15,11 @@ with h5py.File(path, "r") as f:
     assert f["box/size"].shape == (2,)
     assert [x.decode() if isinstance(x, bytes) else x for x in f["species/name"][:]] == ["small", "large"]
     assert f["species/mass"][1] == 8.0
+    species = f["particles/species"][:]
+    assert f["particles/radius"].shape == (n,) and f["particles/mass"].shape == (n,)
+    assert (f["particles/radius"][:] == f["species/radius"][:][species]).all()
+    assert (f["particles/mass"][:] == f["species/mass"][:][species]).all()
+    assert "walls" not in f and "box/gravity" not in f  # a periodic box without gravity
     frames = f["frames/time"].shape[0]
     assert f["frames/position"].shape == (frames, n, 2)
     assert f["frames/velocity"].shape == (frames, n, 2)
@@ -30,6 +35,8 @@ with h5py.File(path, "r") as f:
     assert f["series/temperature"].shape == (m, s)
     assert f["series/collisions"].dtype == np.int64
     assert f["series/pressure"].shape == (m,)
+    for name in ("wall_collisions", "wall_work", "potential_energy"):
+        assert name not in f["series"], name
     for key in ("collisions", "events", "cell_crossings", "reservoir_crossings", "overlaps", "wall_seconds"):
         assert key in f["stats"].attrs, key
 print("layout ok:", path)

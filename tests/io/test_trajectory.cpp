@@ -155,3 +155,23 @@ TEST(Trajectory, XyzText) {
             "species1 1 2 0 0.5 8\n"
             "small_one 19 9.5 0 0.25 1\n");
 }
+
+TEST(Trajectory, XyzWallsAreNotPeriodicAndCarryTheirSurfaces) {
+  const test::TempDir dir("trajectory-walls");
+  const auto path = dir / "w.xyz";
+  auto writer = io::open_trajectory(path, io::TrajectoryFormat::Xyz, species);
+  Frame f = two_disks(0.1);
+  // A floor 0.25 mm up (vibrating), a thermal ceiling; x periodic.
+  f.walls = {{true, 2.5e-4, false, true}, {true, 0, true, false}, {}, {}};
+  writer->add(f, 0);
+  f.walls = {{true, 2.5e-4}, {true, 0}, {true, 1e-4}, {true, 0}};
+  writer->add(f, 1);
+  writer->finish();
+  const std::string text = read_all(path);
+  EXPECT_NE(text.find("pbc=\"T F F\" Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1 Time=0.1 Step=0 "
+                      "wall_bottom=0.25 wall_top=0 wall_top_thermal=T\n"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("pbc=\"F F F\" Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1 Time=0.1 Step=1 "
+                      "wall_bottom=0.25 wall_top=0 wall_left=0.1 wall_right=0\n"),
+            std::string::npos) << text;
+}

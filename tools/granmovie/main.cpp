@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "granmovie/io/run_reader.hpp"
 #include "granmovie/io/run_writer.hpp"
+#include "granmovie/scene/scene_file.hpp"
 
 namespace granmovie::tools {
 
@@ -66,6 +68,9 @@ int main(int argc, char** argv) {
   // EFBIG, which every writer reports and cleans up after, instead of the
   // signal ending the program with its files half written.
   std::signal(SIGXFSZ, SIG_IGN);
+  // A scene's [initial] state may be a run file, which only the io library
+  // reads (it builds on the scene library, which therefore cannot call it).
+  granmovie::scene::set_run_state_reader(granmovie::io::read_run_state);
   CLI::App app{"granmovie: event-driven granular gases, off-screen figures and movies", "granmovie"};
   app.set_version_flag("--version", "granmovie " + granmovie::io::program_version(), "Print the version and exit");
   app.require_subcommand(1);

@@ -56,6 +56,27 @@ class Series:
     temperature: np.ndarray   # [M, S] at the sample time
     collisions: np.ndarray    # [M] int64, cumulative
     pressure: np.ndarray      # [M] over the interval ending at the sample time
+    # With walls (None otherwise, and in files written before them): [M, 4] in
+    # the order bottom, top, left, right, cumulative since t = 0.
+    wall_collisions: Optional[np.ndarray] = None  # int64
+    wall_work: Optional[np.ndarray] = None        # change of the disks' kinetic energy at each wall
+    potential_energy: Optional[np.ndarray] = None  # [M] with gravity
+
+
+@dataclass
+class Walls:
+    """The walls' parameters, [4] each in the order bottom, top, left, right."""
+    present: np.ndarray       # bool
+    restitution: np.ndarray
+    amplitude: np.ndarray     # m
+    frequency: np.ndarray     # Hz
+    phase: np.ndarray         # rad
+    temperature: np.ndarray   # 0 where the wall is not thermal
+
+    def offset(self, t):
+        """How far (m) each wall's surface is inside its box edge at simulated time t."""
+        moving = (self.amplitude > 0) & (self.frequency > 0)
+        return np.where(moving, self.amplitude * (1 + np.sin(2 * np.pi * self.frequency * t + self.phase)), 0.0)
 
 
 @dataclass
@@ -69,6 +90,10 @@ class Run:
     box: np.ndarray           # [2] width, height (m)
     species: Species
     particle_species: np.ndarray  # [N] int32, index into the species arrays
+    particle_radius: np.ndarray   # [N] m (from the species in files written before it was stored)
+    particle_mass: np.ndarray     # [N] mass units
+    walls: Optional[Walls]        # None without walls
+    gravity: np.ndarray           # [2] (gx, gz) m/s^2; zeros without gravity
     reservoir_z: np.ndarray       # [R] m
     reservoir_temperature: np.ndarray  # [R]
     profiles: Optional[Profiles]  # None without [profiles]
@@ -143,8 +168,16 @@ def load(path):
         series = None
         if "series" in f:
             g = f["series"]
+            optional = {name: g[name][:] for name in ("wall_collisions", "wall_work", "potential_energy") if name in g}
             series = Series(time=g["time"][:], temperature=g["temperature"][:], collisions=g["collisions"][:],
-                            pressure=g["pressure"][:])
+                            pressure=g["pressure"][:], **optional)
+        walls = None
+        if "walls" in f:
+            g = f["walls"]
+            walls = Walls(present=g["present"][:] != 0, restitution=g["restitution"][:], amplitude=g["amplitude"][:],
+                          frequency=g["frequency"][:], phase=g["phase"][:], temperature=g["temperature"][:])
+        particle_species = f["particles/species"][:]
+        species_radius, species_mass = f["species/radius"][:], f["species/mass"][:]
         stats = {}
         if "stats" in f:
             stats = {k: (float(v) if k == "wall_seconds" else int(v)) for k, v in f["stats"].attrs.items()}
@@ -156,9 +189,12 @@ def load(path):
             scene_text=scene_text,
             scene=tomllib.loads(scene_text),
             box=f["box/size"][:],
-            species=Species(name=[_text(n) for n in f["species/name"][:]], radius=f["species/radius"][:],
-                            mass=f["species/mass"][:]),
-            particle_species=f["particles/species"][:],
+            species=Species(name=[_text(n) for n in f["species/name"][:]], radius=species_radius, mass=species_mass),
+            particle_species=particle_species,
+            particle_radius=f["particles/radius"][:] if "particles/radius" in f else species_radius[particle_species],
+            particle_mass=f["particles/mass"][:] if "particles/mass" in f else species_mass[particle_species],
+            walls=walls,
+            gravity=f["box/gravity"][:] if "box/gravity" in f else np.zeros(2),
             reservoir_z=f["reservoirs/z"][:],
             reservoir_temperature=f["reservoirs/temperature"][:],
             profiles=profiles,

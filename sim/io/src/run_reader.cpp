@@ -171,6 +171,7 @@ Frame RunReader::frame(std::size_t index) const {
   for (const auto& sp : physics.species) f.species_radius.push_back(sp.radius);
   for (std::size_t k = 0; k < physics.species.size(); ++k) f.species_mass.push_back(physics.species_mass(k));
   for (const auto& r : physics.reservoirs) f.reservoir_z.push_back(r.z);
+  f.walls = physics.frame_walls(f.time);  // from the stored scene: where they are at the frame's time
   auto read_slab = [&](const char* name, std::vector<std::array<double, 2>>& out) {
     Handle set = dataset_handle(H5Dopen2(s.file, name, H5P_DEFAULT), s.context, name);
     Handle space = space_handle(H5Dget_space(set), s.context, name);
@@ -241,6 +242,13 @@ sim::Series RunReader::series() const {
   out.temperature = read_dataset<double>(s.file, "series/temperature", {M, s.species_count}, s.context);
   out.collisions = read_dataset<std::int64_t>(s.file, "series/collisions", {M}, s.context);
   out.pressure = read_dataset<double>(s.file, "series/pressure", {M}, s.context);
+  // Absent from runs without walls or gravity, and from files written before them.
+  if (exists(s.file, "series/wall_collisions")) {
+    out.wall_collisions = read_dataset<std::int64_t>(s.file, "series/wall_collisions", {M, sim::wall_sides}, s.context);
+    out.wall_work = read_dataset<double>(s.file, "series/wall_work", {M, sim::wall_sides}, s.context);
+  }
+  if (exists(s.file, "series/potential_energy"))
+    out.potential_energy = read_dataset<double>(s.file, "series/potential_energy", {M}, s.context);
   return out;
 }
 

@@ -18,6 +18,35 @@ using namespace detail;
 
 std::string program_version() { return GRANMOVIE_VERSION; }
 
+namespace {
+
+// /walls: the walls' parameters, [4] each in the order bottom, top, left,
+// right (docs/run-file.md); absent walls have present = 0 and zeros.
+void write_walls(hid_t file, const sim::Scene& scene, const std::string& context) {
+  Handle g = make_group(file, "walls", context);
+  std::vector<std::int32_t> present(sim::wall_sides, 0);
+  std::vector<double> restitution(sim::wall_sides, 0), amplitude(sim::wall_sides, 0), frequency(sim::wall_sides, 0),
+      phase(sim::wall_sides, 0), temperature(sim::wall_sides, 0);
+  for (std::size_t k = 0; k < sim::wall_sides; ++k) {
+    const auto& w = scene.walls[k];
+    if (!w) continue;
+    present[k] = 1;
+    restitution[k] = w->restitution;
+    amplitude[k] = w->amplitude;
+    frequency[k] = w->frequency;
+    phase[k] = w->phase;
+    temperature[k] = w->temperature.value_or(0.0);
+  }
+  write_dataset(g, "present", {sim::wall_sides}, present, context);
+  write_dataset(g, "restitution", {sim::wall_sides}, restitution, context);
+  write_dataset(g, "amplitude", {sim::wall_sides}, amplitude, context);
+  write_dataset(g, "frequency", {sim::wall_sides}, frequency, context);
+  write_dataset(g, "phase", {sim::wall_sides}, phase, context);
+  write_dataset(g, "temperature", {sim::wall_sides}, temperature, context);
+}
+
+}  // namespace
+
 struct RunWriter::Impl {
   std::filesystem::path final_path, partial_path;
   std::string context;  // the file name, for messages
@@ -106,6 +135,20 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
   write_dataset(sp, "mass", {S}, mass, s.context);
   Handle particles = make_group(s.file, "particles", s.context);
   write_dataset(particles, "species", {species.size()}, species, s.context);
+  // Each disk's radius and mass, so a reader needs no species table.
+  std::vector<double> disk_radius, disk_mass;
+  disk_radius.reserve(species.size());
+  disk_mass.reserve(species.size());
+  for (const std::int32_t k : species) {
+    const auto kind = static_cast<std::size_t>(k);
+    disk_radius.push_back(kind < S ? radius[kind] : 0.0);
+    disk_mass.push_back(kind < S ? mass[kind] : 0.0);
+  }
+  write_dataset(particles, "radius", {species.size()}, disk_radius, s.context);
+  write_dataset(particles, "mass", {species.size()}, disk_mass, s.context);
+  if (scene.has_walls()) write_walls(s.file, scene, s.context);
+  if (scene.has_gravity())
+    write_dataset(box, "gravity", {2}, std::vector<double>{scene.gravity[0], scene.gravity[1]}, s.context);
   Handle res = make_group(s.file, "reservoirs", s.context);
   std::vector<double> z, temperature;
   for (const auto& r : scene.reservoirs) {
@@ -260,6 +303,12 @@ std::filesystem::path RunWriter::finish(const sim::Profiles& profiles, const sim
     write_dataset(g, "temperature", {M, S}, series.temperature, s.context);
     write_dataset(g, "collisions", {M}, series.collisions, s.context);
     write_dataset(g, "pressure", {M}, series.pressure, s.context);
+    // Only what the run modelled: wall series with walls, potential energy with gravity.
+    if (!series.wall_collisions.empty()) {
+      write_dataset(g, "wall_collisions", {M, sim::wall_sides}, series.wall_collisions, s.context);
+      write_dataset(g, "wall_work", {M, sim::wall_sides}, series.wall_work, s.context);
+    }
+    if (!series.potential_energy.empty()) write_dataset(g, "potential_energy", {M}, series.potential_energy, s.context);
   }
   Handle g = make_group(s.file, "stats", s.context);
   write_attribute(g, "collisions", static_cast<long long>(stats.collisions), s.context);

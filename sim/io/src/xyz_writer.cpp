@@ -2,7 +2,9 @@
 // the particle count, a line of key=value pairs, then one line per particle.
 // 2D runs in a 3D format: positions and velocities get z = 0, and the cell's
 // third vector is one largest diameter thick, centred on z = 0 through Origin
-// (OVITO reads it; ASE ignores it), periodic in x and y only (pbc="T T F").
+// (OVITO reads it; ASE ignores it), periodic in x and y only (pbc="T T F"),
+// and not along a side closed by walls, whose surfaces are keys of the
+// comment line (wall_bottom=OFFSET in mm, wall_bottom_thermal=T).
 // Positions are the run file's, x in [0, width), y = z in [0, height): the
 // cell starts at the origin, so no shift (unlike GSD, docs/export.md). Lengths
 // in millimetres, velocities in mm/s (trajectory_writer.hpp says why).
@@ -55,12 +57,25 @@ class XyzWriter final : public TrajectoryWriter {
     char time[64] = {};
     std::to_chars(time, time + sizeof time - 1, frame.time);
     char line[512];
+    // A side closed by walls is not periodic; each wall's surface (how far
+    // inside its box edge, mm, at the frame's time) is a key of its own.
+    const auto present = [&](std::size_t side) { return side < frame.walls.size() && frame.walls[side].present; };
+    const char* pbc_x = present(2) ? "F" : "T";
+    const char* pbc_y = present(0) ? "F" : "T";
     std::snprintf(line, sizeof line,
-                  "Lattice=\"%.9g 0 0 0 %.9g 0 0 0 %.9g\" Origin=\"0 0 %.9g\" pbc=\"T T F\" "
-                  "Properties=species:S:1:pos:R:3%s:radius:R:1:mass:R:1 Time=%s Step=%llu\n",
-                  frame.box[0] * mm, frame.box[1] * mm, thickness, -thickness / 2, velocities ? ":velo:R:3" : "", time,
-                  static_cast<unsigned long long>(step));
+                  "Lattice=\"%.9g 0 0 0 %.9g 0 0 0 %.9g\" Origin=\"0 0 %.9g\" pbc=\"%s %s F\" "
+                  "Properties=species:S:1:pos:R:3%s:radius:R:1:mass:R:1 Time=%s Step=%llu",
+                  frame.box[0] * mm, frame.box[1] * mm, thickness, -thickness / 2, pbc_x, pbc_y,
+                  velocities ? ":velo:R:3" : "", time, static_cast<unsigned long long>(step));
     text += line;
+    static constexpr const char* side_names[] = {"bottom", "top", "left", "right"};
+    for (std::size_t side = 0; side < 4; ++side) {
+      if (!present(side)) continue;
+      std::snprintf(line, sizeof line, " wall_%s=%.9g", side_names[side], frame.walls[side].offset * mm);
+      text += line;
+      if (frame.walls[side].thermal) text += std::string(" wall_") + side_names[side] + "_thermal=T";
+    }
+    text += '\n';
     for (std::size_t i = 0; i < n; ++i) {
       const auto k = static_cast<std::size_t>(frame.species[i]);
       if (frame.species[i] < 0 || k >= s) throw IoError(path_.string() + ": a species index out of range");

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,5 +47,10 @@ class RunReader {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Frame K of a run file (nullopt: the last) as a state for
+// `[initial] state = "RUN.h5"`: scene::set_run_state_reader(read_run_state).
+// Throws IoError naming the file.
+scene::StoredState read_run_state(const std::filesystem::path& run_file, std::optional<std::int64_t> frame);
 
 }  // namespace granmovie::io
