@@ -300,6 +300,7 @@ void DiskInstances::build_geometry(const Frame& frame, const RenderStyle& style,
       }
     }
   }
+  if (style.wall_width > 0) add_walls(frame, style, view, sx, sy);
   if (style.outline && style.outline_width > 0) {
     // The box's edges in the view; at the image's border, inside it.
     const double t = style.outline_width;
@@ -313,6 +314,34 @@ void DiskInstances::build_geometry(const Frame& frame, const RenderStyle& style,
     };
     edges(view.z0 * sy, px_h, h, [&](double lo, double hi) { instances.push_back(band(0, h - hi, w, h - lo, c)); });
     edges(view.x0 * sx, px_w, w, [&](double lo, double hi) { instances.push_back(band(lo, 0, hi, h, c)); });
+  }
+}
+
+// Each wall as a band from its box edge to its surface (the edge + the
+// frame's offset, inward), at least wall_width thick, in every image of the
+// box the view holds, clipped to the image: a vibrating floor's band grows
+// and shrinks frame by frame; a static wall is a line of wall_width at the
+// edge, inside the image (over the edges of the disks that touch it).
+void DiskInstances::add_walls(const Frame& frame, const RenderStyle& style, const View& view, double sx, double sy) {
+  const double w = style.width, h = style.height, t = style.wall_width;
+  const double px_w = frame.box[0] * sx, px_h = frame.box[1] * sy;
+  for (std::size_t side = 0; side < std::min<std::size_t>(frame.walls.size(), 4); ++side) {
+    const Frame::Wall& wall = frame.walls[side];
+    if (!wall.present) continue;
+    const Rgb c = wall.thermal ? style.thermal_wall_color : style.wall_color;
+    const bool along_z = side < 2;  // bottom, top: across z; left, right: across x
+    const bool far = side == 1 || side == 3;  // top, right: the edge at the box's far side
+    const double period = along_z ? px_h : px_w, size = along_z ? h : w;
+    const double origin = (along_z ? view.z0 : view.x0) * (along_z ? sy : sx);
+    const double depth = std::max(wall.offset * (along_z ? sy : sx), t);  // px, edge to surface
+    // The wall's edge in image k of the box, px from the view's low side.
+    for (double k = std::floor((origin - depth) / period); k * period - origin <= size + depth; ++k) {
+      const double edge = k * period - origin + (far ? period : 0);
+      const double lo = std::max(0.0, far ? edge - depth : edge), hi = std::min(size, far ? edge : edge + depth);
+      if (!(hi > lo)) continue;
+      if (along_z) instances.push_back(band(0, h - hi, w, h - lo, c));
+      else instances.push_back(band(lo, 0, hi, h, c));
+    }
   }
 }
 

@@ -95,6 +95,8 @@ struct DiskInstances {
   }
 
  private:
+  // The walls as bands, after the reservoir lines (build_geometry).
+  void add_walls(const Frame& frame, const RenderStyle& style, const View& view, double sx, double sy);
   std::vector<Instance> large_;  // scratch, kept between frames
   std::size_t disk_count_ = 0;   // instances of disks (the bands follow)
   // colors_ per disk: its cluster's group's, color_of_group(g), taken once

@@ -45,6 +45,9 @@ void read_render(TableReader& top, const Scene& scene, render::RenderStyle& styl
   const std::string line_width = "a width (px) in [0, " + std::to_string(side) + "], the image's larger side";
   const auto fits = [side](double v) { return v >= 0 && v <= side; };
   style.reservoir_width = r.number_or("reservoir_width", style.reservoir_width, line_width, fits);
+  style.wall_color = r.color("wall_color").value_or(style.wall_color);
+  style.thermal_wall_color = r.color("thermal_wall_color").value_or(style.thermal_wall_color);
+  style.wall_width = r.number_or("wall_width", style.wall_width, line_width, fits);
   style.outline = r.color("outline");
   style.outline_width = r.number_or("outline_width", style.outline_width, line_width, fits);
   style.antialias = r.boolean("antialias").value_or(style.antialias);
@@ -110,7 +113,8 @@ void read_render(TableReader& top, const Scene& scene, render::RenderStyle& styl
   style.panel = read_choice<render::Panel>(r, "panel", render::panel_names()).value_or(style.panel);
   style.profile_bins = static_cast<int>(
       r.integer("profile_bins", "an integer in [1, 1000]", [](std::int64_t v) { return v >= 1 && v <= 1000; }).value_or(style.profile_bins));
-  r.finish({"width", "height", "background", "reservoir_color", "reservoir_width", "outline", "outline_width",
+  r.finish({"width", "height", "background", "reservoir_color", "reservoir_width", "wall_color", "thermal_wall_color",
+            "wall_width", "outline", "outline_width",
             "antialias", "color_by", "colormap", "color_scale", "range", "colorbar", "neighbourhood", "cluster_gap",
             "cluster_colors", "region", "tile", "panel", "profile_bins"});
 }

@@ -34,4 +34,23 @@ inline Frame edge_cases() {
   return f;
 }
 
+// A bed in a 2 x 1 m box closed by walls at z = 0 and z = 1 m (x periodic,
+// or closed too with side_walls): disks resting on the floor at `floor` m,
+// one across the periodic x edge, a large one higher up; the floor offset
+// (m) at this frame, and whether it is thermal.
+inline Frame walled_bed(double floor, bool thermal_floor, bool side_walls) {
+  Frame f = empty_frame(2.0, 1.0);
+  const double x0 = side_walls ? 0.03 : 0.0;
+  for (int k = 0; k < 12; ++k) add_disk(f, x0 + 0.06 + 0.15 * k, floor + 0.025, 0);
+  if (!side_walls) add_disk(f, 1.99, floor + 0.025, 0);  // across the periodic edge
+  add_disk(f, 0.7, floor + 0.2, 1);
+  add_disk(f, 1.4, 0.95, 1);                           // touching the ceiling
+  f.walls.resize(4);
+  f.walls[0] = {true, floor, thermal_floor, !thermal_floor && floor > 0};
+  f.walls[1] = {true, 0.0, false, false};
+  if (side_walls) f.walls[2] = f.walls[3] = {true, 0.0, false, false};
+  f.reservoir_z = {0.5};
+  return f;
+}
+
 }  // namespace granmovie::test

@@ -309,3 +309,76 @@ TEST(InTwoParts, NestedSplitsExceptionsAndAForkedChild) {
   ASSERT_TRUE(test::finished_within(child, 20, status)) << "the child's parts hang";
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the forked child's parts";
 }
+
+namespace {
+
+std::vector<Instance> bands_of(const DiskInstances& d) {
+  std::vector<Instance> out;
+  std::copy_if(d.instances.begin(), d.instances.end(), std::back_inserter(out), [](const Instance& i) { return i.kind == 1; });
+  return out;
+}
+
+}  // namespace
+
+TEST(Instances, WallsAreBandsFromTheirEdgeToTheirSurface) {
+  // 2 x 1 m at 400 x 200 px: 200 px/m. The floor 0.1 m up (20 px), the
+  // ceiling static (a wall_width band at the top edge), the reservoir line off.
+  Frame f = test::walled_bed(0.1, false, false);
+  auto s = style(400, 200);
+  s.reservoir_width = 0;
+  s.wall_width = 3;
+  DiskInstances d;
+  d.build(f, s, 64.0f);
+  auto bands = bands_of(d);
+  ASSERT_EQ(bands.size(), 2u);
+  // Bands are [a, c] x [b, d] with y from the top: the floor from y = 180 to 200.
+  EXPECT_FLOAT_EQ(bands[0].a, 0.0f);
+  EXPECT_FLOAT_EQ(bands[0].c, 400.0f);
+  EXPECT_FLOAT_EQ(bands[0].b, 180.0f);
+  EXPECT_FLOAT_EQ(bands[0].d, 200.0f);
+  EXPECT_EQ(bands[0].rgba[0], s.wall_color.r);
+  EXPECT_FLOAT_EQ(bands[1].b, 0.0f);  // the ceiling: 3 px inside the top edge
+  EXPECT_FLOAT_EQ(bands[1].d, 3.0f);
+  // A floor at its box edge: still wall_width thick, inside the image.
+  f = test::walled_bed(0.0, true, true);
+  d.build(f, s, 64.0f);
+  bands = bands_of(d);
+  ASSERT_EQ(bands.size(), 4u);
+  EXPECT_FLOAT_EQ(bands[0].b, 197.0f);
+  EXPECT_FLOAT_EQ(bands[0].d, 200.0f);
+  EXPECT_EQ(bands[0].rgba[0], s.thermal_wall_color.r);  // a thermal floor is told apart
+  EXPECT_EQ(bands[0].rgba[1], s.thermal_wall_color.g);
+  EXPECT_EQ(bands[1].rgba[0], s.wall_color.r);
+  // Left and right walls: columns at x in [0, 3] and [397, 400].
+  EXPECT_FLOAT_EQ(bands[2].a, 0.0f);
+  EXPECT_FLOAT_EQ(bands[2].c, 3.0f);
+  EXPECT_FLOAT_EQ(bands[3].a, 397.0f);
+  EXPECT_FLOAT_EQ(bands[3].c, 400.0f);
+  EXPECT_FLOAT_EQ(bands[3].b, 0.0f);
+  EXPECT_FLOAT_EQ(bands[3].d, 200.0f);
+  // wall_width 0: not drawn; a frame without walls has no wall bands.
+  s.wall_width = 0;
+  d.build(f, s, 64.0f);
+  EXPECT_TRUE(bands_of(d).empty());
+  s.wall_width = 3;
+  f.walls.clear();
+  d.build(f, s, 64.0f);
+  EXPECT_TRUE(bands_of(d).empty());
+}
+
+TEST(Instances, WallsInEveryTiledImage) {
+  Frame f = test::walled_bed(0.05, false, false);
+  auto s = style(400, 400);
+  s.reservoir_width = 0;
+  s.tile = {1, 2};  // two images of the box, one above the other: 200 px/m
+  DiskInstances d;
+  d.build(f, s, 64.0f);
+  const auto bands = bands_of(d);
+  ASSERT_EQ(bands.size(), 4u);  // a floor and a ceiling in each image
+  std::vector<std::pair<float, float>> spans;
+  for (const auto& b : bands) spans.emplace_back(b.b, b.d);
+  std::sort(spans.begin(), spans.end());
+  // From the top: the upper image's ceiling [0, 2], its floor [190, 200];
+  // the lower image's ceiling [200, 202], its floor [390, 400].
+  EXPECT_EQ(spans, (std::vector<std::pair<float, float>>{{0, 2}, {190, 200}, {200, 202}, {390, 400}}));
+}

@@ -199,6 +199,17 @@ TEST(Golden, HandBuiltFrameWithEdgesCornerLinesNonSquareBox) {
   check_golden(renderer().render(test::edge_cases(), s), "edge_cases.png");
 }
 
+// Walls: a static bed (a wall_width line at each edge), a vibrating floor
+// caught 0.08 m up (a band from the edge to its surface), and a thermal floor
+// (its own colour) in a box closed on all four sides.
+TEST(Golden, WallsStaticOffsetAndThermal) {
+  auto s = style(400, 200);
+  s.wall_width = 3;
+  check_golden(renderer().render(test::walled_bed(0.0, false, false), s), "walls_static.png");
+  check_golden(renderer().render(test::walled_bed(0.08, false, false), s), "walls_offset.png");
+  check_golden(renderer().render(test::walled_bed(0.0, true, true), s), "walls_thermal.png");
+}
+
 TEST(Golden, FixedSeedPaperScene) {
   auto scene = scene::load_scene_file("assets/scenes/paper/r0.90_T1.toml", {"run.warmup=0", "run.duration=0.05"});
   sim::Simulation simulation(scene.physics);

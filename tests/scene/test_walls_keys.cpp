@@ -195,3 +195,16 @@ TEST(SceneWalls, Refusals) {
   const auto m = error_of(periodic + "[walls]\nrestitution = 0.5\n");
   EXPECT_NE(m.find("bed.toml:11: walls: no side of the box has walls"), std::string::npos) << m;
 }
+
+TEST(SceneWalls, RenderKeysForWalls) {
+  const auto style = parse_scene(bed + "[render]\nwall_color = \"#102030\"\nthermal_wall_color = \"#ff0000\"\nwall_width = 4\n",
+                                 "bed.toml")
+                         .style;
+  EXPECT_EQ(style.wall_color, (granmovie::render::Rgb{0x10, 0x20, 0x30}));
+  EXPECT_EQ(style.thermal_wall_color, (granmovie::render::Rgb{255, 0, 0}));
+  EXPECT_EQ(style.wall_width, 4.0);
+  auto m = error_of(bed + "[render]\nwall_width = -1\n");
+  EXPECT_NE(m.find("bed.toml:13: render.wall_width: expected a width (px) in [0, 1024], the image's larger side, got -1"), std::string::npos) << m;
+  m = error_of(bed + "[render]\nwall_color = \"grey\"\n");
+  EXPECT_NE(m.find("bed.toml:13: render.wall_color: expected a colour \"#rrggbb\", got \"grey\""), std::string::npos) << m;
+}

@@ -50,6 +50,11 @@ struct RenderStyle {
   Rgb background{255, 255, 255};
   Rgb reservoir_color{0, 0, 0};
   double reservoir_width = 1.5;      // px; 0 = no lines
+  // Walls (Frame::walls): each a band from its box edge to its surface where
+  // the frame has it (a vibrating floor moves), at least wall_width thick.
+  Rgb wall_color{70, 90, 115};
+  Rgb thermal_wall_color{200, 60, 40};  // thermal walls, told apart
+  double wall_width = 2.0;           // px; 0 = walls not drawn
   std::optional<Rgb> outline;        // box outline, none by default
   double outline_width = 1.0;        // px
   bool antialias = true;             // false: a pixel is covered or not (disks only)
