@@ -208,3 +208,24 @@ TEST(SceneWalls, RenderKeysForWalls) {
   m = error_of(bed + "[render]\nwall_color = \"grey\"\n");
   EXPECT_NE(m.find("bed.toml:13: render.wall_color: expected a colour \"#rrggbb\", got \"grey\""), std::string::npos) << m;
 }
+
+TEST(SceneWalls, ShippedWallScenesAreWhatTheirReadmeSays) {
+  using granmovie::scene::load_scene_file;
+  const auto nut = load_scene_file("assets/scenes/walls/brazil_nut.toml").physics;
+  const auto& floor = wall(nut, WallSide::Bottom);
+  ASSERT_TRUE(floor.moving());
+  const double omega = 2 * 3.141592653589793 * floor.frequency;
+  EXPECT_NEAR(floor.amplitude * omega * omega / -nut.gravity[1], 3.6, 0.05);  // Gamma
+  EXPECT_NEAR(floor.offset(0), 0.0, 1e-15);  // starts at its lowest
+  ASSERT_TRUE(nut.species[1].region);
+  EXPECT_EQ(nut.species[1].count, 1);
+  EXPECT_EQ(nut.species[1].radius, 5 * nut.species[0].radius);
+  const auto hot = load_scene_file("assets/scenes/walls/thermal_floor.toml").physics;
+  EXPECT_TRUE(wall(hot, WallSide::Bottom).thermal());
+  EXPECT_FALSE(wall(hot, WallSide::Top).thermal());
+  EXPECT_TRUE(hot.has_gravity());
+  const auto lines = load_scene_file("assets/scenes/walls/reservoirs_walls.toml").physics;
+  EXPECT_EQ(lines.boundary_z, Boundary::Walls);
+  EXPECT_EQ(lines.reservoirs.size(), 2u);
+  EXPECT_FALSE(lines.has_gravity());
+}
