@@ -188,7 +188,7 @@ void read_initial(TableReader& top, toml::table& root, Scene& scene, const std::
     try {
       stored = run_state_reader()(path, frame);
     } catch (const std::exception& e) {
-      refuse(path.string(), e.what());
+      fail(state_node->source(), source, "initial.state", e.what());  // the reader's message names the file
     }
   } else {
     if (frame) r.fail_at(r.node("state_frame"), "state_frame", "expected a run file as the state, got a CSV file");
