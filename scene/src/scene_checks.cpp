@@ -45,6 +45,17 @@ void check_representable(TableReader& top, const Scene& scene) {
       hottest_table = "reservoir[" + std::to_string(j) + "]";
       hottest_node = reservoirs->get(j)->as_table()->get("temperature");
     }
+  // Thermal walls, their temperature from their own table or from [walls].
+  const toml::table* walls = top.node("walls") ? top.node("walls")->as_table() : nullptr;
+  static constexpr const char* side_names[] = {"bottom", "top", "left", "right"};
+  for (std::size_t k = 0; k < sim::wall_sides; ++k)
+    if (scene.walls[k] && scene.walls[k]->thermal() && *scene.walls[k]->temperature > hottest) {
+      hottest = *scene.walls[k]->temperature;
+      const toml::table* own = walls->get(side_names[k]) ? walls->get(side_names[k])->as_table() : nullptr;
+      const bool from_own = own && own->get("temperature");
+      hottest_table = from_own ? std::string("walls.") + side_names[k] : "walls";
+      hottest_node = from_own ? own->get("temperature") : walls->get("temperature");
+    }
   for (std::size_t k = 0; k < scene.species.size(); ++k) {
     const auto& sp = scene.species[k];
     TableReader r(*species->get(k)->as_table(), "species[" + std::to_string(k) + "]", top.source());

@@ -153,7 +153,8 @@ void read_walls(TableReader& top, Scene& scene, const std::string& source) {
     fail_given(g, source,
                "expected strokes 2A that leave at least half the box between the " + std::string(side_names[first]) +
                    " and " + side_names[first + 1] + " walls: 2 x (" + format_number(a) + " + " + format_number(b) +
-                   ") m of " + std::string(first == 0 ? "box.height" : "box.width") + " = " + format_number(side) + " m");
+                   ") = " + format_number(2 * (a + b)) + " m is more than half of " +
+                   std::string(first == 0 ? "box.height" : "box.width") + " = " + format_number(side) + " m");
   }
 }
 

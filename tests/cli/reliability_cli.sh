@@ -53,6 +53,18 @@ expect 2 "a folder, not a scene file" -- "$bin" run "$work" -o "$work/z"
 ( limit_memory 1000000; timeout -k 5 30 "$bin" run "$S" -o "$work/box" --quiet --set box.width=400 --set box.height=400 \
     --set reservoir.0.z=4 --set reservoir.1.z=14 --set run.duration=1 ) || fail "a 400 m box of 330 disks did not run in 1 GB"
 
+# --- walls, gravity and chosen states: refused before anything runs ----------
+expect 2 "walls.left: box.boundary_x is \"periodic\": this side has no wall" -- \
+  "$bin" run "$S" -o "$work/w1" --set box.boundary_z=walls --set walls.left.restitution=0.5
+expect 2 "walls.bottom.amplitude: expected a frequency (Hz) with it" -- \
+  "$bin" run "$S" -o "$work/w2" --set box.boundary_z=walls --set walls.bottom.amplitude=1e-3
+expect 2 "gravity.acceleration: expected \[gx, gz\], two finite numbers" -- \
+  "$bin" run "$S" -o "$work/w3" --set "gravity.acceleration=[0, nan]"
+printf 'x,z,vx,vz,species\n0.01,0.01,0,0,small\n0.01,oops,0,0,small\n' > "$work/state.csv"
+expect 2 "initial.state: $work/state.csv:3: row 2: z: expected a number, got \"oops\"" -- \
+  "$bin" run "$S" -o "$work/w4" --set "initial.state=$work/state.csv"
+[ ! -e "$work/w4" ] || fail "a refused state left an output folder"
+
 # --- messages ------------------------------------------------------------------
 expect 2 "^granmovie run: --set box.width=abc: box.width: expected a positive number (m), got a string" -- \
   "$bin" run "$S" -o "$work/m1" --set box.width=abc

@@ -105,6 +105,7 @@ TEST(SceneInitialState, BadStatesNameTheFileAndRow) {
       {"x,z,vx,vz,species\n0.005,0.001,0,0,large\n", state + ":2: row 1: species \"large\" is not one of the scene's (small, intruder)"},
       {"x,z,vx,vz,species\n0.005,0.001,nan,0,small\n", state + ":2: row 1: expected finite numbers"},
       {"x,z,vx,vz,species\n0.005,0.001,0,inf,small\n", state + ":2: row 1: expected finite numbers"},
+      {"x,z,vx,vz,species\n0.005,0.01,1e200,0,small\n", state + ":2: row 1: a speed of 1e+200 m/s, beyond what double precision"},
       {"x,z,vx,vz,species\n0.025,0.01,0,0,small\n", state + ":2: row 1: x = 0.025 is outside [0, 0.02) m"},
       {"x,z,vx,vz,species\n-0.001,0.01,0,0,small\n", state + ":2: row 1: x = -0.001 is outside [0, 0.02) m"},
       // Between walls the whole disk is inside: its centre at least a radius from each.

@@ -171,6 +171,9 @@ TEST(SceneWalls, Refusals) {
        "bed.toml:14: walls.bottom.restitution: a thermal wall (walls.bottom.temperature = 2) neither moves nor bounces"},
       {"[walls]\ntemperature = 2\namplitude = 1e-3\n", {}, "bed.toml:14: walls.amplitude: a thermal wall"},
       {"[walls.bottom]\ntemperature = 0\n", {}, "walls.bottom.temperature: expected a positive temperature"},
+      // A thermal wall as hot as no double can track (its key named, from its own table or the default).
+      {"[walls.bottom]\ntemperature = 1e250\n", {}, "bed.toml:13: walls.bottom.temperature: 1e+250 makes species small"},
+      {"[walls]\ntemperature = 1e250\n", {}, "bed.toml:13: walls.temperature: 1e+250 makes species small"},
       // Strokes: 2 (A_bottom + A_top) may take at most half the height, 0.02 m.
       {"[walls.bottom]\namplitude = 6e-3\nfrequency = 5\n[walls.top]\namplitude = 5e-3\nfrequency = 5\n", {},
        "bed.toml:13: walls.bottom.amplitude: expected strokes 2A that leave at least half the box between the bottom and top "
