@@ -4,7 +4,7 @@
 # and no path of the source tree is compiled in. Layout (docs/install.md):
 #   fonts/    DejaVu Sans and its licence (when fontconfig has no DejaVu Sans)
 #   python/   the profile plot of `granmovie profiles` and the run-file reader it imports
-#   scenes/   the paper's and the movies' scenes
+#   scenes/   the paper's, the movies' and the walls' scenes
 #   sweeps/   the Slurm job scripts
 
 add_custom_target(granmovie_data ALL)
@@ -39,6 +39,8 @@ file(GLOB paper_scenes CONFIGURE_DEPENDS ${src}/assets/scenes/paper/*.toml)
 granmovie_data(DESTINATION scenes/paper FILES ${paper_scenes})
 file(GLOB movie_scenes CONFIGURE_DEPENDS ${src}/assets/scenes/movies/*.toml)
 granmovie_data(DESTINATION scenes/movies FILES ${movie_scenes})
+file(GLOB wall_scenes CONFIGURE_DEPENDS ${src}/assets/scenes/walls/*.toml)
+granmovie_data(DESTINATION scenes/walls FILES ${wall_scenes})
 file(GLOB job_scripts CONFIGURE_DEPENDS ${src}/assets/sweeps/*.sh)
 granmovie_data(DESTINATION sweeps PROGRAMS ${job_scripts})
 unset(src)

@@ -5,9 +5,9 @@
 // path is relative to the scene file's folder); the species' counts are taken
 // from it (a given count must match) and written into the scene text that run
 // files store, so that text reads back on its own, without the state. Each
-// row is checked here (its format, its species, finite numbers, the disk
-// inside the box and its walls); overlaps between disks are the engine's to
-// refuse, since it places them.
+// row is checked here: its format, its species, finite numbers, the disk
+// inside the box and its walls, and no two disks overlapping.
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -110,6 +110,53 @@ StoredState read_csv_state(const std::filesystem::path& path, const std::functio
   if (in.bad()) refuse(0, "cannot read the state file");
   if (!header) refuse(0, "empty: expected the header x,z,vx,vz,species and one row per disk");
   return out;
+}
+
+// The first pair of disks (i, j) that overlap by more than rounding, over
+// cells of the largest diameter sorted by cell (memory O(N), whatever the
+// box's size), with the minimum image along periodic sides.
+std::optional<std::pair<std::size_t, std::size_t>> first_overlap(const sim::GivenState& g, const Scene& scene) {
+  const std::size_t n = g.position.size();
+  const double cell = 2 * scene.largest_radius();
+  const auto cells_along = [&](double side) { return std::max<std::int64_t>(1, static_cast<std::int64_t>(side / cell)); };
+  const std::int64_t nx = cells_along(scene.width), nz = cells_along(scene.height);
+  const bool wrap_x = scene.boundary_x == sim::Boundary::Periodic, wrap_z = scene.boundary_z == sim::Boundary::Periodic;
+  const auto cell_of = [&](double v, double side, std::int64_t count) {
+    return std::clamp<std::int64_t>(static_cast<std::int64_t>(v / side * static_cast<double>(count)), 0, count - 1);
+  };
+  std::vector<std::pair<std::int64_t, std::size_t>> keyed(n);  // (cell, disk), sorted by cell
+  for (std::size_t i = 0; i < n; ++i)
+    keyed[i] = {cell_of(g.position[i][1], scene.height, nz) * nx + cell_of(g.position[i][0], scene.width, nx), i};
+  std::sort(keyed.begin(), keyed.end());
+  const auto radius = [&](std::size_t i) { return scene.species[static_cast<std::size_t>(g.species[i])].radius; };
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t cx = cell_of(g.position[i][0], scene.width, nx), cz = cell_of(g.position[i][1], scene.height, nz);
+    for (std::int64_t dz = -1; dz <= 1; ++dz)
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        std::int64_t x = cx + dx, z = cz + dz;
+        if (x < 0 || x >= nx) {
+          if (!wrap_x) continue;
+          x = (x + nx) % nx;
+        }
+        if (z < 0 || z >= nz) {
+          if (!wrap_z) continue;
+          z = (z + nz) % nz;
+        }
+        const std::int64_t key = z * nx + x;
+        for (auto it = std::lower_bound(keyed.begin(), keyed.end(), std::pair{key, std::size_t{0}});
+             it != keyed.end() && it->first == key; ++it) {
+          const std::size_t j = it->second;
+          if (j <= i) continue;
+          double ex = g.position[j][0] - g.position[i][0], ez = g.position[j][1] - g.position[i][1];
+          if (wrap_x) ex -= scene.width * std::round(ex / scene.width);
+          if (wrap_z) ez -= scene.height * std::round(ez / scene.height);
+          const double contact = radius(i) + radius(j);
+          // Touching is allowed, and so is an overlap of rounding (a frame of a run).
+          if (std::hypot(ex, ez) < contact * (1 - 1e-9)) return std::pair{i, j};
+        }
+      }
+  }
+  return std::nullopt;
 }
 
 bool is_hdf5(const std::filesystem::path& path) {
@@ -231,6 +278,12 @@ void read_initial(TableReader& top, toml::table& root, Scene& scene, const std::
     ++counts[static_cast<std::size_t>(to_scene[k])];
   }
   if (given.position.empty()) refuse(path.string(), "no disks: expected one row per disk");
+  if (const auto pair = first_overlap(given, scene)) {
+    const auto [i, j] = *pair;
+    refuse(where_row(std::max(i, j)), "the disk overlaps " + (stored.line.empty() ? "disk " + std::to_string(std::min(i, j))
+                                                                                     : "row " + std::to_string(std::min(i, j) + 1)) +
+                                          " (their centres closer than the sum of their radii)");
+  }
   // The counts from the state; a given count must match it. Written into
   // the tree, so the stored text carries them.
   toml::array& species = *root.get("species")->as_array();

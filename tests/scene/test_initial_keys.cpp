@@ -106,6 +106,12 @@ TEST(SceneInitialState, BadStatesNameTheFileAndRow) {
       {"x,z,vx,vz,species\n0.005,0.001,nan,0,small\n", state + ":2: row 1: expected finite numbers"},
       {"x,z,vx,vz,species\n0.005,0.001,0,inf,small\n", state + ":2: row 1: expected finite numbers"},
       {"x,z,vx,vz,species\n0.005,0.01,1e200,0,small\n", state + ":2: row 1: a speed of 1e+200 m/s, beyond what double precision"},
+      // Overlaps: the later row named, with the row it overlaps; across the periodic x edge too.
+      {"x,z,vx,vz,species\n0.005,0.001,0,0,small\n0.01,0.01,0,0,intruder\n0.0055,0.0015,0,0,small\n",
+       state + ":4: row 3: the disk overlaps row 1 (their centres closer than the sum of their radii)"},
+      {"x,z,vx,vz,species\n0.0003,0.001,0,0,small\n0.01,0.01,0,0,intruder\n0.0198,0.001,0,0,small\n",
+       state + ":4: row 3: the disk overlaps row 1"},
+      {"x,z,vx,vz,species\n0.005,0.003,0,0,small\n0.005,0.0054,0,0,intruder\n", state + ":3: row 2: the disk overlaps row 1"},
       {"x,z,vx,vz,species\n0.025,0.01,0,0,small\n", state + ":2: row 1: x = 0.025 is outside [0, 0.02) m"},
       {"x,z,vx,vz,species\n-0.001,0.01,0,0,small\n", state + ":2: row 1: x = -0.001 is outside [0, 0.02) m"},
       // Between walls the whole disk is inside: its centre at least a radius from each.
@@ -117,6 +123,9 @@ TEST(SceneInitialState, BadStatesNameTheFileAndRow) {
     const auto m = load_error(dir / "bed.toml");
     EXPECT_NE(m.find(c.expected), std::string::npos) << "got: " << m << "\nexpected: " << c.expected;
   }
+  // Touching disks are no overlap: centres exactly the sum of the radii apart.
+  write(dir / "state.csv", "x,z,vx,vz,species\n0.005,0.001,0,0,small\n0.006,0.001,0,0,small\n0.005,0.0035,0,0,intruder\n");
+  EXPECT_EQ(load_scene_file(dir / "bed.toml").physics.initial_state->position.size(), 3u);
   std::filesystem::remove(dir / "state.csv");
   const auto m = load_error(dir / "bed.toml");
   EXPECT_NE(m.find("bed.toml:15: initial.state: " + state + ": no such file"), std::string::npos) << m;

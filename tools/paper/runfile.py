@@ -265,7 +265,8 @@ def ensemble(runs, fold_gaps=False):
     return Ensemble(path=first.path, complete=all(r.complete for r in runs), format_version=first.format_version,
                     program_version=first.program_version, scene_text=first.scene_text, scene=first.scene,
                     box=first.box, species=first.species, particle_species=first.particle_species,
-                    reservoir_z=first.reservoir_z, reservoir_temperature=first.reservoir_temperature,
+                    particle_radius=first.particle_radius, particle_mass=first.particle_mass, walls=first.walls,
+                    gravity=first.gravity, reservoir_z=first.reservoir_z, reservoir_temperature=first.reservoir_temperature,
                     profiles=combined, series=first.series, stats=stats,
                     frame_times=np.concatenate([r.frame_times for r in runs]),
                     members=tuple(runs), folded=fold_gaps)
