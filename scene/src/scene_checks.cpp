@@ -2,6 +2,7 @@
 // the box, its numbers are representable, and what it records is within limits.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 #include "scene_tables.hpp"
@@ -56,6 +57,30 @@ void check_representable(TableReader& top, const Scene& scene) {
       hottest_table = from_own ? std::string("walls.") + side_names[k] : "walls";
       hottest_node = from_own ? own->get("temperature") : walls->get("temperature");
     }
+  // Gravity and moving walls: the speeds they give stay representable (a
+  // fall through the box, sqrt(2 |g| side); a wall's A 2 pi f), and a wall's
+  // phase 2 pi f t keeps its precision to the end of the run (f t at most
+  // 1e12 cycles: 1e-4 rad at double precision).
+  const double g = std::hypot(scene.gravity[0], scene.gravity[1]);
+  if (!(2 * g * side <= 1e200))
+    fail(top.table("gravity")->get("acceleration")->source(), top.source(), "gravity.acceleration",
+         "|g| = " + format_number(g) + " m/s^2 makes a disk falling through the box move at sqrt(2 |g| side) = " +
+             format_number(std::sqrt(2 * g * side)) + " m/s, beyond what double precision can track (1e100 m/s)");
+  for (std::size_t k = 0; k < sim::wall_sides; ++k) {
+    if (!scene.walls[k] || !scene.walls[k]->moving()) continue;
+    const auto& w = *scene.walls[k];
+    const toml::table* own = walls->get(side_names[k]) ? walls->get(side_names[k])->as_table() : nullptr;
+    const bool from_own = own && own->get("frequency");
+    const toml::node* node = from_own ? own->get("frequency") : walls->get("frequency");
+    const std::string key = (from_own ? std::string("walls.") + side_names[k] : std::string("walls")) + ".frequency";
+    const double cycles = w.frequency * scene.end_time();
+    if (!(cycles <= 1e12) || !(w.amplitude * 2 * std::numbers::pi * w.frequency <= 1e100))
+      fail(node->source(), top.source(), key,
+           format_number(w.frequency) + " Hz makes " + format_number(cycles) + " cycles by the end of the run (" +
+               format_number(scene.end_time()) + " s) and a wall speed of " +
+               format_number(w.amplitude * 2 * std::numbers::pi * w.frequency) +
+               " m/s: expected at most 1e12 cycles (the phase 2 pi f t keeps 1e-4 rad) and 1e100 m/s");
+  }
   for (std::size_t k = 0; k < scene.species.size(); ++k) {
     const auto& sp = scene.species[k];
     TableReader r(*species->get(k)->as_table(), "species[" + std::to_string(k) + "]", top.source());

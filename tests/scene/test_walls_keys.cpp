@@ -174,6 +174,10 @@ TEST(SceneWalls, Refusals) {
       // A thermal wall as hot as no double can track (its key named, from its own table or the default).
       {"[walls.bottom]\ntemperature = 1e250\n", {}, "bed.toml:13: walls.bottom.temperature: 1e+250 makes species small"},
       {"[walls]\ntemperature = 1e250\n", {}, "bed.toml:13: walls.temperature: 1e+250 makes species small"},
+      {"[gravity]\nacceleration = [0, -1e300]\n", {}, "bed.toml:13: gravity.acceleration: |g| = 1e+300 m/s^2 makes a disk falling"},
+      {"[walls.bottom]\namplitude = 1e-3\nfrequency = 1e13\n", {},
+       "bed.toml:14: walls.bottom.frequency: 1e+13 Hz makes 1e+13 cycles by the end of the run (1 s)"},
+      {"[walls]\namplitude = 1e-3\nfrequency = 1e13\n", {}, "bed.toml:14: walls.frequency: 1e+13 Hz makes"},
       // Strokes: 2 (A_bottom + A_top) may take at most half the height, 0.02 m.
       {"[walls.bottom]\namplitude = 6e-3\nfrequency = 5\n[walls.top]\namplitude = 5e-3\nfrequency = 5\n", {},
        "bed.toml:13: walls.bottom.amplitude: expected strokes 2A that leave at least half the box between the bottom and top "
