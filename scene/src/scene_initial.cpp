@@ -228,8 +228,10 @@ void read_initial(TableReader& top, toml::table& root, Scene& scene, const std::
   };
   StoredState stored;
   std::error_code error;
-  if (state->empty() || std::filesystem::is_directory(path, error) || !std::filesystem::exists(path, error))
-    refuse(path.string(), "no such file");
+  if (state->empty() || !std::filesystem::exists(path, error)) refuse(path.string(), "no such file");
+  // A device or a pipe (/dev/zero) would be read without end.
+  if (!std::filesystem::is_regular_file(path, error))
+    refuse(path.string(), "not a regular file (a folder, a device or a pipe): expected a CSV file or a run file");
   if (is_hdf5(path)) {
     if (!run_state_reader()) refuse(path.string(), "a run file, which this program cannot read states from");
     try {

@@ -127,6 +127,13 @@ TEST(SceneInitialState, BadStatesNameTheFileAndRow) {
   write(dir / "state.csv", "x,z,vx,vz,species\n0.005,0.001,0,0,small\n0.006,0.001,0,0,small\n0.005,0.0035,0,0,intruder\n");
   EXPECT_EQ(load_scene_file(dir / "bed.toml").physics.initial_state->position.size(), 3u);
   std::filesystem::remove(dir / "state.csv");
+  std::filesystem::create_directory(dir / "state.csv");
+  EXPECT_NE(load_error(dir / "bed.toml").find(state + ": not a regular file"), std::string::npos);
+  std::filesystem::remove(dir / "state.csv");
+  std::string from_device = bed;
+  from_device.replace(from_device.find("\"state.csv\""), 11, "\"/dev/zero\"");
+  write(dir / "device.toml", from_device);
+  EXPECT_NE(load_error(dir / "device.toml").find("initial.state: /dev/zero: not a regular file"), std::string::npos);
   const auto m = load_error(dir / "bed.toml");
   EXPECT_NE(m.find("bed.toml:15: initial.state: " + state + ": no such file"), std::string::npos) << m;
 }
