@@ -245,6 +245,9 @@ void read_initial(TableReader& top, toml::table& root, Scene& scene, const std::
       refuse(path.string() + (line ? ":" + std::to_string(line) : ""), message);
     });
   }
+  if (stored.state.velocity.size() != stored.state.position.size() ||
+      stored.state.species.size() != stored.state.position.size())
+    refuse(path.string(), "positions, velocities and species of different lengths");
   const auto where_row = [&](std::size_t i) {
     return i < stored.line.size() ? path.string() + ":" + std::to_string(stored.line[i]) + ": row " + std::to_string(i + 1)
                                   : path.string() + ": disk " + std::to_string(i);
