@@ -11,7 +11,7 @@ namespace granmovie {
 
 struct Frame {
   double time = 0;                                  // s, simulated time
-  std::array<double, 2> box{0, 0};                  // width, height (m); periodic in x and z
+  std::array<double, 2> box{0, 0};                  // width, height (m); periodic but along walled sides (walls)
   std::vector<std::array<double, 2>> position;      // m; x, z in [0, width) x [0, height)
   std::vector<std::array<double, 2>> velocity;      // m/s; empty, or one per disk
   std::vector<std::int32_t> species;                // per disk: an index into species_radius
