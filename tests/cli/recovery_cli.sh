@@ -216,6 +216,30 @@ if command -v mpirun >/dev/null; then
   for r in $ranks; do kill -TERM "$r" 2>/dev/null; done
   wait $pid; code=$?
   [ $code -eq 143 ] || fail "a SIGTERM'd sweep under mpirun exited $code: $(cat "$work/mpi.txt")"
+
+  # mpirun itself, given the SIGTERM, exits 1: assets/sweeps/mpirun-sweep.sh passes the signal
+  # on to it, waits for the ranks to stop, and exits 143; the stopped sweep then resumes.
+  script="$src/assets/sweeps/mpirun-sweep.sh"
+  PATH="$1:$PATH" timeout -k 5 120 "$script" "$work/long-sweep.toml" "$work/mpi-script" 3 > "$work/mpi-script.txt" 2>&1 &
+  pid=$!
+  for _ in $(seq 400); do
+    job=$(pgrep -P $pid | head -n 1)
+    [ -n "$job" ] && [ -e "$work/mpi-script/runs/p0-s1/log.txt" ] && break
+    sleep 0.05
+  done
+  [ -n "$job" ] || fail "mpirun-sweep.sh did not start"
+  launcher=$(pgrep -P "$job" -x mpirun)
+  [ -n "$launcher" ] || fail "mpirun-sweep.sh started no mpirun"
+  sleep 0.5
+  kill -TERM "$job"
+  wait $pid; code=$?
+  [ $code -eq 143 ] || fail "mpirun-sweep.sh, SIGTERM'd, exited $code: $(cat "$work/mpi-script.txt")"
+  ! kill -0 "$launcher" 2>/dev/null || fail "mpirun-sweep.sh ended before its mpirun"
+  [ ! -e "$work/mpi-script/sweep.h5" ] || fail "a stopped sweep wrote sweep.h5"
+  PATH="$1:$PATH" timeout -k 5 120 "$script" "$work/long-sweep.toml" "$work/mpi-script" 3 > "$work/mpi-script.txt" 2>&1 ||
+    fail "the resumed sweep under mpirun-sweep.sh exited $?: $(cat "$work/mpi-script.txt")"
+  $py -c 'import sys, h5py; assert h5py.File(sys.argv[1], "r").attrs["complete"] == 1' "$work/mpi-script/sweep.h5" ||
+    fail "the resumed sweep under mpirun-sweep.sh is not complete"
 fi
 
 # --- 6. a sweep of 10^6 runs starts within seconds, in bounded memory -----------------------
