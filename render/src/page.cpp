@@ -113,8 +113,9 @@ void draw_curve(Image& image, const Rect& clip, const std::vector<std::array<dou
   const int top = std::max(clip.y, 0), bottom = std::min(clip.y + clip.height, image.height);
   if (left >= right || top >= bottom) return;
   for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    const auto [x0, y0] = points[k];
-    const auto [x1, y1] = points[k + 1];
+    // Plain names, not structured bindings: clang before 16 cannot capture those in a lambda.
+    const double x0 = points[k][0], y0 = points[k][1];
+    const double x1 = points[k + 1][0], y1 = points[k + 1][1];
     if (!std::isfinite(x0) || !std::isfinite(x1) || !(y1 > y0)) continue;
     const auto x_at = [&](double y) { return x0 + (x1 - x0) * std::clamp((y - y0) / (y1 - y0), 0.0, 1.0); };
     int row = std::max(static_cast<int>(std::ceil(y0 - 0.5)), top);
