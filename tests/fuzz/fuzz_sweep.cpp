@@ -10,7 +10,9 @@
 // hang; or a sweep accepted although it breaks what parse_sweep promises:
 // more than max_sweep_runs runs, no seeds, an empty axis, seeds given twice,
 // two runs with one folder name, a run's overrides without its seed.
-// Scenes outside the scratch folder (absolute paths, "..") are never loaded:
+// Scenes outside the scratch folder (absolute paths, "..") are never loaded,
+// nor a sweep that names an initial state (an initial.state key in [axes] or
+// [set]: loading its scenes would read that file, which may be any path):
 // the harness reads no file it did not write.
 
 #include <cstdint>
@@ -80,6 +82,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::filesystem::path scene = sweep.point_scene(p).lexically_normal();
     if (scene.parent_path() != folder || scene.filename().empty() || scene.filename() == "..") return 0;
   }
+  const std::string state_key = "initial.state";
+  for (const auto& axis : sweep.axes)
+    if (axis.key == state_key) return 0;
+  for (const auto& word : sweep.set)
+    if (word.rfind(state_key + "=", 0) == 0) return 0;
   try {
     const auto scenes = scene::check_sweep_scenes(sweep);
     if (scenes.size() != sweep.points()) finding("check_sweep_scenes returns a scene count other than the points'");
