@@ -73,9 +73,16 @@ def thermal_floor(run):
     bins = len(z)
     quarter = bins // 4
     bottom, top = rho[1:quarter + 1].mean(), rho[-quarter:].mean()
-    lower = slice(1, bins // 2)
-    weights = 1 / np.maximum(err[lower] / np.maximum(rho[lower], 1e-12), 1e-6) ** 2
-    coeffs, cov = np.polyfit(z[lower], np.log(np.maximum(rho[lower], 1e-12)), 1, w=np.sqrt(weights), cov=True)
+    # The fit of ln(rho) takes the bins of the lower half that hold disks: an
+    # empty bin has neither a logarithm nor an error (its zero error would
+    # otherwise weigh it without bound). The weight of ln(rho) is rho / error.
+    lower = np.zeros(bins, dtype=bool)
+    lower[1:bins // 2] = True
+    lower &= (rho > 0) & (err > 0)
+    if lower.sum() < 3:
+        return (f"bottom/top quarter density {bottom / max(top, 1e-12):.1f}; too few occupied bins in the lower half to fit",
+                False, f"on a thermal floor under gravity the density falls with height (more than {DROP:g}× from the bottom to the top quarter)")
+    coeffs, cov = np.polyfit(z[lower], np.log(rho[lower]), 1, w=rho[lower] / err[lower], cov=True)
     slope, slope_error = coeffs[0], np.sqrt(cov[0, 0])
     measured = (f"bottom/top quarter density {bottom / max(top, 1e-12):.1f}; "
                 f"d ln(rho)/dz = {slope:.1f} ± {slope_error:.1f} /m over the lower half")
