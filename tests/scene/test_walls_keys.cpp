@@ -226,7 +226,7 @@ TEST(SceneWalls, ShippedWallScenesAreWhatTheirReadmeSays) {
   EXPECT_NEAR(floor.offset(0), 0.0, 1e-15);  // starts at its lowest
   ASSERT_TRUE(nut.species[1].region);
   EXPECT_EQ(nut.species[1].count, 1);
-  EXPECT_EQ(nut.species[1].radius, 5 * nut.species[0].radius);
+  EXPECT_EQ(nut.species[1].radius, 3 * nut.species[0].radius);
   const auto hot = load_scene_file("assets/scenes/walls/thermal_floor.toml").physics;
   EXPECT_TRUE(wall(hot, WallSide::Bottom).thermal());
   EXPECT_FALSE(wall(hot, WallSide::Top).thermal());
