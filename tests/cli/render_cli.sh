@@ -25,6 +25,13 @@ echo "$msg" | grep -q "none.png: cannot open" || fail "message: $msg"
 msg=$("$bin" render "$work/run/run.h5" --frame 99 -o "$work/x.png" 2>&1); [ $? -eq 2 ] || fail "bad frame should exit 2"
 "$bin" figure "$work/run/run.h5" "$work/run/run.h5" -o "$work/fig.png" --labels a b || fail "figure"
 [ -f "$work/fig.png" ] || fail "no figure"
+# A square box first and one twice as tall: the row is as tall as the tall panel, whichever
+# comes first, and the two orders give images of one size.
+"$bin" run "$scene" -o "$work/tall" --quiet --set box.height=0.04 --set run.duration=0.05 || fail "run (tall box)"
+"$bin" figure "$work/run/run.h5" "$work/tall/run.h5" -o "$work/mixed1.png" --size 64 || fail "figure of mixed shapes"
+"$bin" figure "$work/tall/run.h5" "$work/run/run.h5" -o "$work/mixed2.png" --size 64 || fail "figure of mixed shapes"
+h1=$(file "$work/mixed1.png" | sed -E 's/.* x ([0-9]+),.*/\1/'); h2=$(file "$work/mixed2.png" | sed -E 's/.* x ([0-9]+),.*/\1/')
+[ "$h1" = "$h2" ] && [ "$h1" -ge 128 ] || fail "figure of a square and a tall box: heights $h1 and $h2 (expected equal, >= 128)"
 "$bin" profiles "$work/run/run.h5" "$work/run/run.h5" -o "$work/prof.png" --csv "$work/prof.csv" --labels a b || fail "profiles"
 [ -s "$work/prof.png" ] || fail "no profile plot"
 [ "$(wc -l < "$work/prof.csv")" -eq $((1 + 2 * 2 * 20)) ] || fail "profile table rows: $(wc -l < "$work/prof.csv")"

@@ -30,17 +30,29 @@ void write_snapshot(render::Renderer& renderer, const Frame& frame, const render
 render::Image labelled_grid(const std::vector<render::Image>& panels, const std::vector<std::string>& labels,
                             int columns) {
   if (panels.empty()) return {};
-  const int w = panels.front().width, h = panels.front().height;
+  // Panels of boxes of other shapes differ in height (a tall bed beside a
+  // square box): every column is as wide as the widest panel, every row as
+  // tall as its tallest, and each panel sits centred under its label at the
+  // top of its cell. Panels of one size tile exactly as they always did.
   const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
+  int w = 0;
+  std::vector<int> row_h(static_cast<std::size_t>(rows), 0);
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    w = std::max(w, panels[k].width);
+    auto& h = row_h[k / static_cast<std::size_t>(columns)];
+    h = std::max(h, panels[k].height);
+  }
   const int font_size = std::max(12, w / 20);
   const render::Font font(render::default_font_path(), font_size);
   const int label_h = font.line_height() + font_size / 3, gap = std::max(4, w / 40);
-  render::Image out(columns * w + (columns + 1) * gap, rows * (h + label_h) + (rows + 1) * gap);
+  std::vector<int> row_y(static_cast<std::size_t>(rows), gap);
+  for (std::size_t r = 1; r < row_y.size(); ++r) row_y[r] = row_y[r - 1] + row_h[r - 1] + label_h + gap;
+  render::Image out(columns * w + (columns + 1) * gap, row_y.back() + row_h.back() + label_h + gap);
   for (std::size_t k = 0; k < panels.size(); ++k) {
-    const int col = static_cast<int>(k) % columns, row = static_cast<int>(k) / columns;
-    const int x = gap + col * (w + gap), y = gap + row * (h + label_h + gap);
+    const int col = static_cast<int>(k) % columns;
+    const int x = gap + col * (w + gap), y = row_y[k / static_cast<std::size_t>(columns)];
     if (k < labels.size()) font.draw(out, x + (w - font.text_width(labels[k])) / 2, y, labels[k], {0, 0, 0});
-    render::blit(out, panels[k], x, y + label_h);
+    render::blit(out, panels[k], x + (w - panels[k].width) / 2, y + label_h);
   }
   return out;
 }
