@@ -4,7 +4,8 @@
 // energy (and an inelastic wall's work is the energy lost), a disk under
 // gravity flies on its parabola and bounces on a floor as the closed form
 // says, and E_kin + E_pot stays constant in an elastic gas under gravity;
-// thermal walls bring a gas to their temperature; a settling bed collapses
+// thermal walls bring a gas to their temperature, and over a thermal floor a
+// dilute gas under gravity follows the barometric law; a settling bed collapses
 // without tc and rests with it.
 #include <gtest/gtest.h>
 
@@ -250,6 +251,46 @@ TEST(ThermalWalls, BringAnElasticGasToTheirTemperature) {
   const auto& work = simulation.series().wall_work;
   EXPECT_GT(work[4 * 159 + 0] + work[4 * 159 + 1], 0.0);
   EXPECT_EQ(work[4 * 159 + 2], 0.0);  // no side walls
+}
+
+TEST(ThermalWalls, ADiluteElasticGasOverAThermalFloorFollowsTheBarometricLaw) {
+  // Elastic disks (area fraction 0.002, nearly ideal) over a thermal floor at
+  // T = 2 under gravity g = 8 m/s^2, an elastic ceiling at 1 m: in
+  // equilibrium the gas is isothermal at the floor's temperature and the
+  // heights above contact, h = z - a, follow the barometric law, an
+  // exponential of rate lambda = m g / T = 4 /m truncated at L = 1 - 2a, whose
+  // mean is 1/lambda - L / (exp(lambda L) - 1). Both checked over 400 frames
+  // after a 20 s warm-up, within 4 standard errors (blocks of 50 frames) and 2 %.
+  sim::Scene s = test::monodisperse(100, 0.002, 1.0, 31);
+  s.initial_temperature = 0.5;
+  test::close_with_walls(s, false, true);
+  test::wall(s, sim::WallSide::Bottom) = sim::WallSpec{1.0, 0, 0, 0, 2.0};
+  s.gravity = {0, -8.0};
+  s.warmup = 20.0;
+  s.duration = 200.0;
+  s.frame_interval = 0.5;
+  const double a = s.species[0].radius, length = 1.0 - 2 * a, lambda = 1.0 * 8.0 / 2.0;
+  std::vector<double> height, temperature;
+  sim::Simulation simulation(s);
+  simulation.run(test::on_frame([&](const Frame& f) {
+    if (f.time <= s.warmup) return;
+    double h = 0, e = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      h += f.position[i][1] - a;
+      e += 0.5 * (f.velocity[i][0] * f.velocity[i][0] + f.velocity[i][1] * f.velocity[i][1]);  // mass 1
+    }
+    height.push_back(h / static_cast<double>(f.size()));
+    temperature.push_back(e / static_cast<double>(f.size()));
+  }));
+  ASSERT_EQ(height.size(), 400u);
+  const double barometric = 1 / lambda - length / std::expm1(lambda * length);
+  const test::Estimate h = test::block_estimate(height, 8), t = test::block_estimate(temperature, 8);
+  RecordProperty("mean height", std::to_string(h.mean) + " +- " + std::to_string(h.error) + " (barometric " +
+                                    std::to_string(barometric) + ")");
+  EXPECT_NEAR(h.mean, barometric, 4 * h.error);
+  EXPECT_NEAR(h.mean, barometric, 0.02 * barometric);
+  EXPECT_NEAR(t.mean, 2.0, 4 * t.error);
+  EXPECT_NEAR(t.mean, 2.0, 0.04);
 }
 
 TEST(VibratingWalls, ElasticGasOnAShakenFloorStaysInsideAndGainsEnergy) {
