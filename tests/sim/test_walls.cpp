@@ -254,14 +254,16 @@ TEST(ThermalWalls, BringAnElasticGasToTheirTemperature) {
 }
 
 TEST(ThermalWalls, ADiluteElasticGasOverAThermalFloorFollowsTheBarometricLaw) {
-  // Elastic disks (area fraction 0.002, nearly ideal) over a thermal floor at
+  // Elastic disks (area fraction 0.0005, nearly ideal) over a thermal floor at
   // T = 2 under gravity g = 8 m/s^2, an elastic ceiling at 1 m: in
   // equilibrium the gas is isothermal at the floor's temperature and the
   // heights above contact, h = z - a, follow the barometric law, an
   // exponential of rate lambda = m g / T = 4 /m truncated at L = 1 - 2a, whose
   // mean is 1/lambda - L / (exp(lambda L) - 1). Both checked over 400 frames
   // after a 20 s warm-up, within 4 standard errors (blocks of 50 frames) and 2 %.
-  sim::Scene s = test::monodisperse(100, 0.002, 1.0, 31);
+  // (At area fraction 0.002 the disks' own volume lifts the mean by about 1 %,
+  // 3.5 standard errors: the gas is made dilute enough for the ideal law.)
+  sim::Scene s = test::monodisperse(100, 0.0005, 1.0, 31);
   s.initial_temperature = 0.5;
   test::close_with_walls(s, false, true);
   test::wall(s, sim::WallSide::Bottom) = sim::WallSpec{1.0, 0, 0, 0, 2.0};
