@@ -32,14 +32,7 @@ struct ProfilesOptions {
 // Written as NAME.partial.csv, made new, and renamed when complete.
 int write_csv(const ProfilesOptions& o) {
   const auto target = files::output_target(o.csv), partial = files::partial_name(target);
-  struct RemoveUnlessRenamed {
-    const std::filesystem::path& path;
-    bool renamed = false;
-    ~RemoveUnlessRenamed() {
-      std::error_code ignored;
-      if (!renamed) std::filesystem::remove(path, ignored);
-    }
-  } cleanup{partial};
+  files::RemoveUnlessRenamed cleanup(partial);
   std::string out = "run,species,z_m,Z,density,density_error,temperature,temperature_error\n";
   for (const auto& path : o.runs) {
     io::RunReader run(path);
@@ -66,7 +59,7 @@ int write_csv(const ProfilesOptions& o) {
   if (const int error = fd.close(); error != 0)
     throw UsageError("writing " + partial.string() + " failed: " + std::strerror(error));
   files::move_into_place(partial, target);
-  cleanup.renamed = true;
+  cleanup.renamed();
   return 0;
 }
 
@@ -77,14 +70,7 @@ int plot(const ProfilesOptions& o) {
   const std::filesystem::path script = render::data_file("python/plot_profiles.py");
   const auto target = files::output_target(o.plot), partial = files::partial_name(target);
   files::create_new_file(partial);
-  struct RemoveUnlessRenamed {
-    const std::filesystem::path& path;
-    bool renamed = false;
-    ~RemoveUnlessRenamed() {
-      std::error_code ignored;
-      if (!renamed) std::filesystem::remove(path, ignored);
-    }
-  } cleanup{partial};
+  files::RemoveUnlessRenamed cleanup(partial);
   std::vector<std::string> args{"/usr/bin/python3", script.string(), partial.string()};
   args.insert(args.end(), o.runs.begin(), o.runs.end());
   if (!o.labels.empty()) {
@@ -107,7 +93,7 @@ int plot(const ProfilesOptions& o) {
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw UsageError("plotting failed (python3-matplotlib and python3-h5py are needed)");
   files::move_into_place(partial, target);
-  cleanup.renamed = true;
+  cleanup.renamed();
   return 0;
 }
 

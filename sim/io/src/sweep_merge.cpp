@@ -157,14 +157,7 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
   partial += ".partial";
   // A merge that cannot be finished (a full disk, a file size limit) leaves
   // no part of itself behind.
-  struct RemoveUnlessRenamed {
-    const std::filesystem::path& path;
-    bool renamed = false;
-    ~RemoveUnlessRenamed() {
-      std::error_code ignored;
-      if (!renamed) std::filesystem::remove(path, ignored);
-    }
-  } cleanup{partial};
+  files::RemoveUnlessRenamed cleanup(partial);
   {
     Handle file = create_file(partial, "granmovie-sweep", sweep_format_version, context);
     write_attribute(file, "sweep", sweep.text, context);
@@ -219,7 +212,7 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
   } catch (const files::FileError& e) {
     throw IoError(context + ": " + e.what());
   }
-  cleanup.renamed = true;
+  cleanup.renamed();
   merge.written = out;
   return merge;
 }

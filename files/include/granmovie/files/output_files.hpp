@@ -25,6 +25,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <utility>
 #include <vector>
 
 namespace granmovie::files {
@@ -117,5 +119,24 @@ std::filesystem::path partial_name(const std::filesystem::path& target);
 void move_into_place(const std::filesystem::path& temporary, const std::filesystem::path& target, bool durable = false);
 // fsync(2) of a file (by name, opened read-only without following a link).
 void sync_to_disk(const std::filesystem::path& path);
+
+// A partial file's name, removed by the destructor unless renamed() was
+// called: a write that fails half way (a full disk, an exception) leaves no
+// part of itself behind.
+class RemoveUnlessRenamed {
+ public:
+  explicit RemoveUnlessRenamed(std::filesystem::path path) : path_(std::move(path)) {}
+  RemoveUnlessRenamed(const RemoveUnlessRenamed&) = delete;
+  RemoveUnlessRenamed& operator=(const RemoveUnlessRenamed&) = delete;
+  ~RemoveUnlessRenamed() {
+    std::error_code ignored;
+    if (!renamed_) std::filesystem::remove(path_, ignored);
+  }
+  void renamed() { renamed_ = true; }
+
+ private:
+  std::filesystem::path path_;
+  bool renamed_ = false;
+};
 
 }  // namespace granmovie::files
