@@ -81,12 +81,29 @@ GRANMOVIE_AVX2 __m256d nearest4(__m256d d, __m256d length, __m256d half) {
 GRANMOVIE_AVX2 __m256d pairs4(const double* p0, const double* p2) {
   return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(p0)), _mm_load_pd(p2), 1);
 }
+// contact_time's arithmetic, in its order, for four pairs at once: from the
+// separations (drx, drz), the relative velocities (dvx, dvz) and the sums of
+// the radii; `never` for pairs that recede or miss, 0 for overlapping pairs
+// that approach. Shared by both kernels below.
+GRANMOVIE_AVX2 __m256d contact_time4(__m256d drx, __m256d drz, __m256d dvx, __m256d dvz, __m256d sigma) {
+  const __m256d zero = _mm256_setzero_pd(), none = _mm256_set1_pd(never);
+  const __m256d b = _mm256_add_pd(_mm256_mul_pd(drx, dvx), _mm256_mul_pd(drz, dvz));
+  const __m256d gap = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(drx, drx), _mm256_mul_pd(drz, drz)),
+                                    _mm256_mul_pd(sigma, sigma));
+  const __m256d dv2 = _mm256_add_pd(_mm256_mul_pd(dvx, dvx), _mm256_mul_pd(dvz, dvz));
+  const __m256d disc = _mm256_sub_pd(_mm256_mul_pd(b, b), _mm256_mul_pd(dv2, gap));
+  const __m256d time =
+      _mm256_div_pd(gap, _mm256_add_pd(_mm256_sub_pd(zero, b), _mm256_sqrt_pd(_mm256_max_pd(disc, zero))));
+  const __m256d approaching = _mm256_cmp_pd(b, zero, _CMP_LT_OQ), apart = _mm256_cmp_pd(gap, zero, _CMP_GT_OQ);
+  const __m256d hit = _mm256_blendv_pd(none, time, _mm256_cmp_pd(disc, zero, _CMP_GT_OQ));
+  return _mm256_blendv_pd(none, _mm256_blendv_pd(zero, hit, apart), approaching);
+}
 #undef GRANMOVIE_AVX2
 
 __attribute__((target("avx2"))) std::size_t contact_times_avx2(const Kinematics& a, const Kinematics* kin,
                                                                  std::span<const std::int32_t> candidates, double now,
                                                                  const PeriodicBox& box, double* times) {
-  const __m256d now4 = _mm256_set1_pd(now), zero = _mm256_setzero_pd(), none = _mm256_set1_pd(never);
+  const __m256d now4 = _mm256_set1_pd(now);
   const __m256d ax = _mm256_set1_pd(a.r.x()), az = _mm256_set1_pd(a.r.y());
   const __m256d avx = _mm256_set1_pd(a.v.x()), avz = _mm256_set1_pd(a.v.y()), ar = _mm256_set1_pd(a.radius);
   const __m256d w = _mm256_set1_pd(box.width), h = _mm256_set1_pd(box.height);
@@ -107,16 +124,7 @@ __attribute__((target("avx2"))) std::size_t contact_times_avx2(const Kinematics&
     const __m256d drx = nearest4(_mm256_sub_pd(ax, rx), w, half_w), drz = nearest4(_mm256_sub_pd(az, rz), h, half_h);
     const __m256d dvx = _mm256_sub_pd(avx, vx), dvz = _mm256_sub_pd(avz, vz);
     const __m256d sigma = _mm256_add_pd(ar, _mm256_unpackhi_pd(t02, t13));
-    const __m256d b = _mm256_add_pd(_mm256_mul_pd(drx, dvx), _mm256_mul_pd(drz, dvz));
-    const __m256d gap = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(drx, drx), _mm256_mul_pd(drz, drz)),
-                                      _mm256_mul_pd(sigma, sigma));
-    const __m256d dv2 = _mm256_add_pd(_mm256_mul_pd(dvx, dvx), _mm256_mul_pd(dvz, dvz));
-    const __m256d disc = _mm256_sub_pd(_mm256_mul_pd(b, b), _mm256_mul_pd(dv2, gap));
-    const __m256d time =
-        _mm256_div_pd(gap, _mm256_add_pd(_mm256_sub_pd(zero, b), _mm256_sqrt_pd(_mm256_max_pd(disc, zero))));
-    const __m256d approaching = _mm256_cmp_pd(b, zero, _CMP_LT_OQ), apart = _mm256_cmp_pd(gap, zero, _CMP_GT_OQ);
-    const __m256d hit = _mm256_blendv_pd(none, time, _mm256_cmp_pd(disc, zero, _CMP_GT_OQ));
-    _mm256_storeu_pd(times + k, _mm256_blendv_pd(none, _mm256_blendv_pd(zero, hit, apart), approaching));
+    _mm256_storeu_pd(times + k, contact_time4(drx, drz, dvx, dvz, sigma));
   }
   return k;
 }
@@ -128,7 +136,7 @@ __attribute__((target("avx2"))) std::size_t contact_times_avx2(const Kinematics&
 __attribute__((target("avx2"))) std::size_t contact_times_avx2_under_gravity(
     const Kinematics& a, const Kinematics* kin, std::span<const std::int32_t> candidates, double now,
     const PeriodicBox& box, const Eigen::Vector2d& g, double* times) {
-  const __m256d now4 = _mm256_set1_pd(now), zero = _mm256_setzero_pd(), none = _mm256_set1_pd(never);
+  const __m256d now4 = _mm256_set1_pd(now);
   const __m256d half = _mm256_set1_pd(0.5), gx = _mm256_set1_pd(g.x()), gz = _mm256_set1_pd(g.y());
   const __m256d ax = _mm256_set1_pd(a.r.x()), az = _mm256_set1_pd(a.r.y());
   const __m256d avx = _mm256_set1_pd(a.v.x()), avz = _mm256_set1_pd(a.v.y()), ar = _mm256_set1_pd(a.radius);
@@ -154,16 +162,7 @@ __attribute__((target("avx2"))) std::size_t contact_times_avx2_under_gravity(
     const __m256d drx = nearest4(_mm256_sub_pd(ax, rx), w, half_w), drz = nearest4(_mm256_sub_pd(az, rz), h, half_h);
     const __m256d dvx = _mm256_sub_pd(avx, vx_now), dvz = _mm256_sub_pd(avz, vz_now);
     const __m256d sigma = _mm256_add_pd(ar, _mm256_unpackhi_pd(t02, t13));
-    const __m256d b = _mm256_add_pd(_mm256_mul_pd(drx, dvx), _mm256_mul_pd(drz, dvz));
-    const __m256d gap = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(drx, drx), _mm256_mul_pd(drz, drz)),
-                                      _mm256_mul_pd(sigma, sigma));
-    const __m256d dv2 = _mm256_add_pd(_mm256_mul_pd(dvx, dvx), _mm256_mul_pd(dvz, dvz));
-    const __m256d disc = _mm256_sub_pd(_mm256_mul_pd(b, b), _mm256_mul_pd(dv2, gap));
-    const __m256d time =
-        _mm256_div_pd(gap, _mm256_add_pd(_mm256_sub_pd(zero, b), _mm256_sqrt_pd(_mm256_max_pd(disc, zero))));
-    const __m256d approaching = _mm256_cmp_pd(b, zero, _CMP_LT_OQ), apart = _mm256_cmp_pd(gap, zero, _CMP_GT_OQ);
-    const __m256d hit = _mm256_blendv_pd(none, time, _mm256_cmp_pd(disc, zero, _CMP_GT_OQ));
-    _mm256_storeu_pd(times + k, _mm256_blendv_pd(none, _mm256_blendv_pd(zero, hit, apart), approaching));
+    _mm256_storeu_pd(times + k, contact_time4(drx, drz, dvx, dvz, sigma));
   }
   return k;
 }
