@@ -54,6 +54,8 @@ add_subdirectory(render)
 # The scene files compose the physics (sim) with the looks (render): above both.
 add_subdirectory(scene)
 add_subdirectory(tools)
+# The Python module, when pybind11 is found (python/CMakeLists.txt).
+add_subdirectory(python)
 
 include(cmake/granmovie_install.cmake)
 include(cmake/granmovie_package.cmake)

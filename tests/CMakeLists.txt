@@ -104,3 +104,8 @@ add_test(NAME bench.tradeoffs
           ${PROJECT_SOURCE_DIR}/tools/bench/tradeoffs -o @TMP@/tradeoffs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench.tradeoffs PROPERTIES LABELS "bench;long" TIMEOUT 3600 RUN_SERIAL TRUE)
+
+# The Python module (python/), when it is built.
+if(GRANMOVIE_PYTHON_MODULE)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/python/tests ${PROJECT_BINARY_DIR}/python/tests)
+endif()

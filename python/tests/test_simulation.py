@@ -1,0 +1,173 @@
+"""gm.Simulation: bit for bit the frames of `granmovie run`; times, counters, the GIL."""
+import re
+import threading
+import time
+
+import h5py
+import numpy as np
+import pytest
+
+import granmovie as gm
+from conftest import PAPER, SMALL
+
+
+def stored_frame(path, k):
+    """Frame k of a run file read with h5py (an independent reader): time, position, velocity."""
+    with h5py.File(path, "r") as f:
+        return float(f["frames/time"][k]), f["frames/position"][k], f["frames/velocity"][k]
+
+
+def assert_same_bits(frame, path, k):
+    t, position, velocity = stored_frame(path, k)
+    assert frame.time == t
+    assert frame.position.tobytes() == np.ascontiguousarray(position, dtype=np.float64).tobytes()
+    assert frame.velocity.tobytes() == np.ascontiguousarray(velocity, dtype=np.float64).tobytes()
+
+
+def test_frames_are_those_of_granmovie_run(small_run):
+    scene_path, run_path = small_run
+    sim = gm.Simulation(gm.Scene.load(scene_path))
+    with h5py.File(run_path, "r") as f:
+        times = f["frames/time"][:]
+        species = f["particles/species"][:]
+    assert len(times) == 11
+    for k in (0, 1, 4, len(times) - 1):
+        sim.run(until=float(times[k]))
+        fr = sim.frame()
+        assert_same_bits(fr, run_path, k)
+        assert np.array_equal(fr.species, species)
+    with h5py.File(run_path, "r") as f:
+        assert sim.collisions == int(f["stats"].attrs["collisions"])
+
+
+def test_paper_gas_frames_bit_for_bit(paper_run):
+    overrides, run_path = paper_run
+    sc = gm.Scene.load(PAPER, set=overrides)
+    sim = gm.Simulation(sc)
+    # The times as a user writes them (0.1 + 2 * 0.05 is 0.2 within rounding: snapped to the frame).
+    sim.run(until=0.2)
+    assert_same_bits(sim.frame(), run_path, 2)
+    sim.run()
+    assert sim.time == sc.end_time
+    assert_same_bits(sim.frame(), run_path, -1)
+
+
+def test_stopping_at_other_times_changes_nothing(small_run):
+    scene_path, run_path = small_run
+    sc = gm.Scene.load(scene_path)
+    sim = gm.Simulation(sc)
+    for t in np.linspace(0.001, 0.13, 17):  # pauses between frames, not at them
+        sim.run(until=float(t))
+        assert sim.time == pytest.approx(t, abs=1e-12)
+    sim.run(until=0.15)
+    assert_same_bits(sim.frame(), run_path, 5)
+
+
+def test_frame_arrays(small_run):
+    sc = gm.Scene.load(small_run[0])
+    sim = gm.Simulation(sc)
+    fr = sim.frame()
+    n = sc.particles
+    assert len(fr) == n == len(sim) == 330
+    assert fr.position.shape == (n, 2) and fr.position.dtype == np.float64
+    assert fr.velocity.shape == (n, 2) and fr.velocity.dtype == np.float64
+    assert fr.species.shape == (n,) and fr.species.dtype == np.int32
+    assert fr.radius.shape == (n,)
+    assert np.array_equal(fr.radius, np.where(fr.species == 0, 2.5e-4, 5e-4))
+    assert tuple(fr.box) == (0.02, 0.02) == tuple(sc.box)
+    assert np.array_equal(fr.reservoir_z, [0.004, 0.014])
+    assert fr.scene is sc
+    # Views of the frame's own vectors, not copies: the same memory each time, read-only.
+    assert np.shares_memory(fr.position, fr.position)
+    assert not fr.position.flags.writeable
+    with pytest.raises(ValueError):
+        fr.position[0, 0] = 1.0
+    position = fr.position
+    del fr
+    assert position.shape == (n, 2) and np.isfinite(position).all()  # the array keeps its frame alive
+    assert ((position >= 0) & (position < 0.02)).all()
+
+
+def test_time_counters_and_end(small_run):
+    sc = gm.Scene.load(small_run[0])
+    sim = gm.Simulation(sc)
+    assert sim.time == 0 and sim.collisions == 0
+    sim.run(until=0.1)
+    assert sim.time == 0.1
+    c = sim.collisions
+    assert c > 0 and sim.stats["collisions"] == c and sim.stats["events"] > c
+    with pytest.raises(ValueError, match="ends at"):
+        sim.run(until=sc.end_time + 1)
+    sim.run()
+    assert sim.time == sc.end_time and sim.collisions > c
+    assert sim.profiles.density.shape == (2, 20)
+    assert len(sim.series.time) == 11
+    sim.run(until=0.05)  # the past: nothing to do
+    assert sim.time == sc.end_time
+
+
+def test_elastic_gas_keeps_its_energy():
+    # No reservoirs, r = 1: the kinetic energy is conserved (to rounding) and equals sum m v^2 / 2 of the frame.
+    text = re.sub(r"\[\[reservoir\]\]\nz = [^\n]*\ntemperature = [^\n]*\n", "", SMALL.read_text())
+    assert "[[reservoir]]" not in text
+    sc = gm.Scene.parse(text, set=["collisions.restitution=1"])
+    sim = gm.Simulation(sc)
+    e0 = sim.kinetic_energy
+    sim.run(until=0.2)
+    fr = sim.frame()
+    assert sim.collisions > 1000
+    assert sim.kinetic_energy == pytest.approx(e0, rel=1e-9)
+    mass = fr.species_mass[fr.species]
+    assert 0.5 * np.sum(mass * np.sum(fr.velocity**2, axis=1)) == pytest.approx(e0, rel=1e-9)
+
+
+def test_python_threads_run_while_it_simulates():
+    sim = gm.Simulation(gm.Scene.load(PAPER, set=["run.warmup=0", "run.duration=100"]))
+    ticks = 0
+    done = threading.Event()
+
+    def count():
+        nonlocal ticks
+        while not done.is_set():
+            ticks += 1
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    start = time.monotonic()
+    sim.run(until=0.3)  # about a second of wall time
+    elapsed = time.monotonic() - start
+    done.set()
+    thread.join()
+    assert elapsed > 0.2, "the run was too short to say anything"
+    # A thread blocked by a held GIL would not have ticked at all while run() ran.
+    assert ticks > 0.2 * elapsed / 0.001
+
+
+def test_state_is_guarded_while_running_in_another_thread():
+    sim = gm.Simulation(gm.Scene.load(PAPER, set=["run.warmup=0", "run.duration=100"]))
+    thread = threading.Thread(target=sim.run, kwargs={"until": 0.3})
+    thread.start()
+    time.sleep(0.1)
+    with pytest.raises(RuntimeError, match="running"):
+        sim.frame()
+    thread.join()
+    assert sim.time == 0.3
+
+
+def test_collapse_raises_collapse_error_naming_tc():
+    sc = gm.Scene.load(SMALL, set=["collisions.restitution=0.3", "run.duration=5"])
+    sim = gm.Simulation(sc)
+    with pytest.raises(gm.CollapseError, match=r"inelastic collapse at t = .*set \[collisions\] tc") as caught:
+        sim.run()
+    e = caught.value
+    assert isinstance(e, RuntimeError)
+    assert 0 < e.time < sc.end_time and e.collisions > 0
+    assert e.suggested_tc == pytest.approx(0.02 * e.initial_free_time)
+    with pytest.raises(gm.CollapseError):  # it cannot go on
+        sim.run()
+    # With the TC model the same run completes.
+    tc = gm.Scene.load(SMALL, set=["collisions.restitution=0.3", "run.duration=0.5", f"collisions.tc={e.suggested_tc}"])
+    sim = gm.Simulation(tc)
+    sim.run()
+    assert sim.time == tc.end_time
