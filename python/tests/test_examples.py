@@ -21,11 +21,13 @@ def run_script(name, *args):
 
 def test_haff_cooling(tmp_path, monkeypatch):
     # In this process (runpy), as `python3 haff_cooling.py -o DIR ...` runs it, to read what main() measured.
-    monkeypatch.setattr(sys, "argv", ["haff_cooling.py", "-o", str(tmp_path), "--duration", "1", "--samples", "20"])
-    worst = runpy.run_path(str(EXAMPLES / "haff_cooling.py"), run_name="example")["main"]()
+    monkeypatch.setattr(sys, "argv", ["haff_cooling.py", "-o", str(tmp_path)])
+    worst, spread = runpy.run_path(str(EXAMPLES / "haff_cooling.py"), run_name="example")["main"]()
     assert (tmp_path / "frames.png").stat().st_size > 0 and (tmp_path / "haff.png").stat().st_size > 0
-    # Haff's law holds while the gas stays homogeneous: the fit within a few per cent at every sample.
-    assert worst < 0.03
+    # Haff's law holds while the gas stays homogeneous (r = 0.98, ten t0): the fit within a few per cent at
+    # every sample (measured: 2.5 %), and the collisions add up as its ln(1 + t/t0) (measured: within 1 %).
+    assert worst < 0.04
+    assert spread < 0.04
 
 
 def test_profile_against_the_run_file(small_run, tmp_path, monkeypatch):

@@ -1,4 +1,6 @@
 """Pictures: gm.render against granmovie render's PNGs, PNG files, comparisons, movies, _repr_png_."""
+import re
+
 import numpy as np
 import pytest
 
@@ -20,7 +22,7 @@ def test_render_equals_granmovie_render(small_run, tmp_path):
     cli("render", path, "--frame", 3, "-o", tmp_path / "speed.png", "--set", 'render.color_by="speed"',
         "--set", "render.width=300", "--set", "render.height=300")
     speed = gm.read_png(tmp_path / "speed.png")
-    assert speed.shape == (300, 300, 3)
+    assert speed.shape[0] == 300  # the colour bar beside the box widens the page
     assert np.array_equal(run.render(3, set=['render.color_by="speed"', "render.width=300", "render.height=300"]), speed)
 
 
@@ -99,7 +101,9 @@ def test_compare_images_counts_as_granmovie_compare(tmp_path):
     gm.write_png(a, tmp_path / "a.png")
     gm.write_png(b, tmp_path / "b.png")
     result = cli("compare", tmp_path / "a.png", tmp_path / "b.png", check=False)
-    assert result.returncode == 1 and "1 bad pixels" in result.stdout.replace(",", "") or "bad" in result.stdout
+    assert result.returncode == 1
+    rms, worst, bad = re.match(r"rms ([\d.]+) levels, max difference (\d+) levels, (\d+) pixels off", result.stdout).groups()
+    assert float(rms) == pytest.approx(c.rms, abs=5e-5) and int(worst) == c.max_difference and int(bad) == c.bad_pixels
     diff = gm.difference_image(a, b)
     assert diff.shape == a.shape and tuple(diff[3, 4]) != tuple(diff[0, 0])
 

@@ -50,7 +50,7 @@ def test_bad_key_names_file_line_and_key(tmp_path):
     with pytest.raises(ValueError) as e:
         gm.Scene.load(path)
     message = str(e.value)
-    assert str(path) in message and f"line {line}" in message and "restitusion" in message
+    assert message.startswith(f"{path}:{line}: collisions.restitusion: unknown key")
     # The same words as granmovie run's.
     result = cli("run", path, "-o", tmp_path / "out", check=False)
     assert result.returncode == 2 and message in result.stderr

@@ -101,7 +101,9 @@ def test_time_counters_and_end(small_run):
     sim.run()
     assert sim.time == sc.end_time and sim.collisions > c
     assert sim.profiles.density.shape == (2, 20)
-    assert len(sim.series.time) == 11
+    with h5py.File(small_run[1], "r") as f:
+        assert np.array_equal(sim.series.time, f["series/time"][:])
+        assert np.array_equal(sim.profiles.density, f["profiles/density"][:])
     sim.run(until=0.05)  # the past: nothing to do
     assert sim.time == sc.end_time
 
@@ -152,7 +154,7 @@ def test_state_is_guarded_while_running_in_another_thread():
     with pytest.raises(RuntimeError, match="running"):
         sim.frame()
     thread.join()
-    assert sim.time == 0.3
+    assert sim.time == pytest.approx(0.3, abs=1e-15)  # the frame at 0.3 s: 6 * 0.05 = 0.30000000000000004
 
 
 def test_collapse_raises_collapse_error_naming_tc():
