@@ -27,6 +27,16 @@ use_installed() {
   env -u GRANMOVIE_ASSETS "$g" profiles run/run.h5 -o profiles.png || fail "installed profiles (plot script)"
   env -u GRANMOVIE_ASSETS "$g" export run/run.h5 -o run.gsd || fail "installed export"
   [ -s snap.png ] && [ -s figure.png ] && [ -s profiles.png ] && [ -s run.gsd ] || fail "installed outputs missing"
+  # The Python module, when built: imported from the prefix's Python folder, a short run drawn
+  # (its libraries and the font found relative to itself).
+  if [ -d "$prefix/lib/python3/dist-packages/granmovie" ]; then
+    env -u GRANMOVIE_ASSETS PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c '
+import sys, granmovie as gm
+assert gm.__file__.startswith(sys.argv[1]), gm.__file__
+sim = gm.Simulation(gm.Scene.load("scene.toml", set=["run.duration=0.02"]))
+sim.run()
+gm.write_png(gm.render(sim.frame()), "python.png")' "$prefix" && [ -s python.png ] || fail "the installed Python module"
+  fi
   # Without fontconfig's DejaVu Sans the shipped copy is used.
   printf '<?xml version="1.0"?>\n<fontconfig></fontconfig>\n' > no-fonts.conf
   FONTCONFIG_FILE="$dir/no-fonts.conf" env -u GRANMOVIE_ASSETS "$g" figure run/run.h5 -o figure-shipped.png 2>/dev/null ||
@@ -58,7 +68,16 @@ find "$moved/include" -name '*.hpp' | grep -q '/src/' && fail "a private header 
 if grep -rlF -e "$src" -e "$build" "$moved" >/dev/null 2>&1; then
   fail "installed files name the source or build tree: $(grep -rlF -e "$src" -e "$build" "$moved" | tr '\n' ' ')"
 fi
-for elf in "$moved"/bin/granmovie "$moved"/lib/libgranmovie_*.so.*; do
+# The Python module where the build made one (python/CMakeLists.txt).
+python_module=()
+if [ -d "$build/python/granmovie" ]; then
+  for f in __init__.py __init__.pyi py.typed; do
+    [ -e "$moved/lib/python3/dist-packages/granmovie/$f" ] || fail "not installed: lib/python3/dist-packages/granmovie/$f"
+  done
+  python_module=("$moved"/lib/python3/dist-packages/granmovie/_granmovie.*.so)
+  [ -e "${python_module[0]}" ] || fail "not installed: the Python extension _granmovie"
+fi
+for elf in "$moved"/bin/granmovie "$moved"/lib/libgranmovie_*.so.* "${python_module[@]}"; do
   runpath=$(readelf -d "$elf" | sed -n 's/.*R\(UN\)\{0,1\}PATH.*\[\(.*\)\]/\2/p')
   case "$runpath" in
     '$ORIGIN'*) ;;
