@@ -142,3 +142,17 @@ def test_pictures_for_jupyter(small_run):
     assert run._repr_png_() == gm.png_bytes(run.render(-1))
     bare = gm.Frame(0.0, (1, 1), np.zeros((0, 2)), np.zeros(0, np.int32), np.array([0.1]))
     assert bare._repr_png_() is None  # no scene, no look
+
+
+def test_render_from_other_threads(small_run):
+    # One renderer for the process, one thread drawing at a time: the same pixels from any thread.
+    import threading
+    fr = gm.RunFile(small_run[1]).frames[3]
+    expected = gm.render(fr)
+    images = {}
+    threads = [threading.Thread(target=lambda i=i: images.__setitem__(i, gm.render(fr))) for i in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(images) == 3 and all(np.array_equal(image, expected) for image in images.values())

@@ -173,3 +173,13 @@ def test_collapse_raises_collapse_error_naming_tc():
     sim = gm.Simulation(tc)
     sim.run()
     assert sim.time == tc.end_time
+
+
+def test_a_run_files_scene_simulates_that_run_again(small_run):
+    run = gm.RunFile(small_run[1])
+    sim = gm.Simulation(run.scene)
+    sim.run(until=float(run.frame_times[3]))
+    stored = run.frames[3]
+    fr = sim.frame()
+    assert fr.time == stored.time
+    assert np.array_equal(fr.position, stored.position) and np.array_equal(fr.velocity, stored.velocity)
