@@ -31,8 +31,8 @@ py::object profiles_object(sim::Profiles profiles) {
   return py::cast(std::make_shared<sim::Profiles>(std::move(profiles)));
 }
 
-py::object series_object(sim::Series series) {
-  if (series.time.empty() && series.species == 0) return py::none();
+py::object series_object(sim::Series series, bool present) {
+  if (!present) return py::none();
   return py::cast(std::make_shared<sim::Series>(std::move(series)));
 }
 

@@ -9,9 +9,10 @@
 
 namespace granmovie::python {
 
-// None when the run has none (bins = 0; no sample).
+// None when the run has none (profiles: bins = 0; series: not `present`,
+// the scene has no [series] or the file no /series).
 py::object profiles_object(sim::Profiles profiles);
-py::object series_object(sim::Series series);
+py::object series_object(sim::Series series, bool present);
 py::dict stats_dict(const sim::RunStats& stats);
 void bind_observables(py::module_& m);
 

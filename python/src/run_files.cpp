@@ -25,6 +25,7 @@ struct RunFileValue {
 
   RunFileValue(const std::filesystem::path& p, const std::vector<std::string>& set) : path(p) {
     require_file(p, "run file");
+    check_look_overrides(set);  // the physics is what the run stored
     reader = std::make_unique<io::RunReader>(p, set);
     scene = std::make_shared<SceneValue>();
     scene->file = reader->scene();
@@ -106,7 +107,7 @@ void bind_run_files(py::module_& m) {
                              "(F,) s")
       .def_property_readonly("profiles", [](const RunFileValue& r) { return profiles_object(r.reader->profiles()); },
                              "gm.Profiles, or None without [profiles]")
-      .def_property_readonly("series", [](const RunFileValue& r) { return series_object(r.reader->series()); },
+      .def_property_readonly("series", [](const RunFileValue& r) { return series_object(r.reader->series(), r.reader->has("series")); },
                              "gm.Series, or None without [series]")
       .def_property_readonly("stats", [](const RunFileValue& r) { return stats_dict(r.reader->stats()); },
                              "The run's counters (/stats; zeros in a run that failed)")

@@ -109,7 +109,9 @@ void bind_simulations(py::module_& m) {
                              "(S,) <m v^2 / 2> per species now")
       .def_property_readonly("profiles", [](const SimulationValue& v) { return profiles_object(v.idle().profiles()); },
                              "The profiles so far (None without [profiles]).")
-      .def_property_readonly("series", [](const SimulationValue& v) { return series_object(v.idle().series()); },
+      .def_property_readonly("series", [](const SimulationValue& v) {
+                               return series_object(v.idle().series(), v.scene->file.physics.series_interval.has_value());
+                             },
                              "The time series so far (None without [series]).")
       .def("frame",
            [](const SimulationValue& v) {

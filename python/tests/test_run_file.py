@@ -53,6 +53,10 @@ def test_run_file_reads_what_h5py_reads(small_run):
 def test_run_file_scene_is_the_scene_as_run(small_run):
     scene_path, path = small_run
     assert gm.RunFile(path).scene.text == gm.Scene.load(scene_path).text
+    # Its look may change (as granmovie render --set), not its physics.
+    assert gm.RunFile(path, set=["render.width=64", "render.height=48"]).render(0).shape == (48, 64, 3)
+    with pytest.raises(ValueError, match="only the look"):
+        gm.RunFile(path, set=["collisions.restitution=0.5"])
 
 
 def test_missing_file_is_file_not_found(tmp_path):

@@ -106,6 +106,8 @@ def test_time_counters_and_end(small_run):
         assert np.array_equal(sim.profiles.density, f["profiles/density"][:])
     sim.run(until=0.05)  # the past: nothing to do
     assert sim.time == sc.end_time
+    bare = gm.Simulation(gm.Scene.parse(re.sub(r"\[series\]\ninterval = [^\n]*\n", "", SMALL.read_text())))
+    assert bare.series is None and bare.profiles is not None
 
 
 def test_elastic_gas_keeps_its_energy():
