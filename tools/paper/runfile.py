@@ -12,6 +12,10 @@ when the file is loaded (a few hundred kB for the paper's runs); positions and
 velocities, which can be large, are read frame by frame when asked for.
 Used by tools/paper/claims.py, tools/paper/plot_profiles.py and
 tools/bench/tradeoffs; scripts elsewhere add this folder to sys.path.
+The compiled module `granmovie` (docs/python.md) reads run files too; these
+scripts keep to h5py because they must run where it is not built (a build
+without pybind11) and where `granmovie profiles` runs them from an installed
+tree with any python3.
 """
 import tomllib
 from dataclasses import dataclass
