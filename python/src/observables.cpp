@@ -82,7 +82,11 @@ void bind_observables(py::module_& m) {
       .def_readonly("samples", &sim::Profiles::samples)
       .def_readonly("blocks", &sim::Profiles::blocks)
       .def_readonly("species", &sim::Profiles::species)
-      .def_readonly("bins", &sim::Profiles::bins);
+      .def_readonly("bins", &sim::Profiles::bins)
+      .def("__repr__", [](const sim::Profiles& p) {
+        return "<granmovie.Profiles of " + std::to_string(p.species) + " species in " + std::to_string(p.bins) +
+               " bins, " + std::to_string(p.samples) + " samples>";
+      });
 
   py::class_<sim::Series, SeriesHandle>(m, "Series", "Time series, one row per [series] interval.")
       .def_property_readonly("time", [](py::object self) { return view(self.cast<const sim::Series&>().time, self); }, "(M,) s")
@@ -110,7 +114,11 @@ void bind_observables(py::module_& m) {
           },
           "(M,) with gravity; None without")
       .def_readonly("species", &sim::Series::species)
-      .def("__len__", [](const sim::Series& s) { return s.time.size(); });
+      .def("__len__", [](const sim::Series& s) { return s.time.size(); })
+      .def("__repr__", [](const sim::Series& s) {
+        return "<granmovie.Series of " + std::to_string(s.time.size()) + " rows, " + std::to_string(s.species) +
+               " species>";
+      });
 }
 
 }  // namespace granmovie::python
