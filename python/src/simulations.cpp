@@ -44,7 +44,7 @@ struct SimulationValue {
 };
 
 void run(SimulationValue& v, std::optional<double> until) {
-  v.idle();
+  v.idle();  // refused while another thread runs it
   const double end = v.scene->file.physics.end_time();
   if (v.collapsed) throw Collapse(v.scene->file.source, v.simulation->collapse());
   const double target = until ? snapped_to_frame(v.scene->file.physics, *until) : end;

@@ -185,3 +185,23 @@ def test_a_run_files_scene_simulates_that_run_again(small_run):
     fr = sim.frame()
     assert fr.time == stored.time
     assert np.array_equal(fr.position, stored.position) and np.array_equal(fr.velocity, stored.velocity)
+
+
+def test_walls_and_gravity_bit_for_bit(tmp_path):
+    # A vibrated bed (walls, gravity): the other compiled set of rules, and the optional fields of frames and series.
+    from conftest import SOURCE, cli
+    scene = SOURCE / "assets/scenes/walls/brazil_nut.toml"
+    overrides = ["run.warmup=0.1", "run.duration=0.2", "frames.interval=0.05", "output.movie=\"\"",
+                 "output.snapshot=\"\""]
+    cli("run", scene, "-o", tmp_path, "--quiet", *[a for s in overrides for a in ("--set", s)])
+    run = gm.RunFile(tmp_path / "run.h5")
+    sim = gm.Simulation(gm.Scene.load(scene, set=overrides))
+    for k in (1, -1):
+        sim.run(until=float(run.frame_times[k]))
+        fr, stored = sim.frame(), run.frames[k]
+        assert fr.time == stored.time
+        assert np.array_equal(fr.position, stored.position) and np.array_equal(fr.velocity, stored.velocity)
+        assert fr.walls == stored.walls and {w["side"] for w in fr.walls} >= {"bottom"}
+    assert run.series.wall_collisions.shape == (len(run.series), 4)
+    assert run.series.potential_energy.shape == (len(run.series),)
+    assert np.array_equal(sim.series.wall_work, run.series.wall_work)
