@@ -10,6 +10,7 @@ add_library(granmovie_sim SHARED
   src/initial_state.cpp
   src/profile_accumulator.cpp
   src/reservoir_lines.cpp
+  src/radius_distribution.cpp
   src/scene.cpp
   src/series_recorder.cpp
   src/event_loop.cpp

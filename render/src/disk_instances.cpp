@@ -106,6 +106,11 @@ void check_frame(const Frame& frame) {
                       std::to_string(frame.species.size()) + " species indices");
   for (double a : frame.species_radius)
     if (!(a > 0 && std::isfinite(a))) throw RenderError("renderer: a species radius is not a positive number");
+  if (!frame.disk_radius.empty() && frame.disk_radius.size() != frame.position.size())
+    throw RenderError("renderer: the frame has " + std::to_string(frame.position.size()) + " positions but " +
+                      std::to_string(frame.disk_radius.size()) + " disk radii");
+  for (double a : frame.disk_radius)
+    if (!(a > 0 && std::isfinite(a))) throw RenderError("renderer: a disk radius is not a positive number");
   const auto species = static_cast<std::int64_t>(frame.species_radius.size());
   for (const std::int32_t k : frame.species)
     if (k < 0 || k >= species)
@@ -121,11 +126,8 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
   }
   by_disk_ = style.by_property();
   if (!by_disk_) return;
-  double smallest = std::numeric_limits<double>::infinity(), largest = 0;
-  for (double a : frame.species_radius) {
-    smallest = std::min(smallest, a);
-    largest = std::max(largest, a);
-  }
+  // Over the disks drawn (each its own radius in a scene with a spread).
+  const double smallest = frame.smallest_radius(), largest = frame.largest_radius();
   const std::size_t n = frame.size();
   colors_.resize(n);
   // Two threads for large frames, when the caller has no use for the other.

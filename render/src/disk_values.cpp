@@ -303,7 +303,7 @@ void kinetic_energies(const Frame& f, std::vector<double>& out) {
                       std::to_string(f.species_mass.size()) + " for " + std::to_string(f.species_radius.size()) + " species");
   out.resize(f.size());
   for (std::size_t i = 0; i < f.size(); ++i) {
-    const double m = f.species_mass[static_cast<std::size_t>(f.species[i])];
+    const double m = f.mass(i);
     const auto& v = f.velocity[i];
     out[i] = 0.5 * m * (v[0] * v[0] + v[1] * v[1]);
   }
@@ -349,8 +349,7 @@ void local_area_fractions(const Frame& f, double radius, std::vector<double>& ou
 }
 
 void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_threads_from_disks, bool list_members) {
-  double largest = 0;
-  for (double a : f.species_radius) largest = std::max(largest, a);
+  const double largest = f.largest_radius();
   check_reach(f, 2 * largest + gap, "cluster gap plus two largest radii");
   if (!(gap > 0)) throw RenderError("renderer: the cluster gap must be a positive distance");
   thread_local CellGrid grid;  // kept, as in local_area_fractions

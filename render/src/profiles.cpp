@@ -52,7 +52,7 @@ void frame_profiles(const Frame& f, int bins, ProfileSums& out) {
     out.total[static_cast<std::size_t>(s)] += 1;
     if (energies) {
       const auto& v = f.velocity[i];
-      out.energy[at] += 0.5 * f.species_mass[static_cast<std::size_t>(s)] * (v[0] * v[0] + v[1] * v[1]);
+      out.energy[at] += 0.5 * f.mass(i) * (v[0] * v[0] + v[1] * v[1]);
     } else {
       out.energy[at] = std::numeric_limits<double>::quiet_NaN();
     }

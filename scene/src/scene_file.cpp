@@ -49,6 +49,7 @@ void read_species(TableReader& top, Scene& scene, render::RenderStyle& style, co
       r.fail_at(r.node("name"), "name", "expected a unique, non-empty name, got \"" + s.name + "\"");
     r.require("radius", "a positive number (m)");
     s.radius = *r.number("radius", "a positive number (m)", positive);
+    read_radius_distribution(r, s, state_given);
     if (!counts_from_state)
       r.require("count", state_given ? "a non-negative integer (a state is read only with the scene loaded from its file)"
                                      : "a non-negative integer");
@@ -58,7 +59,7 @@ void read_species(TableReader& top, Scene& scene, render::RenderStyle& style, co
     read_region(r, scene, s, state_given);
     style.species_color.push_back(r.color("color").value_or(render::RenderStyle::default_species_color(k)));
     style.species_name.push_back(s.name);
-    r.finish({"name", "radius", "count", "mass", "color", "region"});
+    r.finish({"name", "radius", "radius_distribution", "radius_spread", "count", "mass", "color", "region"});
     scene.species.push_back(s);
   }
 }
@@ -163,6 +164,7 @@ SceneFile build(toml::table& root, const std::string& source, const std::vector<
   read_sampling(top, scene, source);
   read_render(top, scene, file.style, source);
   read_output(top, scene, file.output, file.style, source);
+  check_size_spread_fit(top, scene);
   check_fit(top, scene);
   check_representable(top, scene);
   check_limits(top, scene, source);

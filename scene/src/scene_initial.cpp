@@ -15,6 +15,7 @@
 #include <map>
 #include <numbers>
 
+#include "granmovie/sim/radius_distribution.hpp"
 #include "scene_tables.hpp"
 
 namespace granmovie::scene {
@@ -194,11 +195,15 @@ void read_region(TableReader& r, const Scene& scene, sim::SpeciesSpec& s, bool s
     r.fail_at(r.node("region"), "region",
               "expected " + expected + ", got " + got + ": outside the box and its walls at t = 0, [" + format_number(bx0) +
                   ", " + format_number(bz0) + ", " + format_number(bx1) + ", " + format_number(bz1) + "]");
-  // Room for the disks: one disk across, and below close packing.
-  const double a = s.radius;
+  // Room for the disks: one disk across (the largest a spread can draw), and
+  // below close packing (the disks' mean area).
+  const sim::RadiusLaw law = sim::radius_law(s);
+  const double a = law.hi;
   if (x1 - x0 < 2 * a || z1 - z0 < 2 * a)
     r.fail_at(r.node("region"), "region", got + " is narrower than one disk of this species (diameter " + format_number(2 * a) + " m)");
-  const double fraction = static_cast<double>(s.count) * std::numbers::pi * a * a / ((x1 - x0) * (z1 - z0));
+  const double covered = s.has_spread() ? static_cast<double>(s.count) * std::numbers::pi * law.mean_square()
+                                        : static_cast<double>(s.count) * std::numbers::pi * a * a;
+  const double fraction = covered / ((x1 - x0) * (z1 - z0));
   if (fraction >= 0.9069)
     r.fail_at(r.node("region"), "region",
               std::to_string(s.count) + " disks of radius " + format_number(a) + " m would cover " + format_number(fraction) + " of " +

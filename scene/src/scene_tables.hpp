@@ -6,6 +6,7 @@
 //   scene_walls.cpp      the box's boundaries, [walls], [gravity]
 //   scene_initial.cpp    [initial] with a given state, [[species]] region
 //   scene_looks.cpp      the looks and the files: [render], [output]
+//   scene_sizes.cpp      [[species]] radius_distribution, radius_spread
 //   scene_checks.cpp     what the whole scene must satisfy: disks fit, numbers representable, limits
 //   scene_overrides.cpp  --set overrides, the scene text stored in run files, quality presets
 
@@ -39,6 +40,12 @@ void read_region(TableReader& r, const sim::Scene& scene, sim::SpeciesSpec& s, b
 // the tree's [[species]] tables too.
 void read_initial(TableReader& top, toml::table& root, sim::Scene& scene, const std::string& source,
                   const std::optional<std::filesystem::path>& folder);
+
+// scene_sizes.cpp. [[species]] radius_distribution and radius_spread (after
+// radius); refused with a state (state_given). After every table: the
+// largest disk a spread can draw fits the box (before check_fit).
+void read_radius_distribution(TableReader& r, sim::SpeciesSpec& s, bool state_given);
+void check_size_spread_fit(TableReader& top, const sim::Scene& scene);
 
 void read_render(TableReader& top, const sim::Scene& scene, render::RenderStyle& style, const std::string& source);
 void read_output(TableReader& top, const sim::Scene& scene, OutputSpec& out, render::RenderStyle& style,

@@ -20,6 +20,7 @@
 
 #include "event_loop.hpp"
 #include "granmovie/sim/error.hpp"
+#include "granmovie/sim/radius_distribution.hpp"
 #include "state_archive.hpp"
 
 namespace granmovie::sim {
@@ -134,14 +135,21 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
     parts.kin[i] = {Eigen::Vector2d(k.rx, k.rz), Eigen::Vector2d(k.vx, k.vz), k.t, k.radius, k.cx, k.cz, k.slot, k.counter};
     if (parts.species[i] < 0 || static_cast<std::size_t>(parts.species[i]) >= scene.species.size())
       damaged("a species index");
-    if (k.radius != scene.species[static_cast<std::size_t>(parts.species[i])].radius) damaged("a radius");
-    parts.mass[i] = scene.species_mass(static_cast<std::size_t>(parts.species[i]));
+    const auto kind = static_cast<std::size_t>(parts.species[i]);
+    if (scene.species[kind].has_spread()) {
+      const RadiusLaw law = radius_law(scene.species[kind]);
+      if (!(k.radius >= law.lo && k.radius <= law.hi)) damaged("a radius");
+    } else if (k.radius != scene.species[kind].radius) {
+      damaged("a radius");
+    }
+    parts.mass[i] = scene.disk_mass(kind, k.radius);
     if (k.cx < 0 || k.cz < 0) damaged("a cell");
     const Prediction& q = parts.pred[i];
     if (q.partner >= static_cast<std::int64_t>(count) || q.partner < -1) damaged("a collision partner");
   }
 
-  e.cells = CellGrid(e.box, 2.0 * scene.largest_radius(), count, scene.smallest_radius());
+  const RadiusExtent extent = radius_extent(scene, parts);
+  e.cells = CellGrid(e.box, 2.0 * extent.largest, count, extent.smallest);
   // The cells from each particle's cell and place in it (their members'
   // order is what the places say).
   std::vector<std::int32_t> counts(e.cells.cell_count(), 0);
@@ -194,7 +202,7 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
   in.get(e.stats);
   const auto window_start = in.get<std::int64_t>();
   const auto initial_free_time = in.get<double>();
-  e.collapse = CollapseDetector(scene.smallest_radius(), initial_free_time, scene.has_gravity() ? scene.tc : 0.0,
+  e.collapse = CollapseDetector(extent.smallest, initial_free_time, scene.has_gravity() ? scene.tc : 0.0,
                                  static_cast<double>(count));
   e.collapse.restart(window_start);
   std::array<std::int64_t, scheduled_kinds> indices{};

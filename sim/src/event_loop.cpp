@@ -21,8 +21,8 @@ using Eigen::Vector2d;
 
 template <Rules R>
 EventLoopOf<R>::EventLoopOf(const Scene& s, std::vector<Vector2d> position, std::vector<Vector2d> velocity,
-                            std::vector<std::int32_t> species)
-    : EventLoop(s, std::move(position), std::move(velocity), std::move(species)) {
+                            std::vector<std::int32_t> species, std::vector<double> radius)
+    : EventLoop(s, std::move(position), std::move(velocity), std::move(species), std::move(radius)) {
   for (std::size_t i = 0; i < n; ++i) predict(i);
   for (std::size_t k = 0; k < scheduled_kinds; ++k) reschedule(static_cast<Scheduled>(k));
   queue.rebuild();  // fit the calendar to the first predictions
@@ -423,9 +423,11 @@ std::unique_ptr<EventLoop> for_rules(const Scene& s, Make&& make) {
 }  // namespace
 
 std::unique_ptr<EventLoop> make_event_loop(const Scene& s, std::vector<Vector2d> position,
-                                           std::vector<Vector2d> velocity, std::vector<std::int32_t> species) {
+                                           std::vector<Vector2d> velocity, std::vector<std::int32_t> species,
+                                           std::vector<double> radius) {
   return for_rules(s, [&]<Rules R>() -> std::unique_ptr<EventLoop> {
-    return std::make_unique<EventLoopOf<R>>(s, std::move(position), std::move(velocity), std::move(species));
+    return std::make_unique<EventLoopOf<R>>(s, std::move(position), std::move(velocity), std::move(species),
+                                            std::move(radius));
   });
 }
 

@@ -176,8 +176,9 @@ struct EventLoop {
 
  protected:
   // Everything but the particles' predictions, which the Rules' loop makes.
+  // radius: m, per particle; empty = each its species' radius.
   EventLoop(const Scene& s, std::vector<Eigen::Vector2d> position, std::vector<Eigen::Vector2d> velocity,
-            std::vector<std::int32_t> species);
+            std::vector<std::int32_t> species, std::vector<double> radius);
   EventLoop(const Scene& s, Restored);  // the scene's parts only; restore() fills in the rest
 };
 
@@ -185,7 +186,7 @@ struct EventLoop {
 template <Rules R>
 struct EventLoopOf final : EventLoop {
   EventLoopOf(const Scene& s, std::vector<Eigen::Vector2d> position, std::vector<Eigen::Vector2d> velocity,
-              std::vector<std::int32_t> species);
+              std::vector<std::int32_t> species, std::vector<double> radius);
   EventLoopOf(const Scene& s, Restored tag) : EventLoop(s, tag) {}
 
   RunStatus run(double until, const RunCallbacks& callbacks) override;
@@ -229,9 +230,19 @@ struct EventLoopOf final : EventLoop {
   void resolve_particle(std::size_t s);
 };
 
+// The radii (m) that size the cell grid: the smallest and the largest disk
+// drawn, or without a spread the species' own (empty species too, as before
+// spreads existed, so that such a run keeps its cells to the bit).
+struct RadiusExtent {
+  double smallest, largest;
+};
+RadiusExtent radius_extent(const Scene& scene, const Particles& p);
+
 // The event loop of a scene, compiled for its Rules.
+// radius: m, per particle; empty = each its species' radius.
 std::unique_ptr<EventLoop> make_event_loop(const Scene& s, std::vector<Eigen::Vector2d> position,
-                                           std::vector<Eigen::Vector2d> velocity, std::vector<std::int32_t> species);
+                                           std::vector<Eigen::Vector2d> velocity, std::vector<std::int32_t> species,
+                                           std::vector<double> radius = {});
 std::unique_ptr<EventLoop> make_restored_event_loop(const Scene& s);
 
 }  // namespace granmovie::sim

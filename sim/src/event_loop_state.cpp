@@ -22,20 +22,34 @@ PeriodicBox periods_of(const Scene& s) {
 
 }  // namespace
 
+RadiusExtent radius_extent(const Scene& scene, const Particles& p) {
+  if (!scene.has_size_spread()) return {scene.smallest_radius(), scene.largest_radius()};
+  // The drawn radii of the species with a spread, the others' own radius.
+  RadiusExtent e{std::numeric_limits<double>::infinity(), 0.0};
+  for (const auto& s : scene.species)
+    if (!s.has_spread()) e = {std::min(e.smallest, s.radius), std::max(e.largest, s.radius)};
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (scene.species[static_cast<std::size_t>(p.species[i])].has_spread())
+      e = {std::min(e.smallest, p.kin[i].radius), std::max(e.largest, p.kin[i].radius)};
+  return e;
+}
+
 EventLoop::EventLoop(const Scene& s, std::vector<Vector2d> position, std::vector<Vector2d> velocity,
-                     std::vector<std::int32_t> species)
+                     std::vector<std::int32_t> species, std::vector<double> radius)
     : scene(s), box{s.width, s.height}, n(position.size()), queue(position.size() + scheduled_kinds),
       rng(s.seed ^ 0x9e3779b97f4a7c15ULL), clock_events(scene), images(periods_of(s)),
       flight{Vector2d(s.gravity[0], s.gravity[1])}, walls(s) {
-  if (velocity.size() != n || species.size() != n)
-    throw SimulationError("Simulation: positions, velocities and species differ in length");
+  if (velocity.size() != n || species.size() != n || !(radius.empty() || radius.size() == n))
+    throw SimulationError("Simulation: positions, velocities, species and radii differ in length");
   p.kin.resize(n);
   p.mass.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(species[i]);
     if (k >= scene.species.size()) throw SimulationError("Simulation: species index out of range");
-    p.kin[i] = {box.wrap(position[i]), velocity[i], 0.0, scene.species[k].radius, 0, 0, 0, 0};
-    p.mass[i] = scene.species_mass(k);
+    const double a = radius.empty() ? scene.species[k].radius : radius[i];
+    if (!(a > 0 && std::isfinite(a))) throw SimulationError("Simulation: a radius that is not a positive number");
+    p.kin[i] = {box.wrap(position[i]), velocity[i], 0.0, a, 0, 0, 0, 0};
+    p.mass[i] = scene.disk_mass(k, a);
   }
   p.species = std::move(species);
   p.id.resize(n);
@@ -44,7 +58,8 @@ EventLoop::EventLoop(const Scene& s, std::vector<Vector2d> position, std::vector
   p.last_collision.assign(n, -never);
   p.pred.assign(n, Prediction{});
   p.last_contact.assign(n, LastContact{});
-  cells = CellGrid(box, 2.0 * scene.largest_radius(), n, scene.smallest_radius());
+  const RadiusExtent extent = radius_extent(scene, p);
+  cells = CellGrid(box, 2.0 * extent.largest, n, extent.smallest);
   for (std::size_t i = 0; i < n; ++i) insert(i, cells.cell_of(p.kin[i].r));
   std::vector<double> z(n);
   for (std::size_t i = 0; i < n; ++i) z[i] = p.kin[i].r.y();
@@ -57,7 +72,7 @@ EventLoop::EventLoop(const Scene& s, std::vector<Vector2d> position, std::vector
   // Re-origin after a few events per particle: times then stay within some
   // mean free times of zero, and the O(N) shift costs nothing on average.
   reorigin_every = 8 * static_cast<std::int64_t>(n) + 4096;
-  collapse = CollapseDetector(scene.smallest_radius(), initial_free_time(), scene.has_gravity() ? scene.tc : 0.0,
+  collapse = CollapseDetector(extent.smallest, initial_free_time(), scene.has_gravity() ? scene.tc : 0.0,
                               static_cast<double>(n));
 }
 
@@ -132,6 +147,15 @@ Frame EventLoop::make_frame() const {
   }
   for (const auto& s : scene.species) f.species_radius.push_back(s.radius);
   for (std::size_t k = 0; k < scene.species.size(); ++k) f.species_mass.push_back(scene.species_mass(k));
+  if (scene.has_size_spread()) {  // each disk its own radius and mass
+    f.disk_radius.resize(n);
+    f.disk_mass.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto at = static_cast<std::size_t>(p.id[i]);
+      f.disk_radius[at] = p.kin[i].radius;
+      f.disk_mass[at] = p.mass[i];
+    }
+  }
   for (const auto& r : scene.reservoirs) f.reservoir_z.push_back(r.z);
   f.walls = scene.frame_walls(origin + now);
   return f;

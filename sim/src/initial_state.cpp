@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cell_grid.hpp"
+#include "granmovie/sim/radius_distribution.hpp"
 #include "periodic_box.hpp"
 #include "spatial_order.hpp"
 
@@ -37,9 +38,9 @@ struct Room {
   double x_lo = 0, x_span = 0, z_lo = 0, z_span = 0;
 };
 
-Room room_of(const Scene& scene, std::size_t k) {
+// For a disk of species k and radius a (m).
+Room room_of(const Scene& scene, std::size_t k, double a) {
   const SpeciesSpec& sp = scene.species[k];
-  const double a = sp.radius;
   double x0 = 0, x1 = scene.width, z0 = 0, z1 = scene.height;
   auto surface = [&](WallSide side) { return scene.walls[static_cast<std::size_t>(side)].value_or(WallSpec{}).offset(0); };
   if (scene.boundary_x == Boundary::Walls) {
@@ -73,10 +74,34 @@ bool paper_box(const Scene& scene) {
   return true;
 }
 
+std::vector<double> species_radii(const Scene& scene, const std::vector<std::int32_t>& species) {
+  std::vector<double> radius(species.size());
+  for (std::size_t i = 0; i < species.size(); ++i) radius[i] = scene.species.at(static_cast<std::size_t>(species[i])).radius;
+  return radius;
+}
+
+// Where each disk may be (its species' room shrunk by its own radius).
+std::vector<Room> rooms_of(const Scene& scene, const std::vector<std::int32_t>& species, const std::vector<double>& radius) {
+  std::vector<Room> rooms;
+  rooms.reserve(species.size());
+  for (std::size_t i = 0; i < species.size(); ++i) rooms.push_back(room_of(scene, static_cast<std::size_t>(species[i]), radius[i]));
+  return rooms;
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vector<std::int32_t>& species,
                                               Rng& rng) {
+  return random_positions(scene, species, species_radii(scene, species), rng);
+}
+
+std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std::vector<std::int32_t>& species,
+                                                  Rng& rng) {
+  return compressed_positions(scene, species, species_radii(scene, species), rng);
+}
+
+std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vector<std::int32_t>& species,
+                                              const std::vector<double>& radius, Rng& rng) {
   const double nu = scene.area_fraction();
   if (nu > max_random_area_fraction) {
     std::ostringstream msg;
@@ -88,14 +113,12 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
   std::vector<Eigen::Vector2d> position(n);
   const PeriodicBox box = periods_of(scene);
   const bool anywhere = paper_box(scene);
-  std::vector<Room> rooms;
-  if (!anywhere)
-    for (std::size_t k = 0; k < scene.species.size(); ++k) rooms.push_back(room_of(scene, k));
+  const std::vector<Room> rooms = anywhere ? std::vector<Room>{} : rooms_of(scene, species, radius);
   // Cells no smaller than the largest contact distance: any disk that could
   // overlap a candidate sits in the cells around it (the cells wrap even
   // along a side closed by walls: a neighbour too many costs nothing here).
-  CellGrid grid(PeriodicBox{scene.width, scene.height}, 2.0 * scene.largest_radius(), n, scene.smallest_radius());
-  auto radius_of = [&](std::size_t i) { return scene.species[static_cast<std::size_t>(species[i])].radius; };
+  CellGrid grid(PeriodicBox{scene.width, scene.height}, 2.0 * scene.largest_disk_radius(), n, scene.smallest_disk_radius());
+  auto radius_of = [&](std::size_t i) { return radius[i]; };
 
   // Largest disks first: they are the hardest to fit.
   std::vector<std::size_t> order(n);
@@ -112,7 +135,7 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
       if (anywhere) {
         r = Eigen::Vector2d(rng.uniform() * scene.width, rng.uniform() * scene.height);
       } else {
-        const Room& room = rooms[static_cast<std::size_t>(species[i])];
+        const Room& room = rooms[i];
         const double x = room.x_lo + rng.uniform() * room.x_span;
         r = Eigen::Vector2d(x, room.z_lo + rng.uniform() * room.z_span);
       }
@@ -143,7 +166,7 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
 }
 
 std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std::vector<std::int32_t>& species,
-                                                  Rng& rng) {
+                                                  const std::vector<double>& radius, Rng& rng) {
   const double nu = scene.area_fraction();
   if (nu > max_area_fraction) {
     std::ostringstream msg;
@@ -155,18 +178,18 @@ std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std:
   Scene shrunk = scene;
   const double shrink = std::sqrt(std::min(1.0, 0.45 / nu));
   for (auto& sp : shrunk.species) sp.radius *= shrink;
-  std::vector<Eigen::Vector2d> r = random_positions(shrunk, species, rng);
+  std::vector<double> shrunk_radius(radius);
+  for (double& a : shrunk_radius) a *= shrink;
+  std::vector<Eigen::Vector2d> r = random_positions(shrunk, species, shrunk_radius, rng);
 
   const std::size_t n = r.size();
   const double inflate = 1.0 + 1e-6;
   std::vector<double> a(n);
-  for (std::size_t i = 0; i < n; ++i) a[i] = scene.species[static_cast<std::size_t>(species[i])].radius * inflate;
+  for (std::size_t i = 0; i < n; ++i) a[i] = radius[i] * inflate;
   const PeriodicBox box = periods_of(scene), wrapping{scene.width, scene.height};
   const bool anywhere = paper_box(scene);
-  std::vector<Room> rooms;
-  if (!anywhere)
-    for (std::size_t k = 0; k < scene.species.size(); ++k) rooms.push_back(room_of(scene, k));
-  CellGrid grid(wrapping, 2.0 * scene.largest_radius() * inflate, n, scene.smallest_radius() * shrink);
+  const std::vector<Room> rooms = anywhere ? std::vector<Room>{} : rooms_of(scene, species, radius);
+  CellGrid grid(wrapping, 2.0 * scene.largest_disk_radius() * inflate, n, scene.smallest_disk_radius() * shrink);
   std::vector<Eigen::Vector2d> push(n);
 
   const int max_sweeps = 200000;
@@ -201,7 +224,7 @@ std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std:
       r[i] = wrapping.wrap(r[i] + push[i]);
       if (anywhere) continue;
       // Held within its room: against the walls and its region's edges.
-      const Room& room = rooms[static_cast<std::size_t>(species[i])];
+      const Room& room = rooms[i];
       if (scene.boundary_x == Boundary::Walls || scene.species[static_cast<std::size_t>(species[i])].region)
         r[i].x() = std::clamp(r[i].x(), room.x_lo, room.x_lo + room.x_span);
       if (scene.boundary_z == Boundary::Walls || scene.species[static_cast<std::size_t>(species[i])].region)
@@ -243,7 +266,7 @@ std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& ma
 // neighbours in space are mostly neighbours in memory: the event loop then
 // misses the cache far less at large N.
 void sort_by_cell(const Scene& scene, InitialState& state) {
-  const double side = 2.0 * scene.largest_radius();
+  const double side = 2.0 * scene.largest_disk_radius();
   const auto nx = std::max<std::int64_t>(1, static_cast<std::int64_t>(scene.width / side));
   const auto nz = std::max<std::int64_t>(1, static_cast<std::int64_t>(scene.height / side));
   const std::size_t n = state.position.size();
@@ -259,12 +282,15 @@ void sort_by_cell(const Scene& scene, InitialState& state) {
   InitialState sorted;
   sorted.position.reserve(n);
   sorted.species.reserve(n);
+  sorted.radius.reserve(n);
   for (std::size_t i : order) {
     sorted.position.push_back(state.position[i]);
     sorted.species.push_back(state.species[i]);
+    sorted.radius.push_back(state.radius[i]);
   }
   state.position = std::move(sorted.position);
   state.species = std::move(sorted.species);
+  state.radius = std::move(sorted.radius);
 }
 
 InitialState given_initial_state(const Scene& scene) {
@@ -277,6 +303,8 @@ InitialState given_initial_state(const Scene& scene) {
   };
   if (given.velocity.size() != n || given.species.size() != n)
     throw SimulationError("initial state: positions, velocities and species differ in length");
+  if (scene.has_size_spread())
+    throw SimulationError("initial state: a given state keeps its species' radii; it cannot be used with a radius spread");
   if (static_cast<std::int64_t>(n) != scene.particle_count()) {
     std::ostringstream msg;
     msg << "initial state: " << n << " disks, but the species count " << scene.particle_count();
@@ -294,6 +322,7 @@ InitialState given_initial_state(const Scene& scene) {
     state.position.push_back(r);
     state.velocity.push_back(v);
     state.species.push_back(k);
+    state.radius.push_back(scene.species[static_cast<std::size_t>(k)].radius);
   }
   for (std::size_t k = 0; k < counts.size(); ++k)
     if (counts[k] != scene.species[k].count) {
@@ -348,11 +377,14 @@ InitialState make_initial_state(const Scene& scene) {
   Rng rng(scene.seed);
   InitialState state;
   state.species = species_list(scene);
-  state.position = scene.area_fraction() > max_random_area_fraction ? compressed_positions(scene, state.species, rng)
-                                                                    : random_positions(scene, state.species, rng);
+  state.radius = draw_radii(scene, state.species);
+  state.position = scene.area_fraction() > max_random_area_fraction
+                       ? compressed_positions(scene, state.species, state.radius, rng)
+                       : random_positions(scene, state.species, state.radius, rng);
   sort_by_cell(scene, state);
   std::vector<double> mass(state.species.size());
-  for (std::size_t i = 0; i < mass.size(); ++i) mass[i] = scene.species_mass(static_cast<std::size_t>(state.species[i]));
+  for (std::size_t i = 0; i < mass.size(); ++i)
+    mass[i] = scene.disk_mass(static_cast<std::size_t>(state.species[i]), state.radius[i]);
   state.velocity = maxwellian_velocities(mass, scene.initial_temperature, rng);
   return state;
 }

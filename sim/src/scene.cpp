@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "granmovie/sim/radius_distribution.hpp"
+
 namespace granmovie::sim {
 
 std::int64_t Scene::particle_count() const {
@@ -24,6 +26,28 @@ double Scene::smallest_radius() const {
   return a;
 }
 
+double Scene::largest_disk_radius() const {
+  double a = 0;
+  for (const auto& s : species) a = std::max(a, radius_law(s).hi);
+  return a;
+}
+
+double Scene::smallest_disk_radius() const {
+  double a = species.empty() ? 0 : radius_law(species.front()).lo;
+  for (const auto& s : species) a = std::min(a, radius_law(s).lo);
+  return a;
+}
+
+bool Scene::has_size_spread() const {
+  return std::any_of(species.begin(), species.end(), [](const SpeciesSpec& s) { return s.has_spread(); });
+}
+
+double Scene::disk_mass(std::size_t k, double a) const {
+  const auto& s = species.at(k);
+  if (!s.has_spread()) return species_mass(k);
+  return species_mass(k) * std::pow(a / s.radius, mass_exponent);
+}
+
 double Scene::species_mass(std::size_t k) const {
   const auto& s = species.at(k);
   if (s.mass) return *s.mass;
@@ -32,7 +56,9 @@ double Scene::species_mass(std::size_t k) const {
 
 double Scene::area_fraction() const {
   double covered = 0;
-  for (const auto& s : species) covered += static_cast<double>(s.count) * std::numbers::pi * s.radius * s.radius;
+  for (const auto& s : species)
+    covered += s.has_spread() ? static_cast<double>(s.count) * std::numbers::pi * radius_law(s).mean_square()
+                              : static_cast<double>(s.count) * std::numbers::pi * s.radius * s.radius;
   return covered / (width * height);
 }
 
@@ -53,7 +79,7 @@ std::vector<Frame::Wall> Scene::frame_walls(double t) const {
 
 double Scene::collision_band(std::size_t reservoir) const {
   const auto& band = reservoirs.at(reservoir).collision_band;
-  return band ? *band : largest_radius();
+  return band ? *band : largest_disk_radius();
 }
 
 }  // namespace granmovie::sim

@@ -17,7 +17,8 @@ struct Simulation::Impl {
 Simulation::Simulation(const Scene& scene) {
   InitialState state = make_initial_state(scene);
   impl_ = std::make_unique<Impl>(
-      Impl{make_event_loop(scene, std::move(state.position), std::move(state.velocity), std::move(state.species))});
+      Impl{make_event_loop(scene, std::move(state.position), std::move(state.velocity), std::move(state.species),
+                           std::move(state.radius))});
 }
 
 Simulation::Simulation(const Scene& scene, std::vector<Eigen::Vector2d> position, std::vector<Eigen::Vector2d> velocity,

@@ -312,7 +312,10 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   }
   std::unique_ptr<io::RunWriter> writer =
       checkpoint ? std::make_unique<io::RunWriter>(run_file, file, io::RunWriter::Resume{checkpoint->frames, checkpoint->resumes + 1})
-                 : std::make_unique<io::RunWriter>(run_file, file, simulation->frame().species);
+                 : [&] {
+                     const Frame first = simulation->frame();
+                     return std::make_unique<io::RunWriter>(run_file, file, first.species, first.disk_radius, first.disk_mass);
+                   }();
 
   // Checkpoints: every checkpoint_interval seconds of wall time, and when stopped.
   CheckpointCost cost;

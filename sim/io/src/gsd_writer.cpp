@@ -100,8 +100,9 @@ class GsdWriter final : public TrajectoryWriter {
     for (std::size_t i = 0; i < n; ++i) {
       const auto k = static_cast<std::size_t>(frame.species[i]);
       type_ids[i] = static_cast<std::uint32_t>(k);
-      mass[i] = static_cast<float>(species_.masses[k]);
-      diameter[i] = static_cast<float>(2 * frame.species_radius[k] * mm);
+      // Each disk's own with a radius spread (the frame's disk arrays).
+      mass[i] = static_cast<float>(frame.disk_mass.empty() ? species_.masses[k] : frame.disk_mass[i]);
+      diameter[i] = static_cast<float>(2 * frame.radius(i) * mm);
     }
     chunk(TypeId, Uint32, n, 1, type_ids.data());
     chunk(Mass, Float32, n, 1, mass.data());
@@ -169,7 +170,8 @@ class GsdWriter final : public TrajectoryWriter {
   // stored as a rows x width array of NUL-padded UTF-8 (particles/types).
   void check_frame(const Frame& frame) {
     const std::size_t n = frame.size(), s = frame.species_radius.size();
-    if (frame.species.size() != n || (!frame.velocity.empty() && frame.velocity.size() != n))
+    if (frame.species.size() != n || (!frame.velocity.empty() && frame.velocity.size() != n) ||
+        (!frame.disk_radius.empty() && frame.disk_radius.size() != n) || (!frame.disk_mass.empty() && frame.disk_mass.size() != n))
       throw IoError(path_.string() + ": a frame's arrays differ in length");
     if (species_.names.size() != s || species_.masses.size() != s)
       throw IoError(path_.string() + ": " + std::to_string(s) + " species in the frame, " +

@@ -10,6 +10,7 @@
 
 #include "granmovie/files/output_files.hpp"
 #include "granmovie/io/run_writer.hpp"
+#include "granmovie/sim/radius_distribution.hpp"
 #include "hdf5_file.hpp"
 
 namespace granmovie::io {
@@ -24,6 +25,8 @@ struct RunReader::Impl {
   bool complete = false;
   hsize_t particles = 0, species_count = 0;
   std::vector<std::int32_t> species;
+  // Each disk's radius (m) and mass, in a scene with a radius spread (else empty).
+  std::vector<double> disk_radius, disk_mass;
   std::vector<double> frame_times;
 
   // The per-frame datasets hold [F, N, 2] doubles in chunks no larger than the
@@ -110,6 +113,21 @@ RunReader::RunReader(const std::filesystem::path& path, const std::vector<std::s
     if (per_species[k] != static_cast<hsize_t>(physics.species[k].count))
       throw IoError(s.context + ": particles/species holds " + std::to_string(per_species[k]) + " disks of species " +
                     physics.species[k].name + ", the scene " + std::to_string(physics.species[k].count));
+  // Drawn radii: read, each within its species' law, its mass its radius's.
+  if (physics.has_size_spread()) {
+    s.disk_radius = read_dataset<double>(s.file, "particles/radius", {s.particles}, s.context);
+    s.disk_mass = read_dataset<double>(s.file, "particles/mass", {s.particles}, s.context);
+    for (std::size_t i = 0; i < s.disk_radius.size(); ++i) {
+      const auto k = static_cast<std::size_t>(s.species[i]);
+      const sim::RadiusLaw law = sim::radius_law(physics.species[k]);
+      const double a = s.disk_radius[i], m = s.disk_mass[i];
+      if (!(a >= law.lo && a <= law.hi))
+        throw IoError(s.context + ": particles/radius of disk " + std::to_string(i) + " is " + std::to_string(a) +
+                      " m, outside its species' radius law");
+      if (!(m > 0 && std::isfinite(m)))
+        throw IoError(s.context + ": particles/mass of disk " + std::to_string(i) + " is not a positive number");
+    }
+  }
   if (exists(s.file, "frames/time")) {
     const auto dims = dataset_dims(s.file, "frames/time", s.context);
     if (dims.size() != 1) throw IoError(s.context + ": frames/time is not one-dimensional");
@@ -168,6 +186,8 @@ Frame RunReader::frame(std::size_t index) const {
   f.time = s.frame_times[index];
   f.box = {physics.width, physics.height};
   f.species = s.species;
+  f.disk_radius = s.disk_radius;
+  f.disk_mass = s.disk_mass;
   for (const auto& sp : physics.species) f.species_radius.push_back(sp.radius);
   for (std::size_t k = 0; k < physics.species.size(); ++k) f.species_mass.push_back(physics.species_mass(k));
   for (const auto& r : physics.reservoirs) f.reservoir_z.push_back(r.z);

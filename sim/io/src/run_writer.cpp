@@ -108,7 +108,8 @@ struct RunWriter::Impl {
 };
 
 RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& file,
-                     const std::vector<std::int32_t>& species)
+                     const std::vector<std::int32_t>& species, const std::vector<double>& drawn_radius,
+                     const std::vector<double>& drawn_mass)
     : impl_(std::make_unique<Impl>()) {
   const sim::Scene& scene = file.physics;
   quiet_errors();
@@ -139,10 +140,13 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
   std::vector<double> disk_radius, disk_mass;
   disk_radius.reserve(species.size());
   disk_mass.reserve(species.size());
-  for (const std::int32_t k : species) {
-    const auto kind = static_cast<std::size_t>(k);
-    disk_radius.push_back(kind < S ? radius[kind] : 0.0);
-    disk_mass.push_back(kind < S ? mass[kind] : 0.0);
+  if ((!drawn_radius.empty() && drawn_radius.size() != species.size()) ||
+      (!drawn_mass.empty() && drawn_mass.size() != species.size()))
+    throw IoError(s.context + ": disk radii or masses for another number of disks");
+  for (std::size_t i = 0; i < species.size(); ++i) {
+    const auto kind = static_cast<std::size_t>(species[i]);
+    disk_radius.push_back(!drawn_radius.empty() ? drawn_radius[i] : kind < S ? radius[kind] : 0.0);
+    disk_mass.push_back(!drawn_mass.empty() ? drawn_mass[i] : kind < S ? mass[kind] : 0.0);
   }
   write_dataset(particles, "radius", {species.size()}, disk_radius, s.context);
   write_dataset(particles, "mass", {species.size()}, disk_mass, s.context);

@@ -41,7 +41,8 @@ class XyzWriter final : public TrajectoryWriter {
 
   void add(const Frame& frame, std::uint64_t step) override {
     const std::size_t n = frame.size(), s = frame.species_radius.size();
-    if (frame.species.size() != n || (!frame.velocity.empty() && frame.velocity.size() != n))
+    if (frame.species.size() != n || (!frame.velocity.empty() && frame.velocity.size() != n) ||
+        (!frame.disk_radius.empty() && frame.disk_radius.size() != n) || (!frame.disk_mass.empty() && frame.disk_mass.size() != n))
       throw IoError(path_.string() + ": a frame's arrays differ in length");
     if (names_.size() != s || species_.masses.size() != s)
       throw IoError(path_.string() + ": " + std::to_string(s) + " species in the frame, " +
@@ -50,7 +51,7 @@ class XyzWriter final : public TrajectoryWriter {
     const bool velocities = frame.velocity.size() == n && n > 0;
     constexpr double mm = trajectory_millimetres_per_metre;
     double thickness = 0;
-    for (const double r : frame.species_radius) thickness = std::max(thickness, 2 * r * mm);
+    thickness = 2 * frame.largest_radius() * mm;
     if (!(thickness > 0)) thickness = std::min(frame.box[0], frame.box[1]) * mm / 100;
 
     std::string text = std::to_string(n) + '\n';
@@ -85,7 +86,7 @@ class XyzWriter final : public TrajectoryWriter {
         used += std::snprintf(line + used, sizeof line - static_cast<std::size_t>(used), " %.9g %.9g 0",
                               frame.velocity[i][0] * mm, frame.velocity[i][1] * mm);
       std::snprintf(line + used, sizeof line - static_cast<std::size_t>(used), " %.9g %.9g\n",
-                    frame.species_radius[k] * mm, species_.masses[k]);
+                    frame.radius(i) * mm, frame.disk_mass.empty() ? species_.masses[k] : frame.disk_mass[i]);
       text += line;
     }
     out_.write(text.data(), text.size());

@@ -19,6 +19,9 @@ struct Frame {
   // Mass units, per species (the scene's masses): what kinetic energies and
   // temperatures drawn from a frame need. Empty in frames that carry none.
   std::vector<double> species_mass;
+  // Per disk, in scenes whose species spread their radii: each disk's own
+  // radius (m) and mass (mass units). Empty: every disk has its species'.
+  std::vector<double> disk_radius, disk_mass;
   std::vector<double> reservoir_z;                  // m, heights of the heat-reservoir lines
 
   // The walls at the frame's time, in the order bottom, top, left, right.
@@ -34,7 +37,25 @@ struct Frame {
   std::vector<Wall> walls;
 
   std::size_t size() const { return position.size(); }
-  double radius(std::size_t i) const { return species_radius[static_cast<std::size_t>(species[i])]; }
+  double radius(std::size_t i) const {
+    return disk_radius.empty() ? species_radius[static_cast<std::size_t>(species[i])] : disk_radius[i];
+  }
+  // Of a frame that carries masses (species_mass not empty).
+  double mass(std::size_t i) const {
+    return disk_mass.empty() ? species_mass[static_cast<std::size_t>(species[i])] : disk_mass[i];
+  }
+  // m, over the disks drawn (every species' radius without a spread).
+  double largest_radius() const {
+    double a = 0;
+    for (const double r : disk_radius.empty() ? species_radius : disk_radius) a = a > r ? a : r;
+    return a;
+  }
+  double smallest_radius() const {
+    const auto& radii = disk_radius.empty() ? species_radius : disk_radius;
+    double a = radii.empty() ? 0 : radii.front();
+    for (const double r : radii) a = a < r ? a : r;
+    return a;
+  }
 };
 
 }  // namespace granmovie

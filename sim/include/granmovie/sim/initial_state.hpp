@@ -16,6 +16,7 @@ struct InitialState {
   std::vector<Eigen::Vector2d> position;  // m
   std::vector<Eigen::Vector2d> velocity;  // m/s
   std::vector<std::int32_t> species;
+  std::vector<double> radius;             // m, per disk (its species' radius without a spread)
 };
 
 // Random sequential insertion on a cell grid: large disks first, each candidate
@@ -26,6 +27,9 @@ struct InitialState {
 inline constexpr double max_random_area_fraction = 0.5;
 std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vector<std::int32_t>& species,
                                               Rng& rng);
+// The same for disks of given radii (m, one per disk: draw_radii).
+std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vector<std::int32_t>& species,
+                                              const std::vector<double>& radius, Rng& rng);
 
 // Dense starts, above max_random_area_fraction and up to max_area_fraction:
 // random insertion of the disks shrunk to area fraction 0.45, then all grown
@@ -39,6 +43,8 @@ std::vector<Eigen::Vector2d> random_positions(const Scene& scene, const std::vec
 inline constexpr double max_area_fraction = 0.84;
 std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std::vector<std::int32_t>& species,
                                                   Rng& rng);
+std::vector<Eigen::Vector2d> compressed_positions(const Scene& scene, const std::vector<std::int32_t>& species,
+                                                  const std::vector<double>& radius, Rng& rng);
 
 // Gaussian components of variance T/m, total momentum removed, then scaled so
 // that the kinetic energy is exactly N T (T = m <v^2> / 2 per particle in 2D).
@@ -47,8 +53,9 @@ std::vector<Eigen::Vector2d> maxwellian_velocities(const std::vector<double>& ma
 // Species index per particle, in scene order (species 0 first).
 std::vector<std::int32_t> species_list(const Scene& scene);
 
-// Random positions (random insertion, or compression for dense starts) and
-// Maxwellian velocities; particles numbered along the
+// Radii drawn for the species with a spread (draw_radii), random positions
+// (random insertion, or compression for dense starts) and Maxwellian
+// velocities; particles numbered along the
 // cells in Z-order (for memory locality), so species are interleaved in the numbering.
 // Disks are placed clear of the walls' surfaces at t = 0 and, for a species
 // with a region, wholly inside it. With a given state (Scene::initial_state),

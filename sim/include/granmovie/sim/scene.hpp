@@ -16,11 +16,24 @@
 
 namespace granmovie::sim {
 
+// How a species' radii spread ([[species]] radius_distribution): every disk
+// the species' radius (the paper's species), or each disk's radius drawn from
+// the seed, with mean `radius` and relative standard deviation `radius_spread`
+// (radius_distribution.hpp has the laws, their cuts and closed forms).
+enum class RadiusDistribution : std::uint8_t { Fixed, Uniform, Gaussian, Lognormal };
+
 struct SpeciesSpec {
   std::string name;
-  double radius = 0;              // m
+  double radius = 0;              // m; with a spread, the mean of the parent law
   std::int64_t count = 0;
-  std::optional<double> mass;     // mass units; default (radius / smallest radius)^mass_exponent
+  // mass units; default (radius / smallest radius)^mass_exponent. With a
+  // spread, the mass at the mean radius: a disk of radius a has
+  // mass (a / radius)^mass_exponent times it.
+  std::optional<double> mass;
+  RadiusDistribution radius_distribution = RadiusDistribution::Fixed;
+  double radius_spread = 0;       // sigma_a / <a> of the parent law, in [0, 0.5]
+  // Whether its disks' radii are drawn (a spread of 0 draws nothing).
+  bool has_spread() const { return radius_distribution != RadiusDistribution::Fixed && radius_spread > 0; }
   // m; x0, z0, x1, z1: the species is placed at random inside this rectangle
   // (an intruder at the bottom of a bed). Default: the whole box.
   std::optional<std::array<double, 4>> region = std::nullopt;  // (initialised: aggregates may leave it out)
@@ -107,9 +120,21 @@ struct Scene {
 
   // Derived quantities, computed from the fields above.
   std::int64_t particle_count() const;
+  // Over the species' radii (with a spread, its mean): the paper's a_L and
+  // the unit of the default masses.
   double largest_radius() const;
   double smallest_radius() const;
+  // The largest and smallest radius any disk can have (the bounds of the
+  // drawn radii; the species' radii without a spread): what the box must fit.
+  double largest_disk_radius() const;
+  double smallest_disk_radius() const;
+  bool has_size_spread() const;
   double species_mass(std::size_t k) const;
+  // A disk of species k and radius a (m): species_mass(k) without a spread.
+  double disk_mass(std::size_t k, double a) const;
+  // The disks' expected area over the box's: with a spread, from the mean
+  // squared radius of the law as drawn (the drawn disks' own sum differs by
+  // sampling noise, O(1 / sqrt(count)); drawn_area_fraction has it).
   double area_fraction() const;
   double collision_band(std::size_t reservoir) const;
   double end_time() const { return warmup + duration; }

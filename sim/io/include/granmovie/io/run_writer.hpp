@@ -28,7 +28,10 @@ std::string program_version();
 class RunWriter {
  public:
   // species: per particle, as the simulation holds them. Throws IoError.
-  RunWriter(const std::filesystem::path& path, const scene::SceneFile& scene, const std::vector<std::int32_t>& species);
+  // disk_radius (m), disk_mass (mass units): each disk's, in a scene with a
+  // radius spread (Frame::disk_radius, disk_mass); empty: its species'.
+  RunWriter(const std::filesystem::path& path, const scene::SceneFile& scene, const std::vector<std::int32_t>& species,
+            const std::vector<double>& disk_radius = {}, const std::vector<double>& disk_mass = {});
   // Reopens the ".partial" file of a stopped run to go on from a checkpoint:
   // checks it holds the same scene, cuts the frames back to those the
   // checkpoint had, and removes what the stop wrote at the end.
