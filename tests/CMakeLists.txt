@@ -17,6 +17,10 @@ granmovie_add_test(test_sim_validation
   SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp sim/test_renumber.cpp
   LIBS granmovie::sim LABELS validation)
 granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim LABELS long)
+# Radius distributions: the drawn radii against their laws, simulations of
+# spread disks, scenes without a spread as before, the refusals.
+granmovie_add_test(test_sizes SOURCES sim/test_radius_distribution.cpp LIBS granmovie::scene granmovie::sim)
+target_compile_definitions(test_sizes PRIVATE GRANMOVIE_SCENES="${PROJECT_SOURCE_DIR}/assets/scenes")
 granmovie_add_test(test_files SOURCES files/test_output_files.cpp LIBS granmovie::files)
 granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp scene/test_text_file.cpp scene/test_walls_keys.cpp
   scene/test_initial_keys.cpp LIBS granmovie::scene)
