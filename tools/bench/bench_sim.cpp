@@ -21,6 +21,12 @@
 // (the periodic box under gravity), walls-gravity (both), vibrated (the walls
 // gas above), thermal (walls all round, the floor and ceiling thermal at
 // T = 1, no gravity).
+// And one-size gases with a radius spread, LAW-S (LAW uniform, gaussian or
+// lognormal, S = sigma_a / <a> in [0, 0.5]): the one-size gas with each
+// disk's radius drawn, the mean radius scaled to keep the area fraction 0.2
+// (the law's mean squared radius), masses ~ a^3; "lognormal-0" is the
+// one-size gas itself. What a spread costs per collision: the cells sized by
+// the largest disk drawn hold more neighbours for each scan.
 // It links granmovie::sim alone (it runs under valgrind, which the render
 // libraries' dependencies do not).
 // The rate is sustained: measured over a window of W collisions per particle
@@ -57,9 +63,11 @@
 #include <fstream>
 #include <numbers>
 #include <random>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "granmovie/sim/radius_distribution.hpp"
 #include "granmovie/sim/simulation.hpp"
 
 using namespace granmovie;
@@ -117,8 +125,32 @@ sim::Scene mixture_with(std::int64_t n, const std::string& rules) {
   return s;
 }
 
+// LAW-S: the law and the spread, or nullopt for another name.
+std::optional<std::pair<sim::RadiusDistribution, double>> size_rule(const std::string& r) {
+  const auto dash = r.find('-');
+  if (dash == std::string::npos) return std::nullopt;
+  const std::string law = r.substr(0, dash);
+  char* end = nullptr;
+  const double spread = std::strtod(r.c_str() + dash + 1, &end);
+  if (*end != '\0' || end == r.c_str() + dash + 1 || !(spread >= 0 && spread <= 0.5)) return std::nullopt;
+  if (law == "uniform") return std::pair{sim::RadiusDistribution::Uniform, spread};
+  if (law == "gaussian") return std::pair{sim::RadiusDistribution::Gaussian, spread};
+  if (law == "lognormal") return std::pair{sim::RadiusDistribution::Lognormal, spread};
+  return std::nullopt;
+}
+
+sim::Scene spread_gas(std::int64_t n, sim::RadiusDistribution law, double spread) {
+  sim::Scene s = one_size(n);
+  auto& sp = s.species.front();
+  sp.radius_distribution = law;
+  sp.radius_spread = spread;
+  // <a^2> of the law is (its radius)^2 times a factor of the spread alone.
+  sp.radius *= sp.radius / std::sqrt(sim::radius_law(sp).mean_square());
+  return s;
+}
+
 bool is_rule(const std::string& r) {
-  return r == "paper" || r == "static-walls" || r == "gravity" || r == "walls-gravity" || r == "vibrated" || r == "thermal";
+  return size_rule(r) || r == "paper" || r == "static-walls" || r == "gravity" || r == "walls-gravity" || r == "vibrated" || r == "thermal";
 }
 
 struct Measurement {
@@ -257,7 +289,7 @@ int main(int argc, char** argv) {
       if (!is_rule(r)) {
         std::fprintf(stderr,
                      "bench_sim: --gas must be one-size, mixture, both, walls or a list of static-walls, gravity, "
-                     "walls-gravity, vibrated, thermal, paper\n");
+                     "walls-gravity, vibrated, thermal, paper, LAW-S (uniform, gaussian, lognormal; S in [0, 0.5])\n");
         return 2;
       }
   }
@@ -281,11 +313,15 @@ int main(int argc, char** argv) {
       if (gas != "mixture") cases.push_back({"one size, area fraction 0.2", n, false, "", {}});
       if (gas != "one-size") cases.push_back({"paper mixture, r = 0.9", n, true, "", {}});
     }
-    for (const auto& r : rules) cases.push_back({"mixture, " + r, n, true, r, {}});
+    for (const auto& r : rules) cases.push_back({(size_rule(r) ? "one size, " : "mixture, ") + r, n, true, r, {}});
   }
   for (int round = 0; round < repeat; ++round)
     for (Case& c : cases) {
-      const sim::Scene scene = !c.rule.empty() ? mixture_with(c.n, c.rule) : c.mixed ? mixture(c.n) : one_size(c.n);
+      const auto sized = size_rule(c.rule);
+      const sim::Scene scene = sized            ? spread_gas(c.n, sized->first, sized->second)
+                               : !c.rule.empty() ? mixture_with(c.n, c.rule)
+                               : c.mixed         ? mixture(c.n)
+                                                 : one_size(c.n);
       const Measurement m = measure(scene, after, window);
       print(c.gas.c_str(), c.n, m);
       c.rates.push_back(m.collisions_per_second);

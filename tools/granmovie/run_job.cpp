@@ -19,6 +19,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -152,7 +153,19 @@ std::string progress_text(const sim::Progress& p) {
   return buffer;
 }
 
-void print_summary(const sim::Simulation& simulation, const sim::RunStats& s, const std::filesystem::path& file) {
+// With a radius spread: the radii drawn, and the area fraction they cover
+// beside the scene's (from the laws' mean squared radii).
+void print_drawn_sizes(const sim::Simulation& simulation, const sim::Scene& scene, std::ostream& out) {
+  if (!scene.has_size_spread()) return;
+  const Frame f = simulation.frame();
+  double area = 0;
+  for (const double a : f.disk_radius) area += std::numbers::pi * a * a;
+  out << "  radii drawn per disk: " << f.smallest_radius() << " to " << f.largest_radius() << " m, area fraction "
+      << area / (scene.width * scene.height) << " (the scene's mean " << scene.area_fraction() << ")\n";
+}
+
+void print_summary(const sim::Simulation& simulation, const sim::Scene& scene, const sim::RunStats& s,
+                   const std::filesystem::path& file) {
   const double wall = s.wall_seconds > 0 ? s.wall_seconds : 1e-9;
   std::ostringstream out;
   out << "simulated " << simulation.time() << " s of " << simulation.size() << " disks in " << s.wall_seconds
@@ -163,7 +176,9 @@ void print_summary(const sim::Simulation& simulation, const sim::RunStats& s, co
       << ", kicks near lines " << s.band_kicks << ", stale predictions " << s.stale_events << "\n"
       << "  kinetic energy " << simulation.kinetic_energy() << ", overlaps corrected " << s.overlaps;
   if (s.tc_elastic > 0) out << ", TC-elastic collisions " << s.tc_elastic;
-  out << "\n  wrote " << file.string() << '\n';
+  out << '\n';
+  print_drawn_sizes(simulation, scene, out);
+  out << "  wrote " << file.string() << '\n';
   std::cout << out.str();
 }
 
@@ -399,7 +414,7 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
     std::filesystem::remove(checkpoint_file, error);
     std::filesystem::remove(checkpoint_file.string() + ".new", error);  // left by a kill while writing one
     if (!options.quiet) {
-      print_summary(*simulation, simulation->stats(), written);
+      print_summary(*simulation, file.physics, simulation->stats(), written);
       if (movie) std::cout << "  wrote " << movie_file.string() << " (" << movie->frames() << " frames)\n";
       if (cost.count > 0)
         std::cout << "  checkpoints " << cost.count << " (" << static_cast<double>(cost.bytes) / 1e6 << " MB, "
