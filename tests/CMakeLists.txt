@@ -46,6 +46,11 @@ add_test(NAME cli.conventions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_conven
 set_tests_properties(cli.conventions PROPERTIES LABELS cli TIMEOUT 120)
 
 # granmovie export: GSD read back with gsd.hoomd (python3-gsd), extended XYZ with a parser of its own.
+# Radius spreads: refusals (exit 2, file:line:key), drawn radii and masses in
+# the run file, exported, drawn, resumed.
+add_test(NAME cli.sizes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sizes_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.sizes PROPERTIES LABELS cli TIMEOUT 300)
+
 add_test(NAME cli.export COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.export PROPERTIES LABELS cli TIMEOUT 300)
 

@@ -43,6 +43,9 @@ def load_run(path):
             "radius": f["species/radius"][()],
             "mass": f["species/mass"][()],
             "species": f["particles/species"][()],
+            # Each disk's own (drawn, with a radius spread; else its species').
+            "disk_radius": f["particles/radius"][()],
+            "disk_mass": f["particles/mass"][()],
             "time": f["frames/time"][()],
             "position": f["frames/position"][()],
             "velocity": f["frames/velocity"][()],
@@ -73,8 +76,8 @@ def check_gsd(run, path, frames):
                 fail(f"{where}: N {s.particles.N}, typeid {s.particles.typeid.dtype}")
             if not np.array_equal(s.particles.typeid, run["species"]):
                 fail(f"{where}: typeid differs from /particles/species")
-            close(f"{where}: diameter", s.particles.diameter, 2 * run["radius"][run["species"]] * MM, f32, 0)
-            close(f"{where}: mass", s.particles.mass, run["mass"][run["species"]], f32, 0)
+            close(f"{where}: diameter", s.particles.diameter, 2 * run["disk_radius"] * MM, f32, 0)
+            close(f"{where}: mass", s.particles.mass, run["disk_mass"], f32, 0)
             p = run["position"][k]
             want = np.column_stack([(p[:, 0] - run["box"][0] / 2) * MM, (p[:, 1] - run["box"][1] / 2) * MM,
                                     np.zeros(len(p))])
@@ -145,8 +148,8 @@ def check_xyz(run, path, frames):
         close(f"{where}: pos", props["pos"], np.column_stack([p, np.zeros(len(p))]), digits, 0)
         v = run["velocity"][k] * MM
         close(f"{where}: velo", props["velo"], np.column_stack([v, np.zeros(len(v))]), digits, 0)
-        close(f"{where}: radius", props["radius"][:, 0], run["radius"][run["species"]] * MM, digits, 0)
-        close(f"{where}: mass", props["mass"][:, 0], run["mass"][run["species"]], digits, 0)
+        close(f"{where}: radius", props["radius"][:, 0], run["disk_radius"] * MM, digits, 0)
+        close(f"{where}: mass", props["mass"][:, 0], run["disk_mass"], digits, 0)
 
 
 def main():
