@@ -37,7 +37,7 @@ radius_spread = 0.1"
 expect_error "bad.toml:10: species[0].radius_spread: expected no spread for fixed radii" "$head
 radius_spread = 0.1"
 # The mean 2e-3 m fits the box (4 x 2e-3 < 0.02 m), its largest log-normal disk (3.69 x) does not.
-expect_error "species[0].radius_spread: the largest disk this spread can draw has radius 0.00738" \
+expect_error "species[0].radius_spread: the largest disk this spread can draw has radius 0.00737959 m" \
   "${head/radius = 1e-3/radius = 2e-3}
 radius_distribution = \"lognormal\"
 radius_spread = 0.5"
@@ -64,7 +64,7 @@ PY
 /usr/bin/python3 "$src/tests/cli/check_export.py" "$work/a/run.h5" "$work/a.gsd" || fail "check gsd"
 "$bin" export "$work/a/run.h5" -o "$work/a.xyz" || fail "export xyz"
 /usr/bin/python3 "$src/tests/cli/check_export.py" "$work/a/run.h5" "$work/a.xyz" || fail "check xyz"
-"$bin" render "$work/a/run.h5" -o "$work/a.png" --frame -1 >/dev/null || fail "render"
+"$bin" render "$work/a/run.h5" -o "$work/a.png" >/dev/null || fail "render"
 [ -s "$work/a.png" ] || fail "no picture"
 "$bin" profiles "$work/a/run.h5" -o "$work/profiles" >/dev/null 2>&1 || true
 # Stopped and resumed: the same radii, the same last frame as a run never stopped.
