@@ -22,9 +22,9 @@ Simulation::Simulation(const Scene& scene) {
 }
 
 Simulation::Simulation(const Scene& scene, std::vector<Eigen::Vector2d> position, std::vector<Eigen::Vector2d> velocity,
-                       std::vector<std::int32_t> species)
-    : impl_(std::make_unique<Impl>(
-          Impl{make_event_loop(scene, std::move(position), std::move(velocity), std::move(species))})) {}
+                       std::vector<std::int32_t> species, std::vector<double> radius)
+    : impl_(std::make_unique<Impl>(Impl{
+          make_event_loop(scene, std::move(position), std::move(velocity), std::move(species), std::move(radius))})) {}
 
 Simulation::Simulation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Simulation::~Simulation() = default;

@@ -30,13 +30,14 @@ struct SpeciesSpec {
   // spread, the mass at the mean radius: a disk of radius a has
   // mass (a / radius)^mass_exponent times it.
   std::optional<double> mass;
+  // m; x0, z0, x1, z1: the species is placed at random inside this rectangle
+  // (an intruder at the bottom of a bed). Default: the whole box.
+  std::optional<std::array<double, 4>> region = std::nullopt;  // (initialised: aggregates may leave it out)
+  // Last, so that positional initialisers of the fields above keep their meaning.
   RadiusDistribution radius_distribution = RadiusDistribution::Fixed;
   double radius_spread = 0;       // sigma_a / <a> of the parent law, in [0, 0.5]
   // Whether its disks' radii are drawn (a spread of 0 draws nothing).
   bool has_spread() const { return radius_distribution != RadiusDistribution::Fixed && radius_spread > 0; }
-  // m; x0, z0, x1, z1: the species is placed at random inside this rectangle
-  // (an intruder at the bottom of a bed). Default: the whole box.
-  std::optional<std::array<double, 4>> region = std::nullopt;  // (initialised: aggregates may leave it out)
 };
 
 // What a side of the box is: periodic (the paper's box) or closed by walls.

@@ -60,9 +60,11 @@ class Simulation {
  public:
   // Builds the initial state (random placement, Maxwellian velocities) from the scene.
   explicit Simulation(const Scene& scene);
-  // Starts from given positions and velocities (tests, restarts). Species per particle.
+  // Starts from given positions and velocities (tests, restarts). Species per
+  // particle; radius (m) per particle, or empty: each its species' radius
+  // (nothing is drawn for a species with a spread).
   Simulation(const Scene& scene, std::vector<Eigen::Vector2d> position, std::vector<Eigen::Vector2d> velocity,
-             std::vector<std::int32_t> species);
+             std::vector<std::int32_t> species, std::vector<double> radius = {});
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
