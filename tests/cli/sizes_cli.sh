@@ -47,7 +47,7 @@ radius_distribution = \"uniform\""
 # A spread run: radii and masses per disk in the run file.
 scene="$src/assets/scenes/sizes/lognormal_clustering.toml"
 "$bin" run "$scene" -o "$work/a" --set run.duration=0.1 --set frames.interval=0.02 --set output.movie='""' \
-  > "$work/a.log" || fail "spread run"
+  --set profiles.interval=0.002 --set profiles.bins=10 > "$work/a.log" || fail "spread run"
 grep -q "radii drawn per disk: .* area fraction .* (the scene's mean " "$work/a.log" || fail "no drawn sizes in: $(cat "$work/a.log")"
 /usr/bin/python3 - "$work/a/run.h5" <<'PY' || fail "run file radii"
 import sys, h5py, numpy as np
@@ -66,7 +66,10 @@ PY
 /usr/bin/python3 "$src/tests/cli/check_export.py" "$work/a/run.h5" "$work/a.xyz" || fail "check xyz"
 "$bin" render "$work/a/run.h5" -o "$work/a.png" >/dev/null || fail "render"
 [ -s "$work/a.png" ] || fail "no picture"
-"$bin" profiles "$work/a/run.h5" -o "$work/profiles" >/dev/null 2>&1 || true
+# Profiles stay per species, Z in units of the species' mean radius.
+"$bin" profiles "$work/a/run.h5" --csv "$work/profiles.csv" || fail "profiles"
+[ "$(grep -c '^[^,]*,grains,' "$work/profiles.csv")" -eq 10 ] || fail "profiles: $(cat "$work/profiles.csv")"
+grep -q ',grains,0.002,5.71429,' "$work/profiles.csv" || fail "profiles: Z = z / 3.5e-4 m expected"
 # Stopped and resumed: the same radii, the same last frame as a run never stopped.
 "$bin" run "$scene" -o "$work/whole" --set run.duration=0.5 --set output.movie='""' --quiet || fail "whole run"
 "$bin" run "$scene" -o "$work/b" --set run.duration=0.5 --set output.movie='""' --quiet &
