@@ -36,17 +36,29 @@ void read_radius_distribution(TableReader& r, sim::SpeciesSpec& s, bool state_gi
 }
 
 // The largest disk a spread can draw must fit the box as a fixed radius must
-// (check_fit: every side at least 4 x the largest radius); said at the spread
-// that makes it too large.
+// (check_fit: every side at least 4 x the largest radius), and the masses of
+// its smallest and largest disks must be representable as a species' mass
+// must be (check_representable: [1e-100, 1e100] mass units); said at the
+// spread that makes them so.
 void check_size_spread_fit(TableReader& top, const sim::Scene& scene) {
   const double need_side = std::min(scene.width, scene.height) / 4;
   const toml::array* species = top.node("species")->as_array();
   for (std::size_t k = 0; k < scene.species.size(); ++k) {
     const auto& sp = scene.species[k];
     if (!sp.has_spread()) continue;
-    const double largest = sim::radius_law(sp).hi;
-    if (largest <= need_side || sp.radius > need_side) continue;  // fits, or check_fit says it of the mean
+    const sim::RadiusLaw law = sim::radius_law(sp);
     TableReader r(*species->get(k)->as_table(), "species[" + std::to_string(k) + "]", top.source());
+    const double m = scene.species_mass(k);
+    if (m >= 1e-100 && m <= 1e100)  // else check_representable says it of the mean
+      for (const double a : {law.lo, law.hi}) {
+        const double disk = scene.disk_mass(k, a);
+        if (!(disk >= 1e-100 && disk <= 1e100))
+          r.fail_at(r.node("radius_spread"), "radius_spread",
+                    "a disk of radius " + format_number(a) + " m, which this spread can draw, has mass " +
+                        format_number(disk) + ", outside [1e-100, 1e100] mass units: choose units in which masses are closer to 1");
+      }
+    const double largest = law.hi;
+    if (largest <= need_side || sp.radius > need_side) continue;  // fits, or check_fit says it of the mean
     r.fail_at(r.node("radius_spread"), "radius_spread",
               "the largest disk this spread can draw has radius " + format_number(largest) +
                   " m, and the box's sides must be at least 4 x the largest radius (" + format_number(4 * largest) +

@@ -391,6 +391,15 @@ TEST(SpreadRefusals, NameFileLineAndKey) {
                 .find("s.toml:9: species[0].radius_spread: the largest disk this spread can draw has radius 0.0088 m"),
             std::string::npos);
   EXPECT_EQ(error_of("radius = 4e-3\nradius_distribution = \"gaussian\"\nradius_spread = 0.05"), "(accepted)");
+  // The mean disk's mass 1e98 is representable, the largest uniform disk's
+  // (1.866^10 of it) is not.
+  const std::string heavy = error_of(
+      "radius = 1e-4\nradius_distribution = \"uniform\"\nradius_spread = 0.5\nmass = 1e98\n[collisions]\nmass_exponent = 10");
+  EXPECT_NE(heavy.find("s.toml:9: species[0].radius_spread: a disk of radius 0.000186603 m"), std::string::npos) << heavy;
+  EXPECT_NE(heavy.find("outside [1e-100, 1e100] mass units"), std::string::npos) << heavy;
+  EXPECT_EQ(error_of("radius = 1e-4\nradius_distribution = \"uniform\"\nradius_spread = 0.5\nmass = 1e96\n[collisions]\n"
+                     "mass_exponent = 10"),
+            "(accepted)");
   EXPECT_NE(error_of("radius = 1e-4\nradius_distribution = \"uniform\"\nradius_spread = \"wide\"")
                 .find("s.toml:9: species[0].radius_spread: expected a relative spread"),
             std::string::npos);
