@@ -17,6 +17,10 @@ granmovie_add_test(test_sim_validation
   SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp sim/test_renumber.cpp
   LIBS granmovie::sim LABELS validation)
 granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim LABELS long)
+# Radius distributions: the drawn radii against their laws, simulations of
+# spread disks, scenes without a spread as before, the refusals.
+granmovie_add_test(test_sizes SOURCES sim/test_radius_distribution.cpp LIBS granmovie::scene granmovie::sim)
+target_compile_definitions(test_sizes PRIVATE GRANMOVIE_SCENES="${PROJECT_SOURCE_DIR}/assets/scenes")
 granmovie_add_test(test_files SOURCES files/test_output_files.cpp LIBS granmovie::files)
 granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp scene/test_text_file.cpp scene/test_walls_keys.cpp
   scene/test_initial_keys.cpp LIBS granmovie::scene)
@@ -42,6 +46,11 @@ add_test(NAME cli.conventions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_conven
 set_tests_properties(cli.conventions PROPERTIES LABELS cli TIMEOUT 120)
 
 # granmovie export: GSD read back with gsd.hoomd (python3-gsd), extended XYZ with a parser of its own.
+# Radius spreads: refusals (exit 2, file:line:key), drawn radii and masses in
+# the run file, exported, drawn, resumed.
+add_test(NAME cli.sizes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sizes_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.sizes PROPERTIES LABELS cli TIMEOUT 300)
+
 add_test(NAME cli.export COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.export PROPERTIES LABELS cli TIMEOUT 300)
 
