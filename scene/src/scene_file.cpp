@@ -56,9 +56,10 @@ void read_species(TableReader& top, Scene& scene, render::RenderStyle& style, co
                   .value_or(0);
     s.mass = r.number("mass", "a positive number (mass units)", positive);
     read_region(r, scene, s, state_given);
+    read_species_inertia(r, s);
     style.species_color.push_back(r.color("color").value_or(render::RenderStyle::default_species_color(k)));
     style.species_name.push_back(s.name);
-    r.finish({"name", "radius", "count", "mass", "color", "region"});
+    r.finish({"name", "radius", "count", "mass", "color", "region", "inertia"});
     scene.species.push_back(s);
   }
 }
@@ -76,7 +77,8 @@ void read_collisions(TableReader& top, Scene& scene, const std::string& source) 
   scene.restitution = r.number_or("restitution", 1.0, "a number in [0, 1]", [](double v) { return v >= 0 && v <= 1; });
   scene.mass_exponent = r.number_or("mass_exponent", 3.0, "a number in [0, 10]", [](double v) { return v >= 0 && v <= 10; });
   scene.tc = r.number_or("tc", 0.0, "a non-negative time (s)", non_negative);
-  r.finish({"restitution", "mass_exponent", "tc"});
+  read_rotation_collisions(r, scene);
+  r.finish({"restitution", "mass_exponent", "tc", rotation_collision_keys[0], rotation_collision_keys[1]});
 }
 
 void read_reservoirs(TableReader& top, Scene& scene, const std::string& source) {

@@ -9,7 +9,9 @@
 //   scene_checks.cpp     what the whole scene must satisfy: disks fit, numbers representable, limits
 //   scene_overrides.cpp  --set overrides, the scene text stored in run files, quality presets
 
+#include <array>
 #include <filesystem>
+#include <string_view>
 #include <optional>
 #include <string>
 #include <toml++/toml.h>
@@ -21,6 +23,14 @@ namespace granmovie::scene {
 
 inline constexpr auto positive = [](double v) { return v > 0; };
 inline constexpr auto non_negative = [](double v) { return v >= 0; };
+inline constexpr auto in_minus_one_one = [](double v) { return v >= -1 && v <= 1; };
+
+// scene_rotation.cpp: rough disks. [collisions] tangential_restitution and
+// friction (after [walls], whose contacts friction may serve alone), and
+// [[species]] inertia; the keys each adds to its table's known keys.
+void read_rotation_collisions(TableReader& collisions, sim::Scene& scene);
+inline constexpr std::array<std::string_view, 2> rotation_collision_keys{"tangential_restitution", "friction"};
+void read_species_inertia(TableReader& species, sim::SpeciesSpec& s);
 
 // scene_walls.cpp: box.boundary_x / boundary_z; [walls] (after [box]);
 // reservoir lines inside the walls' reach (after [[reservoir]]); [gravity].

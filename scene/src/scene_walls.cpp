@@ -32,7 +32,7 @@ struct Given {
 
 // The keys of one wall table ([walls] or [walls.SIDE]); absent keys unset.
 struct WallKeys {
-  std::optional<Given> restitution, amplitude, frequency, phase, temperature;
+  std::optional<Given> restitution, amplitude, frequency, phase, temperature, tangential_restitution;
 };
 
 WallKeys read_wall_keys(TableReader& r) {
@@ -48,10 +48,12 @@ WallKeys read_wall_keys(TableReader& r) {
   k.frequency = read("frequency", "a non-negative frequency (Hz)", non_negative);
   k.phase = read("phase", "a finite phase (rad)", {});
   k.temperature = read("temperature", "a positive temperature (mass units (m/s)^2)", positive);
+  k.tangential_restitution = read("tangential_restitution", "a number in [-1, 1]", in_minus_one_one);
   return k;
 }
 
-const std::vector<std::string_view> wall_keys{"restitution", "amplitude", "frequency", "phase", "temperature"};
+const std::vector<std::string_view> wall_keys{"restitution", "amplitude", "frequency", "phase", "temperature",
+                                              "tangential_restitution"};
 
 [[noreturn]] void fail_given(const Given& g, const std::string& source, const std::string& message) {
   fail(g.node->source(), source, g.key, message);
@@ -60,7 +62,7 @@ const std::vector<std::string_view> wall_keys{"restitution", "amplitude", "frequ
 // In one table, a temperature with any key of a moving or bouncing wall.
 void check_one_kind(const WallKeys& k, const std::string& source) {
   if (!k.temperature) return;
-  for (const auto* other : {&k.amplitude, &k.frequency, &k.phase, &k.restitution})
+  for (const auto* other : {&k.amplitude, &k.frequency, &k.phase, &k.restitution, &k.tangential_restitution})
     if (*other)
       fail_given(**other, source,
                  "a thermal wall (" + k.temperature->key + " = " + format_number(k.temperature->value) +
@@ -73,7 +75,7 @@ void check_one_kind(const WallKeys& k, const std::string& source) {
 // no key of a moving or bouncing wall; the defaults of the other kind do not
 // apply to it.
 sim::WallSpec resolve_wall(const WallKeys& own, const WallKeys& defaults, const std::string& source) {
-  const bool own_mechanical = own.amplitude || own.frequency || own.phase || own.restitution;
+  const bool own_mechanical = own.amplitude || own.frequency || own.phase || own.restitution || own.tangential_restitution;
   sim::WallSpec w;
   if (own.temperature || (defaults.temperature && !own_mechanical)) {
     w.temperature = (own.temperature ? own.temperature : defaults.temperature)->value;
@@ -87,6 +89,7 @@ sim::WallSpec resolve_wall(const WallKeys& own, const WallKeys& defaults, const 
   const auto phase = pick(own.phase, defaults.phase);
   const auto value = [](const std::optional<Given>& g, double fallback) { return g ? g->value : fallback; };
   w.restitution = value(pick(own.restitution, defaults.restitution), 1.0);
+  if (const auto beta = pick(own.tangential_restitution, defaults.tangential_restitution)) w.tangential_restitution = beta->value;
   w.amplitude = value(amplitude, 0.0);
   w.frequency = value(frequency, 0.0);
   w.phase = value(phase, 0.0);

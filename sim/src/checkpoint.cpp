@@ -12,7 +12,8 @@
 // slot among equals), the slot times (the earlier of each particle's
 // predictions; the schedule's times), the cell grid (from each particle's
 // cell and place), masses (from species), the lines, the walls' phases at
-// the local clock's zero (from the origin). A restored loop
+// the local clock's zero (from the origin). Rough disks add their spins
+// (angular velocity, orientation and its clock). A restored loop
 // therefore makes the same events in the same order, to the bit, as the one
 // that was saved. About 120 bytes per particle.
 
@@ -45,7 +46,8 @@ std::vector<KinematicsRecord> records_of(const std::vector<Kinematics>& kin) {
 // one set of rules.
 std::uint8_t rules_of(const Scene& scene) {
   return static_cast<std::uint8_t>((scene.boundary_x == Boundary::Walls ? 1 : 0) |
-                                   (scene.boundary_z == Boundary::Walls ? 2 : 0) | (scene.has_gravity() ? 4 : 0));
+                                   (scene.boundary_z == Boundary::Walls ? 2 : 0) | (scene.has_gravity() ? 4 : 0) |
+                                   (scene.has_rotation() ? 8 : 0));
 }
 
 [[noreturn]] void damaged(const std::string& what) {
@@ -99,6 +101,10 @@ std::vector<std::byte> EventLoop::save() const {
   out.put(series_state.series.wall_collisions);
   out.put(series_state.series.wall_work);
   out.put(series_state.series.potential_energy);
+  if (!spins.empty()) {  // rough disks only: a smooth scene's state is as it was
+    out.put(spins.spin);
+    out.put(series_state.series.rotational_temperature);
+  }
   return out.take();
 }
 
@@ -230,6 +236,14 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
   in.get(series_state.series.wall_collisions);
   in.get(series_state.series.wall_work);
   in.get(series_state.series.potential_energy);
+  if (scene.has_rotation()) {
+    in.get(e.spins.spin);
+    in.get(series_state.series.rotational_temperature);
+    if (e.spins.spin.size() != count) damaged("the spins");
+    e.spins.inertia.resize(count);
+    for (std::size_t i = 0; i < count; ++i)
+      e.spins.inertia[i] = scene.species[static_cast<std::size_t>(parts.species[i])].inertia;
+  }
   series_state.series.species = species_count;
   e.series = SeriesRecorder(species_count, scene.series_interval.has_value(), 0.0, scene.has_walls(),
                             scene.has_gravity());

@@ -14,6 +14,7 @@
 #include "contact_times.hpp"
 #include "granmovie/sim/collision.hpp"
 #include "granmovie/sim/error.hpp"
+#include "granmovie/sim/rough_collision.hpp"
 
 namespace granmovie::sim {
 
@@ -179,7 +180,18 @@ void EventLoopOf<R>::resolve_collision(std::size_t i, std::size_t j) {
     restitution = 1.0;
     ++stats.tc_elastic;
   }
-  const CollisionOutcome outcome = collide(a.v, b.v, p.mass[i], p.mass[j], normal, restitution);
+  CollisionOutcome outcome;
+  if constexpr (R.rotation) {
+    // Rough disks (rough_collision.hpp): the TC model makes the normal part
+    // elastic and keeps beta. The series tracks the translational energy.
+    spins.advance(i, now);
+    spins.advance(j, now);
+    const RoughOutcome rough = collide_rough(a.v, spins.spin[i].omega, b.v, spins.spin[j].omega, body(i), body(j),
+                                             normal, restitution, tangential_law);
+    outcome = {rough.impulse.normal, -rough.translational_change};
+  } else {
+    outcome = collide(a.v, b.v, p.mass[i], p.mass[j], normal, restitution);
+  }
   series.collision(now, outcome.energy_loss, sigma * outcome.impulse);
   p.last_collision[i] = p.last_collision[j] = now;
   ++a.counter;
@@ -302,6 +314,10 @@ void EventLoopOf<R>::resolve_wall(std::size_t i, WallSide side) {
   if (elastic) ++stats.tc_elastic;
   Vector2d v = k.v;
   walls.rebound(side, k.r, v, k.radius, p.mass[i], now, elastic, rng);
+  if constexpr (R.rotation) {
+    spins.advance(i, now);
+    walls.spin(side, k.v, v, spins.spin[i].omega, body(i), tangential_law.friction, rng);
+  }
   series.wall_contact(side, 0.5 * p.mass[i] * (v.squaredNorm() - k.v.squaredNorm()));
   change_velocity(i, v);
   p.last_collision[i] = now;
@@ -403,21 +419,31 @@ RunStatus EventLoopOf<R>::run(double until, const RunCallbacks& callbacks) {
   return status;
 }
 
-template struct EventLoopOf<Rules{false, false}>;
-template struct EventLoopOf<Rules{true, false}>;
-template struct EventLoopOf<Rules{false, true}>;
-template struct EventLoopOf<Rules{true, true}>;
+template struct EventLoopOf<Rules{false, false, false}>;
+template struct EventLoopOf<Rules{true, false, false}>;
+template struct EventLoopOf<Rules{false, true, false}>;
+template struct EventLoopOf<Rules{true, true, false}>;
+template struct EventLoopOf<Rules{false, false, true}>;
+template struct EventLoopOf<Rules{true, false, true}>;
+template struct EventLoopOf<Rules{false, true, true}>;
+template struct EventLoopOf<Rules{true, true, true}>;
 
 namespace {
+
+template <bool Walls, bool Gravity, class Make>
+std::unique_ptr<EventLoop> for_rotation(const Scene& s, Make& make) {
+  if (s.has_rotation()) return make.template operator()<Rules{Walls, Gravity, true}>();
+  return make.template operator()<Rules{Walls, Gravity, false}>();
+}
 
 template <class Make>
 std::unique_ptr<EventLoop> for_rules(const Scene& s, Make&& make) {
   if (s.has_walls()) {
-    if (s.has_gravity()) return make.template operator()<Rules{true, true}>();
-    return make.template operator()<Rules{true, false}>();
+    if (s.has_gravity()) return for_rotation<true, true>(s, make);
+    return for_rotation<true, false>(s, make);
   }
-  if (s.has_gravity()) return make.template operator()<Rules{false, true}>();
-  return make.template operator()<Rules{false, false}>();
+  if (s.has_gravity()) return for_rotation<false, true>(s, make);
+  return for_rotation<false, false>(s, make);
 }
 
 }  // namespace

@@ -54,14 +54,16 @@
 #include "reservoir_lines.hpp"
 #include "schedule.hpp"
 #include "series_recorder.hpp"
+#include "spins.hpp"
 #include "walls.hpp"
 
 namespace granmovie::sim {
 
 // What a scene asks of the engine beyond the paper's box.
 struct Rules {
-  bool walls = false;    // a side closed by walls
-  bool gravity = false;  // parabolic flight
+  bool walls = false;     // a side closed by walls
+  bool gravity = false;   // parabolic flight
+  bool rotation = false;  // rough disks that spin (spins.hpp)
 };
 
 // The state of a run and the events that do not depend on the Rules.
@@ -110,6 +112,16 @@ struct EventLoop {
   PeriodicBox images;
   ParabolicFlight flight;  // g = 0 without gravity
   Walls walls;
+  // Rough disks only (Scene::has_rotation; empty otherwise): each disk's
+  // spin, and the pairs' tangential law.
+  Spins spins;
+  TangentialLaw tangential_law;
+  DiskBody body(std::size_t i) const { return {p.mass[i], p.kin[i].radius, spins.inertia[i]}; }
+  // <I w^2> per species (NaN for an empty species): one rotational degree of
+  // freedom, so equipartition reads it equal to the translational temperature.
+  std::vector<double> species_rotational_temperature() const;
+  void start_spins();
+  void set_tangential_law();
 
   Frame make_frame() const;
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "event_loop.hpp"
 #include "granmovie/sim/error.hpp"
@@ -46,6 +47,7 @@ EventLoop::EventLoop(const Scene& s, std::vector<Vector2d> position, std::vector
   p.last_contact.assign(n, LastContact{});
   cells = CellGrid(box, 2.0 * scene.largest_radius(), n, scene.smallest_radius());
   for (std::size_t i = 0; i < n; ++i) insert(i, cells.cell_of(p.kin[i].r));
+  if (scene.has_rotation()) start_spins();
   std::vector<double> z(n);
   for (std::size_t i = 0; i < n; ++i) z[i] = p.kin[i].r.y();
   lines = ReservoirLines(scene, z);
@@ -63,7 +65,42 @@ EventLoop::EventLoop(const Scene& s, std::vector<Vector2d> position, std::vector
 
 EventLoop::EventLoop(const Scene& s, Restored)
     : scene(s), box{s.width, s.height}, n(static_cast<std::size_t>(s.particle_count())), queue(n + scheduled_kinds),
-      rng(0), clock_events(scene), images(periods_of(s)), flight{Vector2d(s.gravity[0], s.gravity[1])}, walls(s) {}
+      rng(0), clock_events(scene), images(periods_of(s)), flight{Vector2d(s.gravity[0], s.gravity[1])}, walls(s) {
+  if (scene.has_rotation()) set_tangential_law();
+}
+
+void EventLoop::set_tangential_law() {
+  tangential_law = {scene.tangential_restitution, scene.friction.value_or(never)};
+}
+
+// The spins of rough disks at the start: w from the Maxwellian at the
+// initial temperature (I w^2 = T on average: equipartition with the
+// translation), orientations uniform in [0, 2 pi). They come from a generator
+// of their own, so that a rough scene starts from the positions and
+// velocities of the same scene with smooth disks.
+void EventLoop::start_spins() {
+  set_tangential_law();
+  Rng spin_rng(scene.seed ^ 0x5851f42d4c957f2dULL);
+  spins.spin.resize(n);
+  spins.inertia.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    spins.inertia[i] = scene.species[static_cast<std::size_t>(p.species[i])].inertia;
+    spins.spin[i].omega = std::sqrt(scene.initial_temperature / body(i).moment()) * spin_rng.normal();
+    spins.spin[i].phi = std::remainder(2.0 * std::numbers::pi * spin_rng.uniform(), 2.0 * std::numbers::pi);
+  }
+}
+
+std::vector<double> EventLoop::species_rotational_temperature() const {
+  std::vector<double> sum(scene.species.size(), 0.0), count(scene.species.size(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(p.species[i]);
+    sum[k] += body(i).moment() * spins.spin[i].omega * spins.spin[i].omega;
+    count[k] += 1;
+  }
+  for (std::size_t k = 0; k < sum.size(); ++k)
+    sum[k] = count[k] > 0 ? sum[k] / count[k] : std::numeric_limits<double>::quiet_NaN();
+  return sum;
+}
 
 double EventLoop::initial_free_time() const {
   double radius_sum = 0, inverse_mass = 0;
@@ -130,6 +167,16 @@ Frame EventLoop::make_frame() const {
     f.velocity[at] = {v.x(), v.y()};
     f.species[at] = p.species[i];
   }
+  if (!spins.empty()) {
+    f.angular_velocity.resize(n);
+    f.orientation.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto at = static_cast<std::size_t>(p.id[i]);
+      f.angular_velocity[at] = spins.spin[i].omega;
+      f.orientation[at] = spins.orientation_at(i, now);
+    }
+    for (const auto& s : scene.species) f.species_inertia.push_back(s.inertia);
+  }
   for (const auto& s : scene.species) f.species_radius.push_back(s.radius);
   for (std::size_t k = 0; k < scene.species.size(); ++k) f.species_mass.push_back(scene.species_mass(k));
   for (const auto& r : scene.reservoirs) f.reservoir_z.push_back(r.z);
@@ -166,6 +213,7 @@ bool EventLoop::resolve_scheduled(Scheduled kind, const RunCallbacks& callbacks)
                     box.area(), total_kinetic_energy_now(),
                     record && scene.has_gravity() ? potential_energy_now() : 0.0);
       if (record) ++stats.series_samples;
+      if (record && !spins.empty()) series.sample_rotation(species_rotational_temperature());
       break;
     }
     case Scheduled::End:
@@ -200,6 +248,7 @@ void EventLoop::reorigin() {
     p.pred[i].crossing_time -= dt;
   }
   series.shift(dt);
+  if (!spins.empty()) spins.shift(dt);
   origin += dt;
   now = 0;
   if (!walls.empty()) walls.set_origin(origin);

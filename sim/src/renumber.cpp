@@ -44,6 +44,10 @@ void EventLoop::renumber() {
   permute(p.last_collision);
   permute(p.last_contact);
   permute(p.id);
+  if (!spins.empty()) {
+    permute(spins.spin);
+    permute(spins.inertia);
+  }
   for (std::size_t k = 0; k < n; ++k) {
     if (p.pred[k].partner >= 0) p.pred[k].partner = new_index[static_cast<std::size_t>(p.pred[k].partner)];
     if (p.last_contact[k].partner >= 0)

@@ -57,3 +57,14 @@ double Scene::collision_band(std::size_t reservoir) const {
 }
 
 }  // namespace granmovie::sim
+
+namespace granmovie::sim {
+
+bool Scene::has_rotation() const {
+  if (tangential_restitution != -1.0 || friction) return true;
+  return std::any_of(walls.begin(), walls.end(), [](const std::optional<WallSpec>& w) {
+    return w && w->tangential_restitution && *w->tangential_restitution != -1.0;
+  });
+}
+
+}  // namespace granmovie::sim

@@ -48,6 +48,10 @@ class SeriesRecorder {
   // at the start of the recording, only opens the first interval.
   void sample(bool record, double now, double origin, const std::vector<double>& temperature,
               std::int64_t collisions, double area, double total_energy, double potential_energy = 0);
+  // Rough disks: <I w^2> per species at the sample just recorded.
+  void sample_rotation(const std::vector<double>& temperature) {
+    series_.rotational_temperature.insert(series_.rotational_temperature.end(), temperature.begin(), temperature.end());
+  }
   // The clock re-origin: local times move back by dt.
   void shift(double dt) {
     energy_time_ -= dt;

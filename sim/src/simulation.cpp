@@ -49,6 +49,10 @@ double Simulation::kinetic_energy() const { return impl_->loop->total_kinetic_en
 std::vector<double> Simulation::species_temperature() const {
   return impl_->loop->species_temperature_now();
 }
+std::vector<double> Simulation::species_rotational_temperature() const {
+  if (impl_->loop->spins.empty()) return {};
+  return impl_->loop->species_rotational_temperature();
+}
 double Simulation::mass(std::size_t i) const {
   return impl_->loop->p.mass.at(static_cast<std::size_t>(impl_->loop->p.index_of.at(i)));
 }

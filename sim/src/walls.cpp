@@ -20,6 +20,7 @@ Walls::Walls(const Scene& scene) {
     w.sign = s == WallSide::Bottom || s == WallSide::Left ? 1.0 : -1.0;
     w.edge = w.sign > 0 ? 0.0 : length;
     w.restitution = spec.restitution;
+    w.tangential_restitution = spec.tangential_restitution.value_or(scene.tangential_restitution);
     w.thermal = spec.thermal();
     w.moving = spec.moving() && !w.thermal;
     if (w.moving) {
@@ -94,6 +95,20 @@ void Walls::rebound(WallSide s, Eigen::Vector2d& r, Eigen::Vector2d& v, double r
   if (relative >= 0) return;  // leaving already
   const double restitution = elastic ? 1.0 : w.restitution;
   v[w.axis] = w.sign * (wall_speed - restitution * relative);
+}
+
+void Walls::spin(WallSide s, const Eigen::Vector2d& v_before, Eigen::Vector2d& v, double& omega,
+                 const DiskBody& disk, double friction, Rng& rng) const {
+  const Side& w = side_[index(s)];
+  if (w.thermal) {
+    omega = std::sqrt(w.temperature / disk.moment()) * rng.normal();
+    return;
+  }
+  Eigen::Vector2d normal = Eigen::Vector2d::Zero();
+  normal[w.axis] = w.sign;
+  const double normal_impulse = disk.mass * (v - v_before).dot(normal);
+  if (!(normal_impulse > 0)) return;  // it was leaving already: no contact
+  rough_wall_tangential(v, omega, disk, normal, normal_impulse, {w.tangential_restitution, friction});
 }
 
 }  // namespace granmovie::sim

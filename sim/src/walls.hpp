@@ -30,6 +30,7 @@
 
 #include "granmovie/sim/collision.hpp"
 #include "granmovie/sim/random.hpp"
+#include "granmovie/sim/rough_collision.hpp"
 #include "granmovie/sim/scene.hpp"
 
 namespace granmovie::sim {
@@ -68,6 +69,14 @@ class Walls {
   void rebound(WallSide s, Eigen::Vector2d& r, Eigen::Vector2d& v, double radius, double mass, double now,
                bool elastic, Rng& rng) const;
 
+  // Rough disks (rough_collision.hpp), after rebound() changed the velocity
+  // from v_before to v: the contact point's tangential velocity -beta_w
+  // times what it was, the impulse held to friction times the normal one;
+  // a thermal wall draws the spin w from the Maxwellian at its temperature,
+  // as it draws the tangential velocity (I w^2 = T on average).
+  void spin(WallSide s, const Eigen::Vector2d& v_before, Eigen::Vector2d& v, double& omega, const DiskBody& disk,
+            double friction, Rng& rng) const;
+
   double restitution(WallSide s) const { return side_[index(s)].restitution; }
   bool thermal(WallSide s) const { return side_[index(s)].thermal; }
 
@@ -79,6 +88,7 @@ class Walls {
     double sign = 1;         // the inward normal along the axis: +1 (bottom, left), -1 (top, right)
     double edge = 0;         // m, the box edge: 0 or the box's width or height
     double restitution = 1;
+    double tangential_restitution = -1;  // beta_w (rough disks)
     bool moving = false, thermal = false;
     double amplitude = 0, omega = 0, phase = 0;  // m, rad/s, rad (at absolute time 0)
     double phase_now = 0;                        // rad, at the local clock's zero

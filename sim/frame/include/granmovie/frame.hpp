@@ -20,6 +20,12 @@ struct Frame {
   // temperatures drawn from a frame need. Empty in frames that carry none.
   std::vector<double> species_mass;
   std::vector<double> reservoir_z;                  // m, heights of the heat-reservoir lines
+  // Rough disks that spin (empty for smooth ones): per disk the angular
+  // velocity (rad/s, counter-clockwise) and orientation (rad, in [0, 2 pi));
+  // per species q in I = q m a^2.
+  std::vector<double> angular_velocity;
+  std::vector<double> orientation;
+  std::vector<double> species_inertia;
 
   // The walls at the frame's time, in the order bottom, top, left, right.
   // Empty for a periodic box; otherwise four entries, present ones for the

@@ -36,6 +36,9 @@ struct Series {
   // With gravity (empty otherwise): sum of -m g.r over the disks at the
   // sample time (the zero at the origin of the box), mass-unit m^2/s^2.
   std::vector<double> potential_energy;
+  // Rough disks (empty otherwise): [M][species], <I w^2> of each species at
+  // the sample time, mass-unit (m/s)^2 (one rotational degree of freedom).
+  std::vector<double> rotational_temperature;
 };
 
 }  // namespace granmovie::sim

@@ -24,6 +24,9 @@ struct SpeciesSpec {
   // m; x0, z0, x1, z1: the species is placed at random inside this rectangle
   // (an intruder at the bottom of a bed). Default: the whole box.
   std::optional<std::array<double, 4>> region = std::nullopt;  // (initialised: aggregates may leave it out)
+  // q in I = q m a^2, in (0, 1]: 1/2 a uniform disk, 1 a ring. Read only
+  // when the scene's disks are rough (Scene::has_rotation).
+  double inertia = 0.5;
 };
 
 // What a side of the box is: periodic (the paper's box) or closed by walls.
@@ -45,6 +48,8 @@ struct WallSpec {
   double frequency = 0.0;              // Hz
   double phase = 0.0;                  // rad
   std::optional<double> temperature;   // mass-unit (m/s)^2; a thermal wall
+  // beta_w of rough disks' contacts (rough_collision.hpp); default: the pairs'.
+  std::optional<double> tangential_restitution;
   bool moving() const { return amplitude > 0 && frequency > 0; }
   bool thermal() const { return temperature.has_value(); }
   // m, how far the surface is inside the box edge at simulated time t.
@@ -89,6 +94,10 @@ struct Scene {
   double restitution = 1.0;
   double mass_exponent = 3.0;
   double tc = 0.0;               // s; TC model (elastic while a partner's last collision is < tc ago)
+  // Rough disks (rough_collision.hpp): beta in [-1, 1], -1 = smooth; the
+  // Coulomb coefficient mu >= 0 (Walton), none = no limit.
+  double tangential_restitution = -1.0;
+  std::optional<double> friction;
 
   std::vector<ReservoirSpec> reservoirs;
 
@@ -115,6 +124,9 @@ struct Scene {
   double end_time() const { return warmup + duration; }
   bool has_walls() const { return boundary_x == Boundary::Walls || boundary_z == Boundary::Walls; }
   bool has_gravity() const { return gravity[0] != 0 || gravity[1] != 0; }
+  // Whether disks spin: a pair or wall contact with beta != -1. Otherwise no
+  // angular state exists at all.
+  bool has_rotation() const;
   // The walls as a frame at simulated time t shows them (empty without walls).
   std::vector<Frame::Wall> frame_walls(double t) const;
 };

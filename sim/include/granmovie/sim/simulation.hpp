@@ -81,6 +81,9 @@ class Simulation {
   Frame frame() const;
   double kinetic_energy() const;                    // sum m v^2 / 2, mass-unit (m/s)^2
   std::vector<double> species_temperature() const;  // <m v^2 / 2> per species
+  // Rough disks: <I w^2> per species (one rotational degree of freedom);
+  // empty for smooth disks.
+  std::vector<double> species_rotational_temperature() const;
   Eigen::Vector2d momentum() const;
   double mass(std::size_t particle) const;
   double radius(std::size_t particle) const;
