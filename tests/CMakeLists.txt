@@ -17,6 +17,8 @@ granmovie_add_test(test_sim_validation
   SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp sim/test_renumber.cpp
   LIBS granmovie::sim LABELS validation)
 granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim LABELS long)
+# Rough disks that spin: the collision rule alone, and whole gases against theory.
+granmovie_add_test(test_rough SOURCES sim/test_rough_collision.cpp sim/test_rough_gas.cpp LIBS granmovie::sim)
 granmovie_add_test(test_files SOURCES files/test_output_files.cpp LIBS granmovie::files)
 granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp scene/test_text_file.cpp scene/test_walls_keys.cpp
   scene/test_initial_keys.cpp LIBS granmovie::scene)

@@ -218,7 +218,8 @@ void read_initial(TableReader& top, toml::table& root, Scene& scene, const std::
   if (state && r.node("temperature"))
     r.fail_at(r.node("temperature"), "temperature", "the state gives every disk's velocity: expected no temperature");
   scene.initial_temperature = r.number_or("temperature", 1.0, "a positive temperature", positive);
-  r.finish({"seed", "temperature", "state", "state_frame"});
+  read_initial_spin(r, scene);
+  r.finish({"seed", "temperature", "state", "state_frame", "rotational_temperature"});
   if (!state || !folder) return;  // a text alone has no folder: its counts are given, its state not read
 
   const std::filesystem::path path = *folder / *state;

@@ -1,6 +1,6 @@
 // Rough disks that spin: [collisions] tangential_restitution (beta) and
 // friction (Walton's Coulomb coefficient mu), [[species]] inertia (q in
-// I = q m a^2); [walls] tangential_restitution is read with the other wall
+// I = q m a^2), [initial] rotational_temperature; [walls] tangential_restitution is read with the other wall
 // keys (scene_walls.cpp). With beta = -1 (the default) and no friction the
 // disks are smooth and the simulation keeps no angular state.
 #include <algorithm>
@@ -28,6 +28,12 @@ void read_rotation_collisions(TableReader& r, sim::Scene& scene) {
 void read_species_inertia(TableReader& r, sim::SpeciesSpec& s) {
   s.inertia = r.number_or("inertia", 0.5, "a number in (0, 1] (q in I = q m a^2; 0.5: a uniform disk)",
                           [](double v) { return v > 0 && v <= 1; });
+}
+
+void read_initial_spin(TableReader& r, sim::Scene& scene) {
+  scene.initial_rotational_temperature =
+      r.number("rotational_temperature", "a non-negative temperature (mass units (m/s)^2; I w^2 on average)",
+               non_negative);
 }
 
 }  // namespace granmovie::scene

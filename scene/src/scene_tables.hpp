@@ -31,6 +31,8 @@ inline constexpr auto in_minus_one_one = [](double v) { return v >= -1 && v <= 1
 void read_rotation_collisions(TableReader& collisions, sim::Scene& scene);
 inline constexpr std::array<std::string_view, 2> rotation_collision_keys{"tangential_restitution", "friction"};
 void read_species_inertia(TableReader& species, sim::SpeciesSpec& s);
+// [initial] rotational_temperature (after the translational temperature).
+void read_initial_spin(TableReader& initial, sim::Scene& scene);
 
 // scene_walls.cpp: box.boundary_x / boundary_z; [walls] (after [box]);
 // reservoir lines inside the walls' reach (after [[reservoir]]); [gravity].

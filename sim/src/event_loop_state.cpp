@@ -74,18 +74,19 @@ void EventLoop::set_tangential_law() {
 }
 
 // The spins of rough disks at the start: w from the Maxwellian at the
-// initial temperature (I w^2 = T on average: equipartition with the
-// translation), orientations uniform in [0, 2 pi). They come from a generator
+// initial rotational temperature (I w^2 on average; by default the
+// translational one: equipartition), orientations uniform in [0, 2 pi). They come from a generator
 // of their own, so that a rough scene starts from the positions and
 // velocities of the same scene with smooth disks.
 void EventLoop::start_spins() {
   set_tangential_law();
   Rng spin_rng(scene.seed ^ 0x5851f42d4c957f2dULL);
+  const double rotational_temperature = scene.initial_rotational_temperature.value_or(scene.initial_temperature);
   spins.spin.resize(n);
   spins.inertia.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     spins.inertia[i] = scene.species[static_cast<std::size_t>(p.species[i])].inertia;
-    spins.spin[i].omega = std::sqrt(scene.initial_temperature / body(i).moment()) * spin_rng.normal();
+    spins.spin[i].omega = std::sqrt(rotational_temperature / body(i).moment()) * spin_rng.normal();
     spins.spin[i].phi = std::remainder(2.0 * std::numbers::pi * spin_rng.uniform(), 2.0 * std::numbers::pi);
   }
 }

@@ -103,6 +103,9 @@ struct Scene {
 
   std::uint64_t seed = 1;
   double initial_temperature = 1.0;
+  // Rough disks: <I w^2> of the initial spins (mass-unit (m/s)^2); default
+  // the initial temperature (equipartition); 0 = no spin at the start.
+  std::optional<double> initial_rotational_temperature;
   // Given positions and velocities instead of random ones (the species'
   // counts then match it); empty = random placement.
   std::optional<GivenState> initial_state;
