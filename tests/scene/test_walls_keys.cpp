@@ -154,7 +154,7 @@ TEST(SceneWalls, Refusals) {
       {"[walls.left]\nrestitution = 0.5\n", {},
        "bed.toml:12: walls.left: box.boundary_x is \"periodic\": this side has no wall"},
       {"[walls.floor]\n", {}, "bed.toml:12: walls.floor: unknown key (known here: restitution, amplitude, frequency, phase, "
-                              "temperature, bottom, top, left, right)"},
+                              "temperature, tangential_restitution, bottom, top, left, right)"},
       {"[walls.bottom]\nrestitution = 1.2\n", {}, "bed.toml:13: walls.bottom.restitution: expected a number in [0, 1], got 1.2"},
       {"[walls.bottom]\nrestitution = nan\n", {}, "bed.toml:13: walls.bottom.restitution: expected a number in [0, 1], got nan"},
       {"[walls.bottom]\namplitude = inf\nfrequency = 1\n", {},
