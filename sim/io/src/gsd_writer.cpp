@@ -16,10 +16,12 @@
 // types, typeid, mass, diameter, position, velocity) and log/time, rather
 // than leaving out what equals frame 0 as HOOMD-blue does: about 40 % more
 // bytes, but every frame reads alone in any reader. Lengths in millimetres
-// (trajectory_writer.hpp). HOOMD's box is centred on the origin, so positions
+// (trajectory_writer.hpp); rough disks add their orientation, moment of
+// inertia and angular momentum (spins(), below). HOOMD's box is centred on the origin, so positions
 // are shifted by half the box (docs/export.md).
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <string_view>
 
@@ -66,12 +68,14 @@ static_assert(sizeof(IndexEntry) == 32);
 // The chunk names, in name-id order; each frame writes its chunks in this
 // order, so the index comes out sorted by (frame, id) as the format requires.
 enum Chunk : std::uint16_t {
-  Step, Dimensions, Box, ParticleCount, Types, TypeId, Mass, Diameter, Position, Velocity, Time, ChunkCount
+  Step, Dimensions, Box, ParticleCount, Types, TypeId, Mass, Diameter, Position, Velocity, Time,
+  Orientation, MomentInertia, AngularMomentum, ChunkCount
 };
 constexpr std::string_view chunk_names[ChunkCount] = {
     "configuration/step", "configuration/dimensions", "configuration/box", "particles/N",
     "particles/types",    "particles/typeid",         "particles/mass",    "particles/diameter",
-    "particles/position", "particles/velocity",       "log/time"};
+    "particles/position", "particles/velocity",       "log/time",
+    "particles/orientation", "particles/moment_inertia", "particles/angmom"};
 
 class GsdWriter final : public TrajectoryWriter {
  public:
@@ -123,6 +127,8 @@ class GsdWriter final : public TrajectoryWriter {
       chunk(Velocity, Float32, n, 3, xyz.data());
     }
     chunk(Time, Float64, 1, 1, &frame.time);
+    if (frame.orientation.size() == n && frame.angular_velocity.size() == n && frame.species_inertia.size() == s_count(frame))
+      spins(frame);
     ++frames_;
   }
 
@@ -152,6 +158,34 @@ class GsdWriter final : public TrajectoryWriter {
   std::size_t frames() const override { return frames_; }
 
  private:
+  static std::size_t s_count(const Frame& frame) { return frame.species_radius.size(); }
+
+  // Rough disks, as HOOMD-blue keeps rotation in 2D (about z): the
+  // orientation q = (cos(phi/2), 0, 0, sin(phi/2)), the principal moments
+  // (0, 0, I) with I = q_k m a^2 (mass units mm^2), and the angular momentum
+  // as HOOMD's conjugate quaternion p = 2 q (x) (0, L_body), L_body = (0, 0, I w):
+  // p = (-2 sin(phi/2) I w, 0, 0, 2 cos(phi/2) I w) (mass units mm^2/s).
+  void spins(const Frame& frame) {
+    const std::size_t n = frame.size();
+    constexpr double mm = trajectory_millimetres_per_metre;
+    std::vector<float> orientation(4 * n), moment(3 * n), angmom(4 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(frame.species[i]);
+      const double a = frame.species_radius[k] * mm;
+      const double inertia = frame.species_inertia[k] * species_.masses[k] * a * a;
+      const double c = std::cos(frame.orientation[i] / 2), s = std::sin(frame.orientation[i] / 2);
+      const double l = inertia * frame.angular_velocity[i];
+      orientation[4 * i] = static_cast<float>(c);
+      orientation[4 * i + 3] = static_cast<float>(s);
+      moment[3 * i + 2] = static_cast<float>(inertia);
+      angmom[4 * i] = static_cast<float>(-2 * s * l);
+      angmom[4 * i + 3] = static_cast<float>(2 * c * l);
+    }
+    chunk(Orientation, Float32, n, 4, orientation.data());
+    chunk(MomentInertia, Float32, n, 3, moment.data());
+    chunk(AngularMomentum, Float32, n, 4, angmom.data());
+  }
+
   void write_bytes(const void* data, std::size_t bytes) {
     out_.write(data, bytes);
     offset_ += bytes;

@@ -30,17 +30,19 @@ struct RunReader::Impl {
   // writer makes (about 4 MiB; a claim of more is a damaged file, and reading
   // it would allocate the claim), stored as 8-byte numbers (HDF5 1.10 reads a
   // chunk at the size its stored type claims, past the end of a shorter one).
-  void check_frames(const char* name) const {
-    expect_dims(file, name, {frame_times.size(), particles, 2}, context);
+  // rank 3: [F,N,2] (positions, velocities); rank 2: [F,N] (spins).
+  void check_frames(const char* name, int rank = 3) const {
+    if (rank == 3) expect_dims(file, name, {frame_times.size(), particles, 2}, context);
+    else expect_dims(file, name, {frame_times.size(), particles}, context);
     Handle set = dataset_handle(H5Dopen2(file, name, H5P_DEFAULT), context, name);
     Handle type = type_handle(H5Dget_type(set), context, name);
     if (H5Tget_size(type) != sizeof(double))
       throw IoError(context + ": " + name + " is not stored as 8-byte numbers (a damaged file)");
     Handle plist = plist_handle(H5Dget_create_plist(set), context, name);
     if (H5Pget_layout(plist) == H5D_CHUNKED) {
-      hsize_t chunk[3] = {0, 0, 0};
+      hsize_t chunk[3] = {0, 0, 1};
       // Chunk sides are 32-bit, so their product is taken in doubles: it cannot wrap around.
-      if (H5Pget_chunk(plist, 3, chunk) != 3 ||
+      if (H5Pget_chunk(plist, rank, chunk) != rank ||
           static_cast<double>(chunk[0]) * static_cast<double>(chunk[1]) * static_cast<double>(chunk[2]) * sizeof(double) >
               static_cast<double>(hsize_t{1} << 26))
         throw IoError(context + ": " + name + " has chunks larger than any run file's (a damaged file)");
@@ -125,6 +127,10 @@ RunReader::RunReader(const std::filesystem::path& path, const std::vector<std::s
     }
     s.check_frames("frames/position");
     s.check_frames("frames/velocity");
+    if (physics.has_rotation()) {
+      s.check_frames("frames/angular_velocity", 2);
+      s.check_frames("frames/orientation", 2);
+    }
   }
 }
 
@@ -183,6 +189,25 @@ Frame RunReader::frame(std::size_t index) const {
   };
   read_slab("frames/position", f.position);
   read_slab("frames/velocity", f.velocity);
+  if (physics.has_rotation()) {
+    // Rough disks: their spins, per disk.
+    auto read_row = [&](const char* name, std::vector<double>& out) {
+      Handle set = dataset_handle(H5Dopen2(s.file, name, H5P_DEFAULT), s.context, name);
+      Handle space = space_handle(H5Dget_space(set), s.context, name);
+      const hsize_t start[2] = {index, 0}, count[2] = {1, n};
+      check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), s.context, name);
+      Handle memory = space_handle(H5Screate_simple(2, count, nullptr), s.context, name);
+      out.resize(n);
+      if (n > 0) check(H5Dread(set, H5T_NATIVE_DOUBLE, memory, space, H5P_DEFAULT, out.data()), s.context, name);
+    };
+    read_row("frames/angular_velocity", f.angular_velocity);
+    read_row("frames/orientation", f.orientation);
+    for (const auto& sp : physics.species) f.species_inertia.push_back(sp.inertia);
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite(f.angular_velocity[i]) || !std::isfinite(f.orientation[i]))
+        throw IoError(s.context + ": frames/angular_velocity or frames/orientation of frame " + std::to_string(index) +
+                      " holds a value that is not finite (disk " + std::to_string(i) + ")");
+  }
   // A damaged file is refused, never drawn wrong: positions inside the box,
   // velocities finite (they colour disks by speed and energy).
   const auto where = [&](const char* name, std::size_t disk, const char* what) {
@@ -249,6 +274,9 @@ sim::Series RunReader::series() const {
   }
   if (exists(s.file, "series/potential_energy"))
     out.potential_energy = read_dataset<double>(s.file, "series/potential_energy", {M}, s.context);
+  if (exists(s.file, "series/rotational_temperature"))
+    out.rotational_temperature =
+        read_dataset<double>(s.file, "series/rotational_temperature", {M, s.species_count}, s.context);
   return out;
 }
 

@@ -53,6 +53,8 @@ struct RunWriter::Impl {
   std::size_t particles = 0;
   Handle file;
   Handle frame_time, frame_position, frame_velocity;
+  // Rough disks only: [F,N] angular velocity (rad/s) and orientation (rad).
+  Handle frame_angular_velocity, frame_orientation;
   hsize_t frames = 0;
   bool finished = false;
   bool broken = false;  // a write failed: the file stays as its last flush left it
@@ -62,9 +64,12 @@ struct RunWriter::Impl {
       // Closing would flush metadata that refers to data never written (a
       // full disk), leaving a file HDF5 cannot open; as it is on disk, the
       // file holds every frame up to the last flush.
-      for (Handle* h : {&frame_time, &frame_position, &frame_velocity, &file}) h->release();
+      for (Handle* h : {&frame_time, &frame_position, &frame_velocity, &frame_angular_velocity, &frame_orientation, &file})
+        h->release();
       return;
     }
+    frame_angular_velocity.reset();
+    frame_orientation.reset();
     frame_time.reset();
     frame_position.reset();
     frame_velocity.reset();
@@ -147,6 +152,17 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
   write_dataset(particles, "radius", {species.size()}, disk_radius, s.context);
   write_dataset(particles, "mass", {species.size()}, disk_mass, s.context);
   if (scene.has_walls()) write_walls(s.file, scene, s.context);
+  if (scene.has_rotation()) {
+    // q per species, and each disk's moment of inertia I = q m a^2 (mass-unit m^2).
+    std::vector<double> q, moment;
+    for (const auto& kind : scene.species) q.push_back(kind.inertia);
+    for (std::size_t i = 0; i < species.size(); ++i) {
+      const auto kind = static_cast<std::size_t>(species[i]);
+      moment.push_back(kind < S ? q[kind] * disk_mass[i] * disk_radius[i] * disk_radius[i] : 0.0);
+    }
+    write_dataset(sp, "inertia", {S}, q, s.context);
+    write_dataset(particles, "moment_of_inertia", {species.size()}, moment, s.context);
+  }
   if (scene.has_gravity())
     write_dataset(box, "gravity", {2}, std::vector<double>{scene.gravity[0], scene.gravity[1]}, s.context);
   Handle res = make_group(s.file, "reservoirs", s.context);
@@ -167,6 +183,10 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
     s.frame_time = s.create_frames("frames/time", 1, 0, std::min<hsize_t>(1024, expected));
     s.frame_position = s.create_frames("frames/position", 3, s.particles, rows);
     s.frame_velocity = s.create_frames("frames/velocity", 3, s.particles, rows);
+    if (scene.has_rotation()) {
+      s.frame_angular_velocity = s.create_frames("frames/angular_velocity", 2, s.particles, rows);
+      s.frame_orientation = s.create_frames("frames/orientation", 2, s.particles, rows);
+    }
   }
   check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), s.context, "flush");
 }
@@ -211,6 +231,15 @@ RunWriter::RunWriter(const std::filesystem::path& path, const scene::SceneFile& 
     check(H5Dset_extent(s.frame_time, one), s.context, "cut frames/time");
     check(H5Dset_extent(s.frame_position, three), s.context, "cut frames/position");
     check(H5Dset_extent(s.frame_velocity, three), s.context, "cut frames/velocity");
+    if (file.physics.has_rotation()) {
+      s.frame_angular_velocity = dataset_handle(H5Dopen2(s.file, "frames/angular_velocity", H5P_DEFAULT), s.context,
+                                                "open frames/angular_velocity");
+      s.frame_orientation =
+          dataset_handle(H5Dopen2(s.file, "frames/orientation", H5P_DEFAULT), s.context, "open frames/orientation");
+      const hsize_t two[2] = {s.frames, s.particles};
+      check(H5Dset_extent(s.frame_angular_velocity, two), s.context, "cut frames/angular_velocity");
+      check(H5Dset_extent(s.frame_orientation, two), s.context, "cut frames/orientation");
+    }
   }
   check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), s.context, "flush");
 }
@@ -272,6 +301,12 @@ void RunWriter::Impl::write(const Frame& frame) {
     velocity = &zero;
   }
   s.append(s.frame_velocity, 3, velocity->data()->data(), "frames/velocity");
+  if (s.frame_orientation.get() >= 0) {
+    if (frame.angular_velocity.size() != s.particles || frame.orientation.size() != s.particles)
+      throw IoError(s.context + ": a frame of rough disks without their spins");
+    s.append(s.frame_angular_velocity, 2, frame.angular_velocity.data(), "frames/angular_velocity");
+    s.append(s.frame_orientation, 2, frame.orientation.data(), "frames/orientation");
+  }
   // Flushed frame by frame, so that after a failed write (a full disk) the
   // file on disk is complete up to the last frame written.
   check(H5Fflush(s.file, H5F_SCOPE_LOCAL), s.context, "flush");
@@ -309,6 +344,8 @@ std::filesystem::path RunWriter::finish(const sim::Profiles& profiles, const sim
       write_dataset(g, "wall_work", {M, sim::wall_sides}, series.wall_work, s.context);
     }
     if (!series.potential_energy.empty()) write_dataset(g, "potential_energy", {M}, series.potential_energy, s.context);
+    if (!series.rotational_temperature.empty())
+      write_dataset(g, "rotational_temperature", {M, S}, series.rotational_temperature, s.context);
   }
   Handle g = make_group(s.file, "stats", s.context);
   write_attribute(g, "collisions", static_cast<long long>(stats.collisions), s.context);
