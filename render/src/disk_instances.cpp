@@ -14,6 +14,13 @@
 namespace granmovie::render::detail {
 namespace {
 
+// A mark's colour: black over a light disk, white over a dark one (by the
+// colour's luminance, Rec. 709 weights on the 8-bit levels).
+std::array<std::uint8_t, 4> mark_color(const std::uint8_t (&disk)[4]) {
+  const double luminance = 0.2126 * disk[0] + 0.7152 * disk[1] + 0.0722 * disk[2];
+  return luminance > 140 ? std::array<std::uint8_t, 4>{0, 0, 0, 255} : std::array<std::uint8_t, 4>{255, 255, 255, 255};
+}
+
 Instance band(double x0, double y0, double x1, double y1, Rgb c) {
   return {static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(x1), static_cast<float>(y1),
           {c.r, c.g, c.b, 255}, 1.0f};
@@ -54,6 +61,15 @@ double percentile(const std::vector<double>& values, double fraction, std::vecto
 std::array<double, 2> automatic_range(const std::vector<double>& values, std::size_t disks, const RenderStyle& style,
                                       std::vector<double>& scratch) {
   const bool sizes = style.color_by == ColorBy::Cluster;
+  if (style.color_by == ColorBy::AngularVelocity && style.color_scale() == ColorScale::Linear) {
+    // A signed quantity on a diverging map: symmetric about 0, to the 99th
+    // percentile of |w|, so that white is no spin.
+    std::vector<double> magnitude(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) magnitude[i] = std::abs(values[i]);
+    double hi = percentile(magnitude, 0.99, scratch);
+    if (!(hi > 0)) hi = 1;
+    return {-hi, hi};
+  }
   double lo = sizes ? 1.0 : 0.0;
   double hi = sizes ? static_cast<double>(disks) : percentile(values, 0.99, scratch);
   if (style.color_scale() == ColorScale::Log && !sizes) {
@@ -135,6 +151,8 @@ void DiskInstances::pick_colors(const Frame& frame, const RenderStyle& style, Hi
     case ColorBy::Species: break;
     case ColorBy::Speed: speeds(frame, values); break;
     case ColorBy::KineticEnergy: kinetic_energies(frame, values); break;
+    case ColorBy::AngularVelocity: angular_velocities(frame, values); break;
+    case ColorBy::RotationalEnergy: rotational_energies(frame, values); break;
     case ColorBy::LocalAreaFraction:
       local_area_fractions(frame, style.neighbourhood.value_or(4.0 * largest), values, two_from);
       break;
@@ -242,6 +260,12 @@ void DiskInstances::paint(std::size_t from) {
       std::memcpy(instances[k].rgba, colors_[owner].data(), 4);
     }
   });
+  for (std::size_t k = disk_count_; k < marks_end_; ++k) {  // marks over their disks' colours
+    const std::uint32_t owner = owner_of(instances[k].rgba);
+    assert(owner < colors_.size());
+    const std::uint8_t d[4] = {colors_[owner][0], colors_[owner][1], colors_[owner][2], colors_[owner][3]};
+    std::memcpy(instances[k].rgba, mark_color(d).data(), 4);
+  }
 }
 
 void DiskInstances::build_geometry(const Frame& frame, const RenderStyle& style, float max_point_size, bool owners) {
@@ -289,6 +313,8 @@ void DiskInstances::build_geometry(const Frame& frame, const RenderStyle& style,
   instances.insert(instances.end(), large_.begin(), large_.end());
   large_.clear();
   disk_count_ = instances.size();
+  if (style.orientation_marks && frame.orientation.size() == frame.size()) add_marks(frame, view, sx, sy, w, h, owners);
+  marks_end_ = instances.size();
   if (style.reservoir_width > 0) {
     const double half = 0.5 * style.reservoir_width;
     for (double z_line : frame.reservoir_z) {
@@ -314,6 +340,41 @@ void DiskInstances::build_geometry(const Frame& frame, const RenderStyle& style,
     };
     edges(view.z0 * sy, px_h, h, [&](double lo, double hi) { instances.push_back(band(0, h - hi, w, h - lo, c)); });
     edges(view.x0 * sx, px_w, w, [&](double lo, double hi) { instances.push_back(band(lo, 0, hi, h, c)); });
+  }
+}
+
+// Rough disks: a radius from each disk's centre to its rim at its
+// orientation phi (counter-clockwise from +x; the image's y runs down), on
+// every copy of the disk the view holds; only on disks of 2 px radius or
+// more, where a line can be seen. Its half-width is a tenth of the radius
+// (at least half a pixel), in the kind it is drawn with (2 + half-width).
+void DiskInstances::add_marks(const Frame& frame, const View& view, double sx, double sy, double width, double height,
+                              bool owners) {
+  const double sr = std::sqrt(sx * sy);
+  const double px_w = frame.box[0] * sx, px_h = frame.box[1] * sy;
+  int xs[18], zs[18];
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    const double x = (frame.position[i][0] - view.x0) * sx, z = (frame.position[i][1] - view.z0) * sy;
+    const double r = frame.radius(i) * sr, phi = frame.orientation[i];
+    if (!std::isfinite(x) || !std::isfinite(z) || !std::isfinite(phi) || r < 2.0) continue;
+    const double half = std::max(0.5, 0.1 * r), reach = r + 1.0;
+    const double dx = (r - half) * std::cos(phi), dy = -(r - half) * std::sin(phi);
+    std::uint8_t c[4];
+    if (owners) {
+      const auto owner = static_cast<std::uint32_t>(i);
+      std::memcpy(c, &owner, 4);
+    } else {
+      const auto disk = color_of(frame, i);
+      const std::uint8_t d[4] = {disk[0], disk[1], disk[2], disk[3]};
+      std::memcpy(c, mark_color(d).data(), 4);
+    }
+    const int nx = shifts(x, px_w, reach, width, xs), nz = shifts(z, px_h, reach, height, zs);
+    for (int a = 0; a < nx; ++a)
+      for (int b = 0; b < nz; ++b) {
+        const double cx = x + xs[a] * px_w, cy = height - (z + zs[b] * px_h);
+        instances.push_back({static_cast<float>(cx), static_cast<float>(cy), static_cast<float>(cx + dx),
+                             static_cast<float>(cy + dy), {c[0], c[1], c[2], c[3]}, static_cast<float>(2.0 + half)});
+      }
   }
 }
 

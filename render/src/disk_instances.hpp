@@ -24,8 +24,10 @@ namespace granmovie::render::detail {
 
 struct HistoryState;
 
-// A disk (kind 0: centre a, b and radius c, px) or an axis-aligned band
-// (kind 1: [a, c] x [b, d], px), with its colour. 24 bytes.
+// A disk (kind 0: centre a, b and radius c, px), an axis-aligned band
+// (kind 1: [a, c] x [b, d], px) or a segment from (a, b) to (c, d) of
+// half-width kind - 2 px (kind >= 2: a rough disk's orientation mark), with
+// its colour. 24 bytes.
 struct Instance {
   float a, b, c, d;
   std::uint8_t rgba[4];
@@ -97,8 +99,10 @@ struct DiskInstances {
  private:
   // The walls as bands, after the reservoir lines (build_geometry).
   void add_walls(const Frame& frame, const RenderStyle& style, const View& view, double sx, double sy);
+  void add_marks(const Frame& frame, const View& view, double sx, double sy, double width, double height, bool owners);
   std::vector<Instance> large_;  // scratch, kept between frames
-  std::size_t disk_count_ = 0;   // instances of disks (the bands follow)
+  std::size_t disk_count_ = 0;   // instances of disks (the marks, then the bands follow)
+  std::size_t marks_end_ = 0;    // one past the last orientation mark
   // colors_ per disk: its cluster's group's, color_of_group(g), taken once
   // for a disk alone and once for each group of two or more.
   template <class ColorOfGroup>

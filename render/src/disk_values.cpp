@@ -309,6 +309,33 @@ void kinetic_energies(const Frame& f, std::vector<double>& out) {
   }
 }
 
+namespace {
+
+void check_spins(const Frame& f, const char* what) {
+  if (f.angular_velocity.size() != f.size())
+    throw RenderError(std::string("renderer: colour by ") + what +
+                      " needs the disks' spins; this frame's disks are smooth (collisions.tangential_restitution = -1)");
+}
+
+}  // namespace
+
+void angular_velocities(const Frame& f, std::vector<double>& out) {
+  check_spins(f, "angular velocity");
+  out = f.angular_velocity;
+}
+
+void rotational_energies(const Frame& f, std::vector<double>& out) {
+  check_spins(f, "rotational energy");
+  if (f.species_mass.size() != f.species_radius.size() || f.species_inertia.size() != f.species_radius.size())
+    throw RenderError("renderer: colour by rotational energy needs the species' masses and moments of inertia");
+  out.resize(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const auto k = static_cast<std::size_t>(f.species[i]);
+    const double a = f.species_radius[k], w = f.angular_velocity[i];
+    out[i] = 0.5 * f.species_inertia[k] * f.species_mass[k] * a * a * w * w;  // I w^2 / 2, I = q m a^2
+  }
+}
+
 void local_area_fractions(const Frame& f, double radius, std::vector<double>& out, std::size_t two_threads_from_disks) {
   check_reach(f, radius, "neighbourhood");
   // Kept from frame to frame (per thread: one renderer per thread): a movie's

@@ -20,6 +20,10 @@ void speeds(const Frame& frame, std::vector<double>& out);
 // m |v|^2 / 2 per disk (mass-unit (m/s)^2). Throws RenderError when the
 // frame has no velocities or no masses.
 void kinetic_energies(const Frame& frame, std::vector<double>& out);
+// Rough disks: w per disk (rad/s), and I w^2 / 2 = q m a^2 w^2 / 2
+// (mass-unit (m/s)^2). Throw RenderError for a frame without spins.
+void angular_velocities(const Frame& frame, std::vector<double>& out);
+void rotational_energies(const Frame& frame, std::vector<double>& out);
 // Frames of this many disks or more have their values computed on two
 // threads (the cell grid's sort, the neighbour pairs, and the colours made
 // from the values); smaller ones on the calling thread, where a thread would

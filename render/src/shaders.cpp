@@ -48,9 +48,13 @@ void main() {
   if (kind < 0.5) {  // disk: centre (a, b), radius c; one pixel of margin for the edge
     lo = shape.xy - vec2(shape.z + 1.0);
     hi = shape.xy + vec2(shape.z + 1.0);
-  } else {           // band: [a, c] x [b, d]
+  } else if (kind < 1.5) {  // band: [a, c] x [b, d]
     lo = shape.xy - vec2(1.0);
     hi = shape.zw + vec2(1.0);
+  } else {           // segment from (a, b) to (c, d), half-width kind - 2 (a rough disk's mark)
+    float reach = kind - 2.0 + 1.0;
+    lo = min(shape.xy, shape.zw) - vec2(reach);
+    hi = max(shape.xy, shape.zw) + vec2(reach);
   }
   vec2 p = mix(lo, hi, corner);
   gl_Position = vec4(p / size * 2.0 - 1.0, 0.0, 1.0);
@@ -68,9 +72,13 @@ void main() {
   float coverage;
   if (v_kind < 0.5) {
     coverage = disk_coverage(v_shape.z, distance(p, v_shape.xy), antialias);
-  } else {
+  } else if (v_kind < 1.5) {
     vec2 inside = min(p - v_shape.xy, v_shape.zw - p) + 0.5;
     coverage = clamp(inside.x, 0.0, 1.0) * clamp(inside.y, 0.0, 1.0);
+  } else {  // a segment with round ends, its edge anti-aliased over a pixel
+    vec2 along = v_shape.zw - v_shape.xy;
+    float s = clamp(dot(p - v_shape.xy, along) / max(dot(along, along), 1e-12), 0.0, 1.0);
+    coverage = clamp(v_kind - 2.0 - distance(p, v_shape.xy + s * along) + 0.5, 0.0, 1.0);
   }
   if (coverage <= 0.0) discard;
   out_color = vec4(v_color.rgb, coverage);

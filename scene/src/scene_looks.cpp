@@ -51,10 +51,18 @@ void read_render(TableReader& top, const Scene& scene, render::RenderStyle& styl
   style.outline = r.color("outline");
   style.outline_width = r.number_or("outline_width", style.outline_width, line_width, fits);
   style.antialias = r.boolean("antialias").value_or(style.antialias);
+  style.orientation_marks = r.boolean("orientation_marks").value_or(style.orientation_marks);
 
   // Colour by a property.
   style.color_by = read_choice<render::ColorBy>(r, "color_by", render::color_by_names()).value_or(style.color_by);
-  style.colormap = read_choice<render::Colormap>(r, "colormap", render::colormap_names()).value_or(style.colormap);
+  if ((style.color_by == render::ColorBy::AngularVelocity || style.color_by == render::ColorBy::RotationalEnergy) &&
+      !scene.has_rotation())
+    r.fail_at(r.node("color_by"), "color_by",
+              "the disks are smooth and do not spin (collisions.tangential_restitution = -1): expected another "
+              "quantity, or rough disks");
+  // A signed angular velocity takes a diverging map unless one is named.
+  style.colormap = read_choice<render::Colormap>(r, "colormap", render::colormap_names())
+                       .value_or(style.color_by == render::ColorBy::AngularVelocity ? render::Colormap::RdBu : style.colormap);
   style.scale = read_choice<render::ColorScale>(r, "color_scale", render::color_scale_names());
   style.cluster_colors =
       read_choice<render::ClusterColors>(r, "cluster_colors", render::cluster_colors_names()).value_or(style.cluster_colors);
@@ -116,7 +124,7 @@ void read_render(TableReader& top, const Scene& scene, render::RenderStyle& styl
   r.finish({"width", "height", "background", "reservoir_color", "reservoir_width", "wall_color", "thermal_wall_color",
             "wall_width", "outline", "outline_width",
             "antialias", "color_by", "colormap", "color_scale", "range", "colorbar", "neighbourhood", "cluster_gap",
-            "cluster_colors", "region", "tile", "panel", "profile_bins"});
+            "cluster_colors", "region", "tile", "panel", "profile_bins", "orientation_marks"});
 }
 
 void read_output(TableReader& top, const Scene& scene, OutputSpec& out, render::RenderStyle& style, const std::string& source) {

@@ -18,10 +18,12 @@
 namespace granmovie::render {
 
 // What a disk's colour shows. Species: its species' colour (the default).
-enum class ColorBy { Species, Speed, KineticEnergy, LocalAreaFraction, Cluster };
+// AngularVelocity and RotationalEnergy (I w^2 / 2): rough disks only.
+enum class ColorBy { Species, Speed, KineticEnergy, LocalAreaFraction, Cluster, AngularVelocity, RotationalEnergy };
 // matplotlib's viridis, magma and cividis (the published 256-entry tables);
-// gray: black to white, linear in the 8-bit level.
-enum class Colormap { Viridis, Magma, Cividis, Gray };
+// gray: black to white, linear in the 8-bit level; RdBu: matplotlib's
+// diverging red-white-blue (the default for angular velocity).
+enum class Colormap { Viridis, Magma, Cividis, Gray, RdBu };
 // How a value maps onto the colormap between lo and hi.
 enum class ColorScale { Linear, Log };
 // Clusters coloured by their size (through the colormap), or each by a
@@ -36,8 +38,8 @@ enum class Panel { Density, DensityAndTemperature };
 enum class OverlayPosition { Margin, TopLeft, TopRight, BottomLeft, BottomRight };
 
 // The names of each choice, in the order of the enum's values.
-const std::vector<std::string>& color_by_names();      // "species", "speed", "kinetic_energy", "local_area_fraction", "cluster"
-const std::vector<std::string>& colormap_names();      // "viridis", "magma", "cividis", "gray"
+const std::vector<std::string>& color_by_names();      // "species", "speed", "kinetic_energy", "local_area_fraction", "cluster", "angular_velocity", "rotational_energy"
+const std::vector<std::string>& colormap_names();      // "viridis", "magma", "cividis", "gray", "RdBu"
 const std::vector<std::string>& color_scale_names();   // "linear", "log"
 const std::vector<std::string>& cluster_colors_names();  // "size", "label"
 const std::vector<std::string>& layout_names();        // "frame", "frame+profiles"

@@ -58,6 +58,9 @@ struct RenderStyle {
   std::optional<Rgb> outline;        // box outline, none by default
   double outline_width = 1.0;        // px
   bool antialias = true;             // false: a pixel is covered or not (disks only)
+  // Rough disks (frames with orientations): a radius drawn from each disk's
+  // centre to its rim at its orientation, so that spin shows in movies.
+  bool orientation_marks = true;
   DiskPass disk_pass = DiskPass::Automatic;
 
   // Colour by a property (look.hpp): the colormap's colour at each disk's

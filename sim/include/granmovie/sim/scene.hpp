@@ -49,7 +49,7 @@ struct WallSpec {
   double phase = 0.0;                  // rad
   std::optional<double> temperature;   // mass-unit (m/s)^2; a thermal wall
   // beta_w of rough disks' contacts (rough_collision.hpp); default: the pairs'.
-  std::optional<double> tangential_restitution;
+  std::optional<double> tangential_restitution = std::nullopt;  // (initialised: aggregates may leave it out)
   bool moving() const { return amplitude > 0 && frequency > 0; }
   bool thermal() const { return temperature.has_value(); }
   // m, how far the surface is inside the box edge at simulated time t.
