@@ -9,5 +9,6 @@ namespace granmovie::render::detail {
 extern const std::array<std::array<double, 3>, 256> viridis_table;
 extern const std::array<std::array<double, 3>, 256> magma_table;
 extern const std::array<std::array<double, 3>, 256> cividis_table;
+extern const std::array<std::array<double, 3>, 256> rdbu_table;  // matplotlib's RdBu, its 256 entries
 
 }  // namespace granmovie::render::detail

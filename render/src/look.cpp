@@ -47,35 +47,6 @@ std::string quoted_list(const std::vector<std::string>& names) {
   return list;
 }
 
-namespace {
-
-// matplotlib's RdBu, a diverging map: its LinearSegmentedColormap of the
-// 11 ColorBrewer RdBu colours (matplotlib._cm._RdBu_data, in bytes here),
-// evenly spaced over [0, 1] and sampled at 256 points k / 255 with linear
-// interpolation, as matplotlib builds its 256-entry table (to within one
-// 8-bit level of its rounding). Red for low values, blue for high ones.
-std::array<double, 3> rdbu(std::size_t k) {
-  static constexpr std::array<std::array<double, 3>, 11> brewer{{{103, 0, 31},
-                                                                 {178, 24, 43},
-                                                                 {214, 96, 77},
-                                                                 {244, 165, 130},
-                                                                 {253, 219, 199},
-                                                                 {247, 247, 247},
-                                                                 {209, 229, 240},
-                                                                 {146, 197, 222},
-                                                                 {67, 147, 195},
-                                                                 {33, 102, 172},
-                                                                 {5, 48, 97}}};
-  const double x = static_cast<double>(k) / 255.0 * 10.0;
-  const auto j = std::min<std::size_t>(9, static_cast<std::size_t>(std::floor(x)));
-  const double f = x - static_cast<double>(j);
-  std::array<double, 3> c;
-  for (std::size_t ch = 0; ch < 3; ++ch) c[ch] = (brewer[j][ch] + f * (brewer[j + 1][ch] - brewer[j][ch])) / 255.0;
-  return c;
-}
-
-}  // namespace
-
 Rgb colormap_color(Colormap map, double t) {
   // As matplotlib's ListedColormap with N = 256: entry floor(256 t), the
   // last for t = 1; below the range (and NaN) the first.
@@ -85,13 +56,10 @@ Rgb colormap_color(Colormap map, double t) {
     const auto level = static_cast<std::uint8_t>(k);
     return {level, level, level};
   }
-  const auto byte_of = [](double v) { return static_cast<std::uint8_t>(std::clamp(std::floor(v * 255.0 + 1e-9), 0.0, 255.0)); };
-  if (map == Colormap::RdBu) {
-    const auto c = rdbu(k);
-    return {byte_of(c[0]), byte_of(c[1]), byte_of(c[2])};
-  }
-  const auto& table = map == Colormap::Magma ? detail::magma_table : map == Colormap::Cividis ? detail::cividis_table
-                                                                                              : detail::viridis_table;
+  const auto& table = map == Colormap::Magma     ? detail::magma_table
+                      : map == Colormap::Cividis ? detail::cividis_table
+                      : map == Colormap::RdBu    ? detail::rdbu_table
+                                                 : detail::viridis_table;
   const auto byte = [](double v) { return static_cast<std::uint8_t>(std::clamp(std::floor(v * 255.0), 0.0, 255.0)); };
   return {byte(table[k][0]), byte(table[k][1]), byte(table[k][2])};
 }

@@ -220,9 +220,9 @@ TEST(SceneFile, LookKeysAreReadAndBadOnesNamed) {
   // Line 19 is the key's own line in each.
   auto m = error_of(base + "[render]\ncolor_by = \"density\"\n");
   EXPECT_NE(m.find("scene.toml:19: render.color_by: expected \"species\", \"speed\", \"kinetic_energy\", "
-                   "\"local_area_fraction\" or \"cluster\", got \"density\""), std::string::npos) << m;
+                   "\"local_area_fraction\", \"cluster\", \"angular_velocity\" or \"rotational_energy\", got \"density\""), std::string::npos) << m;
   m = error_of(base + "[render]\ncolormap = \"jet\"\n");
-  EXPECT_NE(m.find("scene.toml:19: render.colormap: expected \"viridis\", \"magma\", \"cividis\" or \"gray\", got \"jet\""),
+  EXPECT_NE(m.find("scene.toml:19: render.colormap: expected \"viridis\", \"magma\", \"cividis\", \"gray\" or \"RdBu\", got \"jet\""),
             std::string::npos) << m;
   m = error_of(base + "[render]\nrange = [2, 1]\n");
   EXPECT_NE(m.find("scene.toml:19: render.range: expected [lo, hi], two numbers with lo < hi"), std::string::npos) << m;

@@ -3,7 +3,7 @@
 
     claims.py SWEEP_DIR OUT.md
 
-SWEEP_DIR is the output of `granmovie sweep assets/scenes/rough/segregation_sweep.toml
+SWEEP_DIR is the output of `granmovie sweep tools/rough/segregation_sweep.toml
 -o SWEEP_DIR`: the paper's r = 0.90, T2/T1 = 1 run with smooth disks (beta = -1)
 and rough ones (beta = 0 and 1), several seeds each. Exit 0 when the claim
 holds, 1 when it fails, 2 on bad input.

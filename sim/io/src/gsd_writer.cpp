@@ -135,7 +135,10 @@ class GsdWriter final : public TrajectoryWriter {
   void finish() override {
     if (frames_ == 0) throw IoError(path_.string() + ": a GSD file needs at least one frame");
     std::string names;
-    for (const auto name : chunk_names) (names += name) += '\0';
+    // The names of the chunks written: the spins' only when a frame had them,
+    // so that a smooth run's file is what it was before rough disks.
+    const std::size_t named = spins_written_ ? ChunkCount : Orientation;
+    for (std::size_t k = 0; k < named; ++k) (names += chunk_names[k]) += '\0';
     names.resize((names.size() + 1 + name_block - 1) / name_block * name_block, '\0');  // ends in an empty name
     Header header{};
     header.magic = gsd_magic;
@@ -184,6 +187,7 @@ class GsdWriter final : public TrajectoryWriter {
     chunk(Orientation, Float32, n, 4, orientation.data());
     chunk(MomentInertia, Float32, n, 3, moment.data());
     chunk(AngularMomentum, Float32, n, 4, angmom.data());
+    spins_written_ = true;
   }
 
   void write_bytes(const void* data, std::size_t bytes) {
@@ -230,6 +234,7 @@ class GsdWriter final : public TrajectoryWriter {
   std::uint64_t offset_ = 0;
   std::vector<IndexEntry> index_;
   std::uint64_t frames_ = 0;
+  bool spins_written_ = false;
   std::size_t particles_ = 0, type_width_ = 1;
   std::vector<std::int8_t> types_;
 };
