@@ -18,7 +18,8 @@ granmovie_add_test(test_sim_validation
   LIBS granmovie::sim LABELS validation)
 granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim LABELS long)
 # Rough disks that spin: the collision rule alone, and whole gases against theory.
-granmovie_add_test(test_rough SOURCES sim/test_rough_collision.cpp sim/test_rough_gas.cpp LIBS granmovie::sim)
+granmovie_add_test(test_rough SOURCES sim/test_rough_collision.cpp sim/test_rough_gas.cpp sim/test_smooth_regression.cpp
+  LIBS granmovie::sim)
 granmovie_add_test(test_files SOURCES files/test_output_files.cpp LIBS granmovie::files)
 granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp scene/test_text_file.cpp scene/test_walls_keys.cpp
   scene/test_initial_keys.cpp scene/test_rotation_keys.cpp LIBS granmovie::scene)
@@ -106,3 +107,9 @@ add_test(NAME bench.tradeoffs
           ${PROJECT_SOURCE_DIR}/tools/bench/tradeoffs -o @TMP@/tradeoffs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench.tradeoffs PROPERTIES LABELS "bench;long" TIMEOUT 3600 RUN_SERIAL TRUE)
+
+# Rough against smooth disks in the paper's segregation scene: a sweep of
+# seeds and the claim tools/rough/claims.py measures on it (label long).
+add_test(NAME rough.segregation_claim
+  COMMAND ${in_temp_dir} ${CMAKE_CURRENT_SOURCE_DIR}/cli/rough_claims.sh $<TARGET_FILE:granmovie> ${PROJECT_SOURCE_DIR} @TMP@)
+set_tests_properties(rough.segregation_claim PROPERTIES LABELS "cli;long" TIMEOUT 1800)
