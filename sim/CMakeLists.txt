@@ -13,6 +13,7 @@ add_library(granmovie_sim SHARED
   src/scene.cpp
   src/series_recorder.cpp
   src/event_loop.cpp
+  src/event_loop_rough.cpp
   src/event_loop_state.cpp
   src/walls.cpp
   src/wall_contact_root.cpp

@@ -20,7 +20,8 @@
 // time, to price each: paper (the mixture as it is), static-walls (walls all round, no gravity), gravity
 // (the periodic box under gravity), walls-gravity (both), vibrated (the walls
 // gas above), thermal (walls all round, the floor and ceiling thermal at
-// T = 1, no gravity).
+// T = 1, no gravity), rough (rough disks, beta = 0.4), rough-friction (and
+// Walton's friction, mu = 0.2).
 // It links granmovie::sim alone (it runs under valgrind, which the render
 // libraries' dependencies do not).
 // The rate is sustained: measured over a window of W collisions per particle
@@ -103,6 +104,11 @@ sim::Scene mixture(std::int64_t n) {
 sim::Scene mixture_with(std::int64_t n, const std::string& rules) {
   sim::Scene s = mixture(n);
   if (rules == "paper") return s;
+  if (rules == "rough" || rules == "rough-friction") {  // rough disks: beta = 0.4 (and Walton's mu = 0.2)
+    s.tangential_restitution = 0.4;
+    if (rules == "rough-friction") s.friction = 0.2;
+    return s;
+  }
   const bool walls = rules != "gravity", gravity = rules == "gravity" || rules == "walls-gravity" || rules == "vibrated";
   if (walls) {
     s.boundary_x = s.boundary_z = sim::Boundary::Walls;
@@ -118,7 +124,7 @@ sim::Scene mixture_with(std::int64_t n, const std::string& rules) {
 }
 
 bool is_rule(const std::string& r) {
-  return r == "paper" || r == "static-walls" || r == "gravity" || r == "walls-gravity" || r == "vibrated" || r == "thermal";
+  return r == "paper" || r == "rough" || r == "rough-friction" || r == "static-walls" || r == "gravity" || r == "walls-gravity" || r == "vibrated" || r == "thermal";
 }
 
 struct Measurement {
