@@ -61,6 +61,7 @@ class Series:
     wall_collisions: Optional[np.ndarray] = None  # int64
     wall_work: Optional[np.ndarray] = None        # change of the disks' kinetic energy at each wall
     potential_energy: Optional[np.ndarray] = None  # [M] with gravity
+    rotational_temperature: Optional[np.ndarray] = None  # [M, S] <I w^2> with rough disks
 
 
 @dataclass
@@ -137,6 +138,14 @@ class Run:
         with h5py.File(self.path, "r") as f:
             return float(self.frame_times[k]), f["frames/position"][k], f["frames/velocity"][k]
 
+    def spins(self, k):
+        """Rough disks: (angular velocity [N] rad/s, orientation [N] rad) of stored frame k;
+        None for smooth disks."""
+        with h5py.File(self.path, "r") as f:
+            if "frames/angular_velocity" not in f:
+                return None
+            return f["frames/angular_velocity"][k], f["frames/orientation"][k]
+
 
 def _text(value):
     return value.decode() if isinstance(value, bytes) else str(value)
@@ -168,7 +177,8 @@ def load(path):
         series = None
         if "series" in f:
             g = f["series"]
-            optional = {name: g[name][:] for name in ("wall_collisions", "wall_work", "potential_energy") if name in g}
+            optional = {name: g[name][:] for name in ("wall_collisions", "wall_work", "potential_energy", "rotational_temperature")
+                        if name in g}
             series = Series(time=g["time"][:], temperature=g["temperature"][:], collisions=g["collisions"][:],
                             pressure=g["pressure"][:], **optional)
         walls = None
