@@ -104,6 +104,7 @@ std::vector<std::byte> EventLoop::save() const {
   if (!spins.empty()) {  // rough disks only: a smooth scene's state is as it was
     out.put(spins.spin);
     out.put(series_state.series.rotational_temperature);
+    out.put(profile_state.rotational);
   }
   return out.take();
 }
@@ -239,6 +240,17 @@ void EventLoop::restore(const std::vector<std::byte>& state) {
   if (scene.has_rotation()) {
     in.get(e.spins.spin);
     in.get(series_state.series.rotational_temperature);
+    std::vector<double> rotational;
+    in.get(rotational);
+    if (scene.profiles) {
+      auto with_rotation = e.profile.state();
+      with_rotation.rotational = std::move(rotational);
+      try {
+        e.profile.restore(std::move(with_rotation));
+      } catch (const SimulationError&) {
+        damaged("the profiles");
+      }
+    }
     if (e.spins.spin.size() != count) damaged("the spins");
     e.spins.inertia.resize(count);
     for (std::size_t i = 0; i < count; ++i)

@@ -189,7 +189,9 @@ void EventLoop::sample_profiles() {
   const bool gravity = scene.has_gravity();
   for (std::size_t i = 0; i < n; ++i) {
     const double energy = gravity ? 0.5 * p.mass[i] * velocity_now(i).squaredNorm() : p.kinetic_energy(i);
-    profile.add(p.species[i], PeriodicBox::wrap(position_now(i).y(), box.height), energy);
+    const double z = PeriodicBox::wrap(position_now(i).y(), box.height);
+    profile.add(p.species[i], z, energy);
+    if (!spins.empty()) profile.add_rotation(p.species[i], z, body(i).moment() * spins.spin[i].omega * spins.spin[i].omega);
   }
   profile.finish_sample();
   ++stats.profile_samples;

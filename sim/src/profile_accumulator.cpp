@@ -61,6 +61,9 @@ void ProfileAccumulator::restore(State state) {
   count_ = std::move(state.count);
   energy_ = std::move(state.energy);
   block_samples_ = std::move(state.block_samples);
+  if (!state.rotational.empty() && state.rotational.size() != count_.size())
+    throw SimulationError("ProfileAccumulator: the stored rotational sums do not fit the scene's profiles");
+  rotational_ = std::move(state.rotational);
   update_block();
 }
 
@@ -78,8 +81,8 @@ Profiles ProfileAccumulator::result(const std::vector<std::int64_t>& counts, dou
   for (int k = 0; k < S; ++k) {
     const double nk = static_cast<double>(counts[static_cast<std::size_t>(k)]);
     for (int b = 0; b < B; ++b) {
-      std::vector<double> density, temperature;
-      double count = 0, energy_sum = 0;
+      std::vector<double> density, temperature, rotational;
+      double count = 0, energy_sum = 0, rotational_sum = 0;
       std::int64_t samples = 0;
       for (int blk = 0; blk < blocks_; ++blk) {
         const auto m = block_samples_[static_cast<std::size_t>(blk)];
@@ -88,8 +91,10 @@ Profiles ProfileAccumulator::result(const std::vector<std::int64_t>& counts, dou
         density.push_back(count_[at] / (static_cast<double>(m) * nk) * B);
         out.density_blocks[at] = density.back();
         if (count_[at] > 0) temperature.push_back(energy_[at] / count_[at]);
+        if (count_[at] > 0 && !rotational_.empty()) rotational.push_back(rotational_[at] / count_[at]);
         count += count_[at];
         energy_sum += energy_[at];
+        if (!rotational_.empty()) rotational_sum += rotational_[at];
         samples += m;
       }
       double err = 0;
@@ -100,6 +105,11 @@ Profiles ProfileAccumulator::result(const std::vector<std::int64_t>& counts, dou
       mean_and_error(temperature, err);
       out.temperature.push_back(count > 0 ? energy_sum / count : std::numeric_limits<double>::quiet_NaN());
       out.temperature_error.push_back(err);
+      if (!rotational_.empty()) {
+        mean_and_error(rotational, err);
+        out.rotational_temperature.push_back(count > 0 ? rotational_sum / count : std::numeric_limits<double>::quiet_NaN());
+        out.rotational_temperature_error.push_back(err);
+      }
     }
   }
   return out;

@@ -27,6 +27,13 @@ class ProfileAccumulator {
     count_[at] += 1.0;
     energy_[at] += kinetic_energy;
   }
+  // Rough disks: I w^2 of a particle at z (after its add()), for the
+  // rotational temperature profile; the first call makes room for it.
+  void add_rotation(std::int32_t species, double z, double i_omega2) {
+    if (rotational_.empty()) rotational_.assign(count_.size(), 0.0);
+    const int bin = std::min(bins_ - 1, static_cast<int>(z * bins_per_metre_));
+    rotational_[index(block_, species, bin)] += i_omega2;
+  }
   void finish_sample();
   std::int64_t samples() const { return samples_; }
 
@@ -39,8 +46,9 @@ class ProfileAccumulator {
     std::int64_t samples = 0;
     std::vector<double> count, energy;
     std::vector<std::int64_t> block_samples;
+    std::vector<double> rotational;  // rough disks only (else empty)
   };
-  State state() const { return {samples_, count_, energy_, block_samples_}; }
+  State state() const { return {samples_, count_, energy_, block_samples_, rotational_}; }
   void restore(State state);
 
  private:
@@ -56,6 +64,7 @@ class ProfileAccumulator {
   std::int64_t expected_samples_ = 0, samples_ = 0;
   int block_ = 0;  // of the sample being taken
   std::vector<double> count_, energy_;       // [block][species][bin]
+  std::vector<double> rotational_;           // [block][species][bin], sum of I w^2; rough disks only
   std::vector<std::int64_t> block_samples_;  // [block]
 };
 

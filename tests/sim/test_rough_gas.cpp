@@ -21,6 +21,7 @@
 //  - a checkpoint of rough disks resumes bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <utility>
@@ -153,6 +154,8 @@ TEST(RoughGas, RoughCheckpointResumesBitForBit) {
   scene.tangential_restitution = 0.4;
   scene.friction = 0.3;
   scene.series_interval = 0.01;
+  scene.profiles = sim::ProfileSpec{8, 0.005, 4};
+  scene.duration = 0.1;
   sim::Simulation a(scene);
   a.run_until(0.02);
   const auto state = a.save_state();
@@ -163,6 +166,8 @@ TEST(RoughGas, RoughCheckpointResumesBitForBit) {
   EXPECT_EQ(a.frame().angular_velocity, b->frame().angular_velocity);
   EXPECT_EQ(a.frame().orientation, b->frame().orientation);
   EXPECT_EQ(a.series().rotational_temperature, b->series().rotational_temperature);
+  EXPECT_EQ(a.profiles().rotational_temperature, b->profiles().rotational_temperature);
+  EXPECT_EQ(a.profiles().rotational_temperature.size(), 2u * 8u);
   EXPECT_FALSE(a.series().rotational_temperature.empty());
   // Momentum is conserved by the rule; the reservoirs redraw speeds.
   for (double w : a.frame().angular_velocity) EXPECT_TRUE(std::isfinite(w));
@@ -202,4 +207,32 @@ TEST(RoughGas, ThermalWallsBringSpinToTheirTemperature) {
   // 100 samples of 300 disks: standard errors near 1 %.
   EXPECT_NEAR(mean(t.translational) / 2.0, 1.0, 0.03);
   EXPECT_NEAR(mean(t.rotational) / 2.0, 1.0, 0.03);
+}
+
+TEST(RoughGas, ProfilesOfAnElasticRoughGasAreFlatAtEquipartition) {
+  // The gas of the equipartition test, sampled after it has shared its
+  // energy out: in each of 4 bins the rotational temperature <I w^2> is the
+  // translational one and (2/3) E/N, within 4 block errors (about 0.7 %
+  // each: 800 samples of some 150 disks a bin, 16 blocks) and 4 %.
+  sim::Scene scene = test::monodisperse(600, 0.1, 1.0, 46);
+  scene.tangential_restitution = 1.0;
+  scene.initial_rotational_temperature = 0.0;
+  scene.warmup = 3.0;
+  scene.duration = 16.0;
+  scene.profiles = sim::ProfileSpec{4, 0.02, 16};
+  sim::Simulation simulation(scene);
+  const double expected = 2.0 / 3.0 * simulation.species_temperature()[0];
+  simulation.run();
+  const sim::Profiles p = simulation.profiles();
+  ASSERT_EQ(p.rotational_temperature.size(), 4u);
+  ASSERT_EQ(p.rotational_temperature_error.size(), 4u);
+  for (std::size_t b = 0; b < 4; ++b) {
+    std::cout << "[ report ] bin " << b << ": T_rot / T_eq = " << p.rotational_temperature[b] / expected << " +- "
+              << p.rotational_temperature_error[b] / expected << ", T_tr / T_eq = " << p.temperature[b] / expected
+              << " +- " << p.temperature_error[b] / expected << '\n';
+    EXPECT_NEAR(p.rotational_temperature[b], expected, std::min(0.04 * expected, 4 * p.rotational_temperature_error[b]))
+        << "bin " << b;
+    EXPECT_NEAR(p.temperature[b], expected, std::min(0.04 * expected, 4 * p.temperature_error[b])) << "bin " << b;
+    EXPECT_GT(p.rotational_temperature_error[b], 0.0);
+  }
 }

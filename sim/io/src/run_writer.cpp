@@ -326,6 +326,10 @@ std::filesystem::path RunWriter::finish(const sim::Profiles& profiles, const sim
     write_dataset(g, "density_error", {S, B}, profiles.density_error, s.context);
     write_dataset(g, "temperature", {S, B}, profiles.temperature, s.context);
     write_dataset(g, "temperature_error", {S, B}, profiles.temperature_error, s.context);
+    if (!profiles.rotational_temperature.empty()) {
+      write_dataset(g, "rotational_temperature", {S, B}, profiles.rotational_temperature, s.context);
+      write_dataset(g, "rotational_temperature_error", {S, B}, profiles.rotational_temperature_error, s.context);
+    }
     write_dataset(g, "density_blocks", {static_cast<std::size_t>(profiles.blocks), S, B}, profiles.density_blocks,
                   s.context);
     write_attribute(g, "samples", static_cast<long long>(profiles.samples), s.context);

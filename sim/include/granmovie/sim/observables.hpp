@@ -14,6 +14,9 @@ struct Profiles {
   std::vector<double> density_error;        // standard error from block averaging
   std::vector<double> temperature;          // <m_k |v|^2 / 2> of species k in the bin
   std::vector<double> temperature_error;
+  // Rough disks (empty otherwise): <I w^2> of species k in the bin, and its block error.
+  std::vector<double> rotational_temperature;
+  std::vector<double> rotational_temperature_error;
   // The density of each block, [block][species][bin]: lets a reader re-block
   // (merge neighbours) to check that the blocks outlast the correlation time.
   std::vector<double> density_blocks;
