@@ -45,6 +45,13 @@ lines=$("$bin" export "$run" -o - --frames 0:2 | wc -l)
 [ "$lines" -eq $((2 * (2 + 330))) ] || fail "XYZ into a pipe: $lines lines"
 ls "$work" | grep -q partial && fail "a .partial file was left: $(ls "$work")"
 
+# Rough disks: orientation, moment_inertia and angmom as HOOMD-blue reads them.
+"$bin" run "$src/assets/scenes/tests/small_mixture.toml" -o "$work/rough" --quiet \
+  --set collisions.tangential_restitution=0.5 || fail "run rough"
+"$bin" export "$work/rough/run.h5" -o "$work/rough.gsd" || fail "export rough gsd"
+/usr/bin/python3 "$src/tests/cli/check_rough_export.py" "$work/rough/run.h5" "$work/rough.gsd" || fail "rough gsd"
+check "$work/rough/run.h5" "$work/rough.gsd"
+
 # Bad input: exit 2, one line naming the problem.
 printf 'title = "x"\n[box]\nwidth = 0.02\nheight = 0.02\n[[species]]\nradius = 2.5e-4\ncount = 10\n[run]\nduration = 0.01\n' > "$work/nf.toml"
 "$bin" run "$work/nf.toml" -o "$work/nf" --quiet || fail "run without frames"

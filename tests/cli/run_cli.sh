@@ -27,6 +27,19 @@ echo "$msg" | grep -q "bad.toml:4: box.breadth: unknown key" || fail "message: $
 msg=$("$bin" run "$scene" -o "$work/c" --set collisions.restitution=3 2>&1); code=$?
 [ $code -eq 2 ] || fail "bad --set exited $code"
 echo "$msg" | grep -q "expected a number in \[0, 1\], got 3" || fail "message: $msg"
+# Rough disks: a bad beta, friction on smooth disks, a bad inertia (each file:line:key, exit 2).
+sed 's/^restitution = .*/&\ntangential_restitution = 1.5/' "$src/assets/scenes/rough/segregation.toml" | grep -v '^tangential_restitution = 0.0' > "$work/rough.toml"
+line=$(grep -n '^tangential_restitution = 1.5' "$work/rough.toml" | cut -d: -f1)
+msg=$("$bin" run "$work/rough.toml" -o "$work/r" 2>&1); code=$?
+[ $code -eq 2 ] || fail "bad tangential_restitution exited $code"
+echo "$msg" | grep -q "rough.toml:$line: collisions.tangential_restitution: expected a number in \[-1, 1\]" || fail "message: $msg"
+msg=$("$bin" run "$scene" -o "$work/r2" --set collisions.friction=0.3 2>&1); code=$?
+[ $code -eq 2 ] || fail "friction on smooth disks exited $code"
+echo "$msg" | grep -q "collisions.friction: friction limits the tangential impulse of rough disks" || fail "message: $msg"
+msg=$("$bin" run "$scene" -o "$work/r3" --set species.small.inertia=0 2>&1); code=$?
+[ $code -eq 2 ] || fail "inertia 0 exited $code"
+echo "$msg" | grep -q "inertia: expected a number in (0, 1\]" || fail "message: $msg"
+ls "$work/r" "$work/r2" "$work/r3" >/dev/null 2>&1 && fail "a refused rough scene left an output folder"
 msg=$("$bin" run "$work/none.toml" 2>&1); code=$?
 [ $code -eq 2 ] || fail "missing scene exited $code"
 echo "$msg" | grep -q "none.toml: cannot open the scene file" || fail "message: $msg"
