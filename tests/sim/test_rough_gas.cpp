@@ -236,3 +236,30 @@ TEST(RoughGas, ProfilesOfAnElasticRoughGasAreFlatAtEquipartition) {
     EXPECT_GT(p.rotational_temperature_error[b], 0.0);
   }
 }
+
+TEST(RoughGas, ElasticRoughGasUnderGravityConservesItsEnergy) {
+  // Walls all round, gravity tilted, pairs and walls elastic and perfectly
+  // rough: sum m v^2/2 + I w^2/2 - m g.r is constant at every series sample
+  // (the rough loop with walls and gravity, parabolic flight and spins).
+  sim::Scene scene = test::monodisperse(300, 0.1, 1.0, 47);
+  sim::WallSpec wall;
+  wall.tangential_restitution = 1.0;
+  test::close_with_walls(scene, true, true, wall);
+  scene.tangential_restitution = 1.0;
+  scene.gravity = {0.3, -2.0};
+  scene.series_interval = 0.05;
+  scene.duration = 2.0;
+  sim::Simulation simulation(scene);
+  simulation.run();
+  const auto& s = simulation.series();
+  ASSERT_GT(s.time.size(), 30u);
+  ASSERT_EQ(s.rotational_temperature.size(), s.time.size());
+  const double n = 300;
+  std::vector<double> energy;
+  for (std::size_t k = 0; k < s.time.size(); ++k)
+    energy.push_back(n * (s.temperature[k] + 0.5 * s.rotational_temperature[k]) + s.potential_energy[k]);
+  for (double e : energy) EXPECT_NEAR(e, energy.front(), 1e-9 * std::abs(energy.front()));
+  EXPECT_GT(simulation.stats().wall_collisions, 1000);
+  // The spins took their share from the start (I w^2 = T on average): not lost, not frozen.
+  EXPECT_GT(s.rotational_temperature.back(), 0.0);
+}
