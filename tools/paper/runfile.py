@@ -48,6 +48,9 @@ class Profiles:
     density_blocks: Optional[np.ndarray]  # [K, S, B] the density of each block
     samples: int
     blocks: int
+    # Rough disks (None otherwise): <I w^2> in the bin, [S, B], and its block error.
+    rotational_temperature: Optional[np.ndarray] = None
+    rotational_temperature_error: Optional[np.ndarray] = None
 
 
 @dataclass
@@ -173,7 +176,8 @@ def load(path):
                 z=g["z"][:], density=g["density"][:], density_error=g["density_error"][:],
                 temperature=g["temperature"][:], temperature_error=g["temperature_error"][:],
                 density_blocks=g["density_blocks"][:] if "density_blocks" in g else None,
-                samples=int(g.attrs["samples"]), blocks=int(g.attrs["blocks"]))
+                samples=int(g.attrs["samples"]), blocks=int(g.attrs["blocks"]),
+                **{name: g[name][:] for name in ("rotational_temperature", "rotational_temperature_error") if name in g})
         series = None
         if "series" in f:
             g = f["series"]
