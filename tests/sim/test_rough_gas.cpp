@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <numbers>
 #include <utility>
 
 #include "granmovie/sim/simulation.hpp"
@@ -262,4 +263,33 @@ TEST(RoughGas, ElasticRoughGasUnderGravityConservesItsEnergy) {
   EXPECT_GT(simulation.stats().wall_collisions, 1000);
   // The spins took their share from the start (I w^2 = T on average): not lost, not frozen.
   EXPECT_GT(s.rotational_temperature.back(), 0.0);
+}
+
+TEST(RoughGas, SpinsStayWithTheirDisksWhenRenumbered) {
+  // Above the renumbering threshold (65536 disks), rough disks followed by
+  // their numbers outside across the step in which the engine renumbers
+  // them (0.2 ms, a few per cent of the disks collide): a disk that did not
+  // collide keeps its w and turned by w dt. A spin left with another disk
+  // would fail both for nearly every disk.
+  sim::Scene scene = test::monodisperse(66000, 0.3, 0.9, 12);
+  scene.tangential_restitution = 0.5;
+  sim::Simulation simulation(scene);
+  Frame before = simulation.frame();
+  const double dt = 2e-4;
+  while (simulation.stats().renumberings == 0 && simulation.time() < 0.1) {
+    before = simulation.frame();
+    simulation.run_until(simulation.time() + dt);
+  }
+  ASSERT_EQ(simulation.stats().renumberings, 1);
+  const Frame after = simulation.frame();
+  const double step = after.time - before.time;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    if (after.angular_velocity[i] != before.angular_velocity[i]) continue;  // it collided
+    ++kept;
+    const double turned = std::remainder(after.orientation[i] - before.orientation[i] - before.angular_velocity[i] * step,
+                                         2 * std::numbers::pi);
+    ASSERT_NEAR(turned, 0.0, 1e-9) << "disk " << i;
+  }
+  EXPECT_GT(kept, after.size() / 2);
 }
