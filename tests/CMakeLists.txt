@@ -21,9 +21,12 @@ granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim L
 # spread disks, scenes without a spread as before, the refusals.
 granmovie_add_test(test_sizes SOURCES sim/test_radius_distribution.cpp LIBS granmovie::scene granmovie::sim)
 target_compile_definitions(test_sizes PRIVATE GRANMOVIE_SCENES="${PROJECT_SOURCE_DIR}/assets/scenes")
+# Rough disks that spin: the collision rule alone, and whole gases against theory.
+granmovie_add_test(test_rough SOURCES sim/test_rough_collision.cpp sim/test_rough_gas.cpp sim/test_smooth_regression.cpp
+  LIBS granmovie::sim)
 granmovie_add_test(test_files SOURCES files/test_output_files.cpp LIBS granmovie::files)
 granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp scene/test_text_file.cpp scene/test_walls_keys.cpp
-  scene/test_initial_keys.cpp LIBS granmovie::scene)
+  scene/test_initial_keys.cpp scene/test_rotation_keys.cpp LIBS granmovie::scene)
 granmovie_add_test(test_io SOURCES io/test_run_file.cpp io/test_run_file_status.cpp io/test_trajectory.cpp
   io/test_walls_run_file.cpp
   LIBS granmovie::io granmovie::scene HDF5::HDF5)
@@ -74,7 +77,7 @@ add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_cli.sh $<T
 set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 600)
 
 granmovie_add_test(test_render
-  SOURCES render/test_renderer.cpp render/test_compare.cpp render/test_movie.cpp render/test_instances.cpp render/test_looks.cpp
+  SOURCES render/test_renderer.cpp render/test_compare.cpp render/test_movie.cpp render/test_instances.cpp render/test_looks.cpp render/test_rough_render.cpp
   LIBS granmovie::render granmovie::sim granmovie::scene granmovie::io)
 # The renderer's CPU half (render/src/disk_instances.hpp) is tested alone, without GL.
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
@@ -118,3 +121,8 @@ set_tests_properties(bench.tradeoffs PROPERTIES LABELS "bench;long" TIMEOUT 3600
 if(GRANMOVIE_PYTHON_MODULE)
   add_subdirectory(${PROJECT_SOURCE_DIR}/python/tests ${PROJECT_BINARY_DIR}/python/tests)
 endif()
+# Rough against smooth disks in the paper's segregation scene: a sweep of
+# seeds and the claim tools/rough/claims.py measures on it (label long).
+add_test(NAME rough.segregation_claim
+  COMMAND ${in_temp_dir} ${CMAKE_CURRENT_SOURCE_DIR}/cli/rough_claims.sh $<TARGET_FILE:granmovie> ${PROJECT_SOURCE_DIR} @TMP@)
+set_tests_properties(rough.segregation_claim PROPERTIES LABELS "cli;long" TIMEOUT 1800)

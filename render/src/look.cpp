@@ -1,6 +1,7 @@
 #include "granmovie/render/look.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "colormap_tables.hpp"
@@ -8,11 +9,12 @@
 namespace granmovie::render {
 
 const std::vector<std::string>& color_by_names() {
-  static const std::vector<std::string> names{"species", "speed", "kinetic_energy", "local_area_fraction", "cluster"};
+  static const std::vector<std::string> names{"species", "speed", "kinetic_energy", "local_area_fraction", "cluster",
+                                              "angular_velocity", "rotational_energy"};
   return names;
 }
 const std::vector<std::string>& colormap_names() {
-  static const std::vector<std::string> names{"viridis", "magma", "cividis", "gray"};
+  static const std::vector<std::string> names{"viridis", "magma", "cividis", "gray", "RdBu"};
   return names;
 }
 const std::vector<std::string>& color_scale_names() {
@@ -54,8 +56,10 @@ Rgb colormap_color(Colormap map, double t) {
     const auto level = static_cast<std::uint8_t>(k);
     return {level, level, level};
   }
-  const auto& table = map == Colormap::Magma ? detail::magma_table : map == Colormap::Cividis ? detail::cividis_table
-                                                                                              : detail::viridis_table;
+  const auto& table = map == Colormap::Magma     ? detail::magma_table
+                      : map == Colormap::Cividis ? detail::cividis_table
+                      : map == Colormap::RdBu    ? detail::rdbu_table
+                                                 : detail::viridis_table;
   const auto byte = [](double v) { return static_cast<std::uint8_t>(std::clamp(std::floor(v * 255.0), 0.0, 255.0)); };
   return {byte(table[k][0]), byte(table[k][1]), byte(table[k][2])};
 }
@@ -67,6 +71,8 @@ std::string quantity_label(ColorBy by) {
     case ColorBy::KineticEnergy: return "kinetic energy (mass-unit (m/s)²)";
     case ColorBy::LocalAreaFraction: return "local area fraction";
     case ColorBy::Cluster: return "cluster size (disks)";
+    case ColorBy::AngularVelocity: return "angular velocity (rad/s)";
+    case ColorBy::RotationalEnergy: return "rotational energy (mass-unit (m/s)²)";
   }
   return {};
 }

@@ -52,6 +52,9 @@ class Profiles:
     density_blocks: Optional[np.ndarray]  # [K, S, B] the density of each block
     samples: int
     blocks: int
+    # Rough disks (None otherwise): <I w^2> in the bin, [S, B], and its block error.
+    rotational_temperature: Optional[np.ndarray] = None
+    rotational_temperature_error: Optional[np.ndarray] = None
 
 
 @dataclass
@@ -65,6 +68,7 @@ class Series:
     wall_collisions: Optional[np.ndarray] = None  # int64
     wall_work: Optional[np.ndarray] = None        # change of the disks' kinetic energy at each wall
     potential_energy: Optional[np.ndarray] = None  # [M] with gravity
+    rotational_temperature: Optional[np.ndarray] = None  # [M, S] <I w^2> with rough disks
 
 
 @dataclass
@@ -141,6 +145,14 @@ class Run:
         with h5py.File(self.path, "r") as f:
             return float(self.frame_times[k]), f["frames/position"][k], f["frames/velocity"][k]
 
+    def spins(self, k):
+        """Rough disks: (angular velocity [N] rad/s, orientation [N] rad) of stored frame k;
+        None for smooth disks."""
+        with h5py.File(self.path, "r") as f:
+            if "frames/angular_velocity" not in f:
+                return None
+            return f["frames/angular_velocity"][k], f["frames/orientation"][k]
+
 
 def _text(value):
     return value.decode() if isinstance(value, bytes) else str(value)
@@ -168,11 +180,13 @@ def load(path):
                 z=g["z"][:], density=g["density"][:], density_error=g["density_error"][:],
                 temperature=g["temperature"][:], temperature_error=g["temperature_error"][:],
                 density_blocks=g["density_blocks"][:] if "density_blocks" in g else None,
-                samples=int(g.attrs["samples"]), blocks=int(g.attrs["blocks"]))
+                samples=int(g.attrs["samples"]), blocks=int(g.attrs["blocks"]),
+                **{name: g[name][:] for name in ("rotational_temperature", "rotational_temperature_error") if name in g})
         series = None
         if "series" in f:
             g = f["series"]
-            optional = {name: g[name][:] for name in ("wall_collisions", "wall_work", "potential_energy") if name in g}
+            optional = {name: g[name][:] for name in ("wall_collisions", "wall_work", "potential_energy", "rotational_temperature")
+                        if name in g}
             series = Series(time=g["time"][:], temperature=g["temperature"][:], collisions=g["collisions"][:],
                             pressure=g["pressure"][:], **optional)
         walls = None

@@ -14,6 +14,9 @@ struct Profiles {
   std::vector<double> density_error;        // standard error from block averaging
   std::vector<double> temperature;          // <m_k |v|^2 / 2> of species k in the bin
   std::vector<double> temperature_error;
+  // Rough disks (empty otherwise): <I w^2> of species k in the bin, and its block error.
+  std::vector<double> rotational_temperature;
+  std::vector<double> rotational_temperature_error;
   // The density of each block, [block][species][bin]: lets a reader re-block
   // (merge neighbours) to check that the blocks outlast the correlation time.
   std::vector<double> density_blocks;
@@ -36,6 +39,9 @@ struct Series {
   // With gravity (empty otherwise): sum of -m g.r over the disks at the
   // sample time (the zero at the origin of the box), mass-unit m^2/s^2.
   std::vector<double> potential_energy;
+  // Rough disks (empty otherwise): [M][species], <I w^2> of each species at
+  // the sample time, mass-unit (m/s)^2 (one rotational degree of freedom).
+  std::vector<double> rotational_temperature;
 };
 
 }  // namespace granmovie::sim
