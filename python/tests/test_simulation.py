@@ -139,24 +139,28 @@ def test_python_threads_run_while_it_simulates():
     thread = threading.Thread(target=count)
     thread.start()
     start = time.monotonic()
-    sim.run(until=0.3)  # about a second of wall time
+    # Simulated time in slices until a second of wall time has passed, so
+    # that a fast or a loaded machine both give the thread time to tick.
+    until = 0.0
+    while time.monotonic() - start < 1.0:
+        until += 0.1
+        sim.run(until=until)
     elapsed = time.monotonic() - start
     done.set()
     thread.join()
-    assert elapsed > 0.2, "the run was too short to say anything"
     # A thread blocked by a held GIL would not have ticked at all while run() ran.
     assert ticks > 0.2 * elapsed / 0.001
 
 
 def test_state_is_guarded_while_running_in_another_thread():
     sim = gm.Simulation(gm.Scene.load(PAPER, set=["run.warmup=0", "run.duration=100"]))
-    thread = threading.Thread(target=sim.run, kwargs={"until": 0.3})
+    thread = threading.Thread(target=sim.run, kwargs={"until": 3.0})  # seconds of wall time
     thread.start()
     time.sleep(0.1)
     with pytest.raises(RuntimeError, match="running"):
         sim.frame()
     thread.join()
-    assert sim.time == pytest.approx(0.3, abs=1e-15)  # the frame at 0.3 s: 6 * 0.05 = 0.30000000000000004
+    assert sim.time == pytest.approx(3.0, abs=1e-12)  # the frame at 3 s (60 frame steps of 0.05 s)
 
 
 def test_collapse_raises_collapse_error_naming_tc():
