@@ -50,6 +50,8 @@ include(cmake/granmovie_data.cmake)
 
 add_subdirectory(files)
 add_subdirectory(sim)
+# Measurements over frames (sees only Frame); the renderer uses its contact rule.
+add_subdirectory(analysis)
 add_subdirectory(render)
 # The scene files compose the physics (sim) with the looks (render): above both.
 add_subdirectory(scene)

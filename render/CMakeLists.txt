@@ -35,7 +35,7 @@ add_library(granmovie_render SHARED
 granmovie_public_headers(granmovie_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granmovie_render
   PUBLIC granmovie::frame
-  PRIVATE granmovie::files PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG ZLIB::ZLIB PkgConfig::LIBDEFLATE Freetype::Freetype Fontconfig::Fontconfig
+  PRIVATE granmovie::analysis granmovie::files PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG ZLIB::ZLIB PkgConfig::LIBDEFLATE Freetype::Freetype Fontconfig::Fontconfig
           Threads::Threads ${CMAKE_DL_LIBS} granmovie::warnings)
 # Where the data files are, relative to the program's folder and to this
 # library's (the same in the build tree and in an installed tree): relative

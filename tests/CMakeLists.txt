@@ -104,3 +104,13 @@ add_test(NAME bench.tradeoffs
           ${PROJECT_SOURCE_DIR}/tools/bench/tradeoffs -o @TMP@/tradeoffs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench.tradeoffs PROPERTIES LABELS "bench;long" TIMEOUT 3600 RUN_SERIAL TRUE)
+
+# granmovie::analysis: g(r) of ideal gases and of elastic disks (Henderson),
+# clusters of hand-made frames, the MSD of free flight, velocity moments, the
+# paper's measures; and the renderer's clusters against analysis::find_clusters.
+granmovie_add_test(test_analysis SOURCES analysis/test_analysis.cpp analysis/test_cluster_rule.cpp
+  LIBS granmovie::analysis granmovie::sim granmovie::render)
+target_include_directories(test_analysis PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
+# granmovie analyze: its datasets against the run file, its measures against tools/paper/claims.py.
+add_test(NAME cli.analyze COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.analyze PROPERTIES LABELS cli TIMEOUT 300)

@@ -8,6 +8,7 @@ add_executable(granmovie
   granmovie/movie_command.cpp
   granmovie/profiles_command.cpp
   granmovie/export_command.cpp
+  granmovie/analyze_command.cpp
   granmovie/run_files.cpp
   granmovie/sweep_command.cpp
   granmovie/sweep_plan.cpp
@@ -16,7 +17,7 @@ add_executable(granmovie
   granmovie/figures.cpp
   granmovie/frame_pipeline.cpp
   granmovie/terminal.cpp)
-target_link_libraries(granmovie PRIVATE granmovie::sim granmovie::scene granmovie::io granmovie::render granmovie::files CLI11::CLI11 Threads::Threads
+target_link_libraries(granmovie PRIVATE granmovie::sim granmovie::scene granmovie::io granmovie::render granmovie::analysis granmovie::files CLI11::CLI11 Threads::Threads
   granmovie::warnings)
 # Installed, the program finds its libraries relative to itself (bin/../lib),
 # so an installed tree can be moved anywhere.

@@ -10,6 +10,7 @@
 #include <tuple>
 #include <type_traits>
 
+#include "granmovie/analysis/contact_rule.hpp"
 #include "granmovie/render/error.hpp"
 
 namespace granmovie::render::detail {
@@ -237,7 +238,8 @@ __attribute__((target_clones("avx2", "default"))) void add_near_weights(const Ce
 
 // The contacts of the cells in rows [row0, row1) into `contacts`: disks k
 // and j (j after k, forward half) whose centres are nearer than
-// a_k + a_j + gap (the weights are the radii), as k | j << 32. 4 disks j at a
+// a_k + a_j + gap (the weights are the radii; the rule is
+// granmovie/analysis/contact_rule.hpp's), as k | j << 32. 4 disks j at a
 // time, as above, and without a branch: each lane's pair is stored and the
 // count moves on by whether it touches. Whether a pair touches is a coin
 // toss the predictor loses: branching on it, and uniting inside the scan,
@@ -254,7 +256,7 @@ __attribute__((target_clones("avx2", "default"))) std::size_t find_contacts(cons
     for (int cx = 0; cx < g.gx; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.gx) + static_cast<std::size_t>(cx);
       for (std::uint32_t k = g.start[c], end = g.start[c + 1]; k < end; ++k) {
-        const double ak = radius[k] + gap, xk = x[k], zk = z[k];
+        const double radius_k = radius[k], xk = x[k], zk = z[k];
         CellGrid::Run runs[5];
         const int count = g.forward(cx, cy, k, runs);
         // Room for every lane this disk's runs can store.
@@ -266,8 +268,12 @@ __attribute__((target_clones("avx2", "default"))) std::size_t find_contacts(cons
           const auto [first, last, sx, sz] = runs[r];
           const double ox = sx - xk, oz = sz - zk;
           for (std::uint32_t j = first; j < last; j += 4) {
-            const f64x4 dx = four(x + j) + ox, dz = four(z + j) + oz, reach = four(radius + j) + ak;
-            const i64x4 touch = (dx * dx + dz * dz < reach * reach) & (std::int64_t{j} + lane_of < std::int64_t{last});
+            const f64x4 dx = four(x + j) + ox, dz = four(z + j) + oz, radius_j = four(radius + j);
+            f64x4 reach;
+            analysis::contact_reach(radius_k, radius_j, gap, reach);
+            i64x4 touch;
+            analysis::in_contact(dx, dz, reach, touch);
+            touch &= std::int64_t{j} + lane_of < std::int64_t{last};
             // A lane's mask is 0 or -1.
             const std::uint64_t pair = k | std::uint64_t{j} << 32, next = std::uint64_t{1} << 32;
             into[found] = pair;

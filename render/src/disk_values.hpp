@@ -64,7 +64,8 @@ void local_area_fractions(const Frame& frame, double radius, std::vector<double>
                           std::size_t two_threads_from_disks = two_threads_from);
 
 // Groups of disks connected by contacts, a contact being a centre distance
-// below a_i + a_j + gap (periodic), found by union-find. The groups are
+// below a_i + a_j + gap (periodic; granmovie/analysis/contact_rule.hpp, the
+// rule analysis::find_clusters uses too), found by union-find. The groups are
 // numbered by first disk in the order of a cell grid (row by row), the same
 // on one thread and two; disks whose positions are not finite come last,
 // alone.

@@ -16,3 +16,5 @@ target_link_libraries(bench_checkpoint PRIVATE granmovie::sim granmovie::scene g
 foreach(bench bench_movie bench_checkpoint)
   target_compile_definitions(${bench} PRIVATE GRANMOVIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+add_executable(bench_analysis bench_analysis.cpp)
+target_link_libraries(bench_analysis PRIVATE granmovie::analysis granmovie::render granmovie::warnings)

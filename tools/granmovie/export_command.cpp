@@ -6,7 +6,6 @@
 // and reads up to its last frame.
 
 #include <algorithm>
-#include <charconv>
 #include <memory>
 #include <optional>
 #include <system_error>
@@ -20,43 +19,6 @@
 
 namespace granmovie::tools {
 namespace {
-
-// --frames K:L: frames K to L - 1, as a Python slice; either end may be left
-// out, a negative index counts from the end (-1 is the last frame), and a
-// lone K is frame K alone.
-struct FrameRange {
-  std::optional<long long> first, end;
-  bool single = false;
-};
-
-std::optional<long long> parse_index(const std::string& text) {
-  long long value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
-std::optional<FrameRange> parse_range(const std::string& text) {
-  const auto colon = text.find(':');
-  FrameRange range;
-  if (colon == std::string::npos) {
-    range.first = parse_index(text);
-    range.single = true;
-    return range.first ? std::optional(range) : std::nullopt;
-  }
-  const std::string first = text.substr(0, colon), end = text.substr(colon + 1);
-  if (!first.empty() && !(range.first = parse_index(first))) return std::nullopt;
-  if (!end.empty() && !(range.end = parse_index(end))) return std::nullopt;
-  return range;
-}
-
-// An index of a slice of COUNT frames, as Python resolves it: negative from
-// the end, then clamped to [0, COUNT].
-std::size_t slice_index(long long index, std::size_t count) {
-  const auto n = static_cast<long long>(count);
-  if (index < 0) index += n;
-  return static_cast<std::size_t>(std::clamp(index, 0LL, n));
-}
 
 struct ExportOptions {
   std::string run, output, format, frames;
@@ -106,21 +68,7 @@ int export_run(const ExportOptions& o) {
   warn_if_incomplete("export", run, o.run);
   const auto& times = run.frame_times();
   if (times.empty()) throw UsageError(o.run + ": " + no_frames_reason(run));
-  const std::size_t count = times.size();
-  std::size_t first = slice_index(range->first.value_or(0), count);
-  std::size_t end = range->end ? slice_index(*range->end, count) : count;
-  if (range->single) {
-    // A lone index names one frame, which must exist (as a Python index).
-    const long long k = *range->first;
-    if (k >= static_cast<long long>(count) || k < -static_cast<long long>(count))
-      throw UsageError("--frames " + o.frames + ": the run has frames 0 to " + std::to_string(count - 1) + " (-" +
-                       std::to_string(count) + " to -1 from the end)");
-    first = k < 0 ? count - static_cast<std::size_t>(-k) : static_cast<std::size_t>(k);
-    end = first + 1;
-  }
-  if (first >= end)
-    throw UsageError("--frames " + o.frames + " selects no frame: the run has frames 0 to " + std::to_string(count - 1) +
-                     " (-" + std::to_string(count) + " to -1 from the end)");
+  const auto [first, end] = select_frames(*range, o.frames, times.size());
 
   io::TrajectorySpecies species;
   const auto& physics = run.scene().physics;
@@ -174,11 +122,7 @@ Command add_export_command(CLI::App& app) {
       ->check(CLI::IsMember({"gsd", "xyz"}));
   cmd->add_option("--frames", o->frames,
                   "Frames K to L-1 as K:L, a Python slice (either end may be left out; negative from the end; default: all)")
-      ->check([](const std::string& v) {
-        return parse_range(v) ? std::string()
-                              : "expected a Python slice K:L, K:, :L or a lone K, of whole numbers (negative from the "
-                                "end: -10: is the last ten frames), got \"" + v + "\"";
-      });
+      ->check(frame_range_check);
   cmd->add_option("--every", o->every, "Every N-th of those frames, from the first (default 1)")
       ->check([](const std::string& v) {
         const auto n = parse_index(v);

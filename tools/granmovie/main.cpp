@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
   commands.push_back({"compare", add_compare_command(app)});
   commands.push_back({"profiles", add_profiles_command(app)});
   commands.push_back({"export", add_export_command(app)});
+  commands.push_back({"analyze", add_analyze_command(app)});
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "Describe a command and its options (granmovie help COMMAND)");
   help->add_option("command", help_topic, "The command to describe (default: list the commands)");

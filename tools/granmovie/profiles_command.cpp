@@ -31,8 +31,6 @@ struct ProfilesOptions {
 
 // Written as NAME.partial.csv, made new, and renamed when complete.
 int write_csv(const ProfilesOptions& o) {
-  const auto target = files::output_target(o.csv), partial = files::partial_name(target);
-  files::RemoveUnlessRenamed cleanup(partial);
   std::string out = "run,species,z_m,Z,density,density_error,temperature,temperature_error\n";
   for (const auto& path : o.runs) {
     io::RunReader run(path);
@@ -49,17 +47,7 @@ int write_csv(const ProfilesOptions& o) {
         out += line;
       }
   }
-  files::UniqueFd fd = files::create_new_file(partial);
-  for (std::size_t done = 0; done < out.size();) {
-    const ssize_t n = write(fd.get(), out.data() + done, out.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw UsageError("writing " + partial.string() + " failed: " + std::strerror(errno));
-    done += static_cast<std::size_t>(n);
-  }
-  if (const int error = fd.close(); error != 0)
-    throw UsageError("writing " + partial.string() + " failed: " + std::strerror(error));
-  files::move_into_place(partial, target);
-  cleanup.renamed();
+  write_text_output(o.csv, out);
   return 0;
 }
 

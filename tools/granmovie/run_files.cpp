@@ -1,10 +1,17 @@
 #include "run_files.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
 #include <filesystem>
+#include <system_error>
 
 #include "commands.hpp"
+#include "granmovie/files/output_files.hpp"
 
 namespace granmovie::tools {
 
@@ -44,6 +51,79 @@ void warn_if_incomplete(const std::string& command, const io::RunReader& run, co
 std::string no_frames_reason(const io::RunReader& run) {
   if (!run.scene().physics.frame_interval) return "the run has no frames (its scene has no [frames] table)";
   return "the run has no frames (it stopped before the first frame, at the end of its warm-up)";
+}
+
+std::optional<long long> parse_index(const std::string& text) {
+  long long value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+std::optional<FrameRange> parse_range(const std::string& text) {
+  const auto colon = text.find(':');
+  FrameRange range;
+  if (colon == std::string::npos) {
+    range.first = parse_index(text);
+    range.single = true;
+    return range.first ? std::optional(range) : std::nullopt;
+  }
+  const std::string first = text.substr(0, colon), end = text.substr(colon + 1);
+  if (!first.empty() && !(range.first = parse_index(first))) return std::nullopt;
+  if (!end.empty() && !(range.end = parse_index(end))) return std::nullopt;
+  return range;
+}
+
+std::string frame_range_check(const std::string& v) {
+  return parse_range(v) ? std::string()
+                        : "expected a Python slice K:L, K:, :L or a lone K, of whole numbers (negative from the "
+                          "end: -10: is the last ten frames), got \"" + v + "\"";
+}
+
+namespace {
+
+// An index of a slice of COUNT frames, as Python resolves it: negative from
+// the end, then clamped to [0, COUNT].
+std::size_t slice_index(long long index, std::size_t count) {
+  const auto n = static_cast<long long>(count);
+  if (index < 0) index += n;
+  return static_cast<std::size_t>(std::clamp(index, 0LL, n));
+}
+
+}  // namespace
+
+std::pair<std::size_t, std::size_t> select_frames(const FrameRange& range, const std::string& text, std::size_t count) {
+  const std::string frames = count == 0 ? std::string("no frames")
+                                        : "frames 0 to " + std::to_string(count - 1) + " (-" + std::to_string(count) +
+                                              " to -1 from the end)";
+  std::size_t first = slice_index(range.first.value_or(0), count);
+  std::size_t end = range.end ? slice_index(*range.end, count) : count;
+  if (range.single) {
+    // A lone index names one frame, which must exist (as a Python index).
+    const long long k = *range.first;
+    if (k >= static_cast<long long>(count) || k < -static_cast<long long>(count))
+      throw UsageError("--frames " + text + ": the run has " + frames);
+    first = k < 0 ? count - static_cast<std::size_t>(-k) : static_cast<std::size_t>(k);
+    end = first + 1;
+  }
+  if (first >= end) throw UsageError("--frames " + text + " selects no frame: the run has " + frames);
+  return {first, end};
+}
+
+void write_text_output(const std::filesystem::path& path, const std::string& text) {
+  const auto target = files::output_target(path), partial = files::partial_name(target);
+  files::RemoveUnlessRenamed cleanup(partial);
+  files::UniqueFd fd = files::create_new_file(partial);
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = write(fd.get(), text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw UsageError("writing " + partial.string() + " failed: " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+  if (const int error = fd.close(); error != 0)
+    throw UsageError("writing " + partial.string() + " failed: " + std::strerror(error));
+  files::move_into_place(partial, target);
+  cleanup.renamed();
 }
 
 }  // namespace granmovie::tools

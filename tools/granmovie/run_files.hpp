@@ -1,9 +1,13 @@
 #pragma once
 // What the commands that read run files share: the --set keys they accept
 // (the look, never the physics: the frames are stored), a warning for
-// incomplete files, and why a run has no frames.
+// incomplete files, why a run has no frames, the --frames slice, and tables
+// written whole.
 
+#include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "granmovie/io/run_reader.hpp"
@@ -21,5 +25,26 @@ void check_look_overrides(const std::vector<std::string>& overrides, LookCommand
 void warn_if_incomplete(const std::string& command, const io::RunReader& run, const std::string& path);
 // Why a run file holds no frames.
 std::string no_frames_reason(const io::RunReader& run);
+
+// --frames K:L: frames K to L - 1, as a Python slice; either end may be left
+// out, a negative index counts from the end (-1 is the last frame), and a
+// lone K is frame K alone.
+struct FrameRange {
+  std::optional<long long> first, end;
+  bool single = false;
+};
+std::optional<long long> parse_index(const std::string& text);
+std::optional<FrameRange> parse_range(const std::string& text);  // nullopt: not a slice
+// The message of a --frames option's check (empty when TEXT is a slice).
+std::string frame_range_check(const std::string& text);
+// Frames [first, end) of COUNT that RANGE selects, as Python resolves a
+// slice (the ends clamped); UsageError naming --frames TEXT when it selects
+// none, or names a lone frame that does not exist.
+std::pair<std::size_t, std::size_t> select_frames(const FrameRange& range, const std::string& text, std::size_t count);
+
+// TEXT as the file PATH names (through symbolic links): written to
+// NAME.partial.EXT, made new, and renamed when complete; UsageError naming
+// the file when a write fails (and nothing left of it).
+void write_text_output(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace granmovie::tools
