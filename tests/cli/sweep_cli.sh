@@ -63,7 +63,7 @@ else
 fi
 
 # The merge against the run files: mean over seeds, std (ddof 1) / sqrt(K).
-$py - "$work/j1" <<'EOF' || fail "merged profiles differ from the run files"
+$py - "$work/j1" "$src" <<'EOF' || fail "merged profiles differ from the run files"
 import sys, os, h5py, numpy as np
 d = sys.argv[1]
 with h5py.File(os.path.join(d, "sweep.h5"), "r") as s:
@@ -79,6 +79,22 @@ with h5py.File(os.path.join(d, "sweep.h5"), "r") as s:
         pressure = np.array([r["series/pressure"][()].mean() for r in runs])
         assert np.isclose(s["scalars/pressure"][p], pressure.mean(), rtol=1e-12)
         assert s["points/collisions"][p].tolist() == [int(r["stats"].attrs["collisions"]) for r in runs]
+        # Each run's own profiles and measures, against its file and claims.py's definitions.
+        for name in ("density", "temperature"):
+            values = np.array([r["profiles/" + name][()] for r in runs])
+            assert np.array_equal(s["profiles/" + name + "_runs"][p], values, equal_nan=True), name
+        for k, r in enumerate(runs):
+            st = r["stats"].attrs
+            assert s["points/tc_elastic_share"][p, k] == st["tc_elastic"] / (st["collisions"] + st.get("wall_collisions", 0))
+    assert s["points/axes/collisions.restitution"][()].tolist() == [1.0, 0.9]
+sys.path.insert(0, os.path.join(sys.argv[2], "tools", "paper"))
+import claims, runfile
+with h5py.File(os.path.join(d, "sweep.h5"), "r") as s:
+    for p in range(2):
+        for k in range(3):
+            run = runfile.load(os.path.join(d, "runs", f"p{p}-s{k + 1}", "run.h5"))
+            assert np.isclose(s["points/segregation"][p, k], claims.segregation(run)[0], rtol=1e-12, atol=0)
+            assert np.isclose(s["points/clustering"][p, k], claims.clustering(run)[0], rtol=1e-12, atol=0)
 EOF
 
 # Stopped midway by SIGTERM, then run again: the complete runs are kept, untouched,

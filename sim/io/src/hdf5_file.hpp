@@ -34,6 +34,34 @@ void write_dataset(hid_t parent, const std::string& name, const std::vector<hsiz
   if (!data.empty()) check(H5Dwrite(set, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), context, "write " + name);
 }
 
+// A dataset of `dims` whose values read `fill` until written (HDF5's fill
+// value), to be written row by row (rows along the first dimension) with
+// write_row: a table of every run of a sweep never held whole in memory.
+template <class T>
+Handle create_filled_dataset(hid_t parent, const std::string& name, const std::vector<hsize_t>& dims, T fill,
+                             const std::string& context) {
+  Handle space = space_handle(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), context, name);
+  Handle plist = plist_handle(H5Pcreate(H5P_DATASET_CREATE), context, name);
+  check(H5Pset_fill_value(plist, native_type<T>(), &fill), context, "fill value of " + name);
+  return dataset_handle(H5Dcreate2(parent, name.c_str(), native_type<T>(), space, H5P_DEFAULT, plist, H5P_DEFAULT),
+                        context, "create " + name);
+}
+
+// Row `row` of a dataset of `dims` (its first dimension's index): data holds
+// the product of the other dimensions' values.
+template <class T>
+void write_row(hid_t set, const std::vector<hsize_t>& dims, hsize_t row, const std::vector<T>& data,
+               const std::string& name, const std::string& context) {
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  start[0] = row;
+  count[0] = 1;
+  Handle file_space = space_handle(H5Dget_space(set), context, name);
+  check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), context,
+        "select a row of " + name);
+  Handle memory = space_handle(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), context, name);
+  check(H5Dwrite(set, native_type<T>(), memory, file_space, H5P_DEFAULT, data.data()), context, "write a row of " + name);
+}
+
 void write_strings(hid_t parent, const std::string& name, const std::vector<std::string>& values, const std::string& context);
 void write_attribute(hid_t object, const std::string& name, const std::string& value, const std::string& context);
 void write_attribute(hid_t object, const std::string& name, long long value, const std::string& context);

@@ -1,8 +1,13 @@
 #include "granmovie/io/sweep_merge.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <system_error>
+
+#include "granmovie/analysis/measures.hpp"
 
 #include "granmovie/files/output_files.hpp"
 #include "granmovie/io/run_file_status.hpp"
@@ -75,6 +80,40 @@ RunScalars scalars_of(const sim::Series& series, std::size_t species, double par
   return r;
 }
 
+// /points/axes/KEY [P]: each point's value of each axis, as numbers when
+// every value of the axis is one (TOML integers and floats), else as their
+// TOML text (strings keep their quotes; a scene axis its paths).
+void write_axes(hid_t points, const scene::SweepFile& sweep, const std::string& context) {
+  Handle axes = make_group(points, "axes", context);
+  const std::size_t P = sweep.points();
+  std::size_t stride = P;
+  for (const auto& axis : sweep.axes) {
+    stride /= axis.values.size();  // the first axis varies slowest
+    std::vector<double> numbers;
+    for (const auto& text : axis.values) {
+      double v = 0;
+      std::string digits;
+      for (const char c : text) if (c != '_') digits += c;  // TOML's 1_000
+      const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+      if (axis.key == "scene" || digits.empty() || error != std::errc() || end != digits.data() + digits.size()) {
+        numbers.clear();
+        break;
+      }
+      numbers.push_back(v);
+    }
+    const std::string name = axis.key;
+    if (!numbers.empty()) {
+      std::vector<double> per_point(P);
+      for (std::size_t p = 0; p < P; ++p) per_point[p] = numbers[(p / stride) % numbers.size()];
+      write_dataset(axes, name, {P}, per_point, context);
+    } else {
+      std::vector<std::string> per_point(P);
+      for (std::size_t p = 0; p < P; ++p) per_point[p] = axis.values[(p / stride) % axis.values.size()];
+      write_strings(axes, name, per_point, context);
+    }
+  }
+}
+
 }  // namespace
 
 SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& shape, const SweepRunFiles& runs,
@@ -92,65 +131,18 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
   std::vector<double> z, density, density_error, temperature, temperature_error, scalars, scalars_error;
   std::vector<std::int64_t> collisions(P * K, -1), complete(P * K, 0);
   std::int64_t total_collisions = 0;
-  for (std::size_t p = 0; p < P; ++p) {
-    std::string words;
-    for (const auto& w : sweep.point_overrides(p)) words += (words.empty() ? "" : " ") + w;
-    overrides.push_back(words);
-    SeedAverage dens(S * B), temp(S * B), scal(2 + S);
-    // Two passes over the point's complete runs: the means, then the spread.
-    std::vector<std::pair<std::size_t, std::filesystem::path>> merged;
-    for (std::size_t k = 0; k < K; ++k) {
-      const std::size_t r = p * K + k;
-      seeds.push_back(sweep.seeds[k]);
-      const SweepRunFile file = runs(r);
-      const RunFileStatus status = run_file_status(file.path);
-      if (status.kind == RunFileKind::Damaged)
-        throw IoError(file.path.string() + ": a damaged run file (" + status.reason +
-                      "): the sweep without --merge makes it anew");
-      if (status.kind == RunFileKind::NotRunFile)
-        throw IoError(file.path.string() + ": not a granmovie run file (" + status.reason +
-                      "): remove it, and the sweep without --merge makes the run");
-      if (status.kind != RunFileKind::Complete) continue;
-      if (!status.complete_run_of(file.scene))
-        throw IoError(file.path.string() + ": a run of another scene than the sweep's (the sweep file changed since "
-                      "it was made): use another -o folder, or remove it");
-      merged.emplace_back(r, file.path);
-    }
-    for (int pass = 0; pass < 2; ++pass)
-      for (const auto& [r, path] : merged) {
-        const RunReader run(path);
-        const auto profiles = run.profiles();
-        if (B > 0 && (profiles.bins != static_cast<int>(B) || profiles.species != static_cast<int>(S)))
-          throw IoError(path.string() + ": its profiles do not have the sweep's shape");
-        const RunScalars sc = scalars_of(run.series(), S, static_cast<double>(run.particle_count()));
-        if (pass == 0) {
-          dens.add(profiles.density);
-          temp.add(profiles.temperature);
-          scal.add(sc.values);
-          if (z.empty()) z = profiles.z;
-          const auto stats = run.stats();
-          collisions[r] = stats.collisions;
-          complete[r] = 1;
-          total_collisions += stats.collisions;
-          ++merge.complete;
-        } else {
-          dens.add_spread(profiles.density);
-          temp.add_spread(profiles.temperature);
-          scal.add_spread(sc.values);
-        }
-      }
-    dens.mean_into(density);
-    dens.error_into(density_error);
-    temp.mean_into(temperature);
-    temp.error_into(temperature_error);
-    scal.mean_into(scalars);
-    scal.error_into(scalars_error);
-  }
-  if (merge.complete == 0)
-    throw IoError(out.string() + ": none of the sweep's " + std::to_string(merge.runs) +
-                  " runs is complete: nothing to merge (no file written)");
-  if (z.empty() && B > 0)
-    for (std::size_t b = 0; b < B; ++b) z.push_back((static_cast<double>(b) + 0.5) * first.height / static_cast<double>(B));
+  // Per run: the paper's measures, the collision rate and the TC model's
+  // share of the collisions ([P, K], NaN where a run was not merged), and
+  // the profiles ([P, K, S, B]), written point by point so that a sweep of
+  // 10^6 runs never holds them all.
+  std::vector<double> run_segregation(P * K, nan), run_clustering(P * K, nan), run_rate(P * K, nan),
+      run_tc_share(P * K, nan);
+  const analysis::SpeciesPair pair = analysis::small_and_large([&] {
+    std::vector<double> radii;
+    for (const auto& sp : first.species) radii.push_back(sp.radius);
+    return radii;
+  }());
+  const bool segregation = B > 0 && first.species[pair.small].radius < first.species[pair.large].radius;
 
   const std::string context = out.string();
   std::filesystem::path partial = out;
@@ -160,10 +152,108 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
   files::RemoveUnlessRenamed cleanup(partial);
   {
     Handle file = create_file(partial, "granmovie-sweep", sweep_format_version, context);
+    Handle points = make_group(file, "points", context);
+    std::optional<Handle> profiles_group, density_runs, temperature_runs;
+    const std::vector<hsize_t> run_profile_dims{P, K, S, B};
+    if (B > 0) {
+      profiles_group = make_group(file, "profiles", context);
+      density_runs = create_filled_dataset(*profiles_group, "density_runs", run_profile_dims, nan, context);
+      temperature_runs = create_filled_dataset(*profiles_group, "temperature_runs", run_profile_dims, nan, context);
+    }
+    for (std::size_t p = 0; p < P; ++p) {
+      std::vector<double> point_density(B > 0 ? K * S * B : 0, nan), point_temperature(B > 0 ? K * S * B : 0, nan);
+      std::string words;
+      for (const auto& w : sweep.point_overrides(p)) words += (words.empty() ? "" : " ") + w;
+      overrides.push_back(words);
+      SeedAverage dens(S * B), temp(S * B), scal(2 + S);
+      // Two passes over the point's complete runs: the means, then the spread.
+      std::vector<std::pair<std::size_t, std::filesystem::path>> merged;
+      for (std::size_t k = 0; k < K; ++k) {
+        const std::size_t r = p * K + k;
+        seeds.push_back(sweep.seeds[k]);
+        const SweepRunFile run_file = runs(r);
+        const RunFileStatus status = run_file_status(run_file.path);
+        if (status.kind == RunFileKind::Damaged)
+          throw IoError(run_file.path.string() + ": a damaged run file (" + status.reason +
+                        "): the sweep without --merge makes it anew");
+        if (status.kind == RunFileKind::NotRunFile)
+          throw IoError(run_file.path.string() + ": not a granmovie run file (" + status.reason +
+                        "): remove it, and the sweep without --merge makes the run");
+        if (status.kind != RunFileKind::Complete) continue;
+        if (!status.complete_run_of(run_file.scene))
+          throw IoError(run_file.path.string() + ": a run of another scene than the sweep's (the sweep file changed since "
+                        "it was made): use another -o folder, or remove it");
+        merged.emplace_back(r, run_file.path);
+      }
+      for (int pass = 0; pass < 2; ++pass)
+        for (const auto& [r, path] : merged) {
+          const RunReader run(path);
+          const auto profiles = run.profiles();
+          if (B > 0 && (profiles.bins != static_cast<int>(B) || profiles.species != static_cast<int>(S)))
+            throw IoError(path.string() + ": its profiles do not have the sweep's shape");
+          const RunScalars sc = scalars_of(run.series(), S, static_cast<double>(run.particle_count()));
+          if (pass == 0) {
+            const std::size_t k = r - p * K;
+            if (B > 0) {
+              std::copy(profiles.density.begin(), profiles.density.end(), point_density.begin() + static_cast<std::ptrdiff_t>(k * S * B));
+              std::copy(profiles.temperature.begin(), profiles.temperature.end(),
+                        point_temperature.begin() + static_cast<std::ptrdiff_t>(k * S * B));
+            }
+            if (segregation) {
+              const auto row = [&](std::size_t sp) {
+                return std::vector<double>(profiles.density.begin() + static_cast<std::ptrdiff_t>(sp * B),
+                                           profiles.density.begin() + static_cast<std::ptrdiff_t>((sp + 1) * B));
+              };
+              run_segregation[r] = analysis::segregation_strength(row(pair.small), row(pair.large));
+            }
+            if (!run.frame_times().empty()) {
+              analysis::ClusteringAccumulator c;
+              for (std::size_t f = 0; f < run.frame_times().size(); ++f) c.add(run.frame(f));
+              run_clustering[r] = c.result().value;
+            }
+            run_rate[r] = sc.values[1];
+            const auto stats = run.stats();
+            if (stats.collisions + stats.wall_collisions > 0)
+              run_tc_share[r] = static_cast<double>(stats.tc_elastic) / static_cast<double>(stats.collisions + stats.wall_collisions);
+            dens.add(profiles.density);
+            temp.add(profiles.temperature);
+            scal.add(sc.values);
+            if (z.empty()) z = profiles.z;
+            collisions[r] = stats.collisions;
+            complete[r] = 1;
+            total_collisions += stats.collisions;
+            ++merge.complete;
+          } else {
+            dens.add_spread(profiles.density);
+            temp.add_spread(profiles.temperature);
+            scal.add_spread(sc.values);
+          }
+        }
+      if (B > 0) {
+        write_row(*density_runs, run_profile_dims, p, point_density, "profiles/density_runs", context);
+        write_row(*temperature_runs, run_profile_dims, p, point_temperature, "profiles/temperature_runs", context);
+      }
+      dens.mean_into(density);
+      dens.error_into(density_error);
+      temp.mean_into(temperature);
+      temp.error_into(temperature_error);
+      scal.mean_into(scalars);
+      scal.error_into(scalars_error);
+    }
+    if (merge.complete == 0)
+      throw IoError(out.string() + ": none of the sweep's " + std::to_string(merge.runs) +
+                    " runs is complete: nothing to merge (no file written)");
+    if (z.empty() && B > 0)
+      for (std::size_t b = 0; b < B; ++b) z.push_back((static_cast<double>(b) + 0.5) * first.height / static_cast<double>(B));
+
     write_attribute(file, "sweep", sweep.text, context);
     write_attribute(file, "complete", static_cast<long long>(merge.complete == merge.runs ? 1 : 0), context);
-    Handle points = make_group(file, "points", context);
     write_strings(points, "overrides", overrides, context);
+    write_axes(points, sweep, context);
+    write_dataset(points, "segregation", {P, K}, run_segregation, context);
+    write_dataset(points, "clustering", {P, K}, run_clustering, context);
+    write_dataset(points, "collision_rate", {P, K}, run_rate, context);
+    write_dataset(points, "tc_elastic_share", {P, K}, run_tc_share, context);
     write_dataset(points, "seeds", {P, K}, seeds, context);
     write_dataset(points, "collisions", {P, K}, collisions, context);
     write_dataset(points, "complete", {P, K}, complete, context);
@@ -172,7 +262,7 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
     for (const auto& sp : first.species) names.push_back(sp.name);
     write_strings(species, "name", names, context);
     if (B > 0) {
-      Handle g = make_group(file, "profiles", context);
+      const Handle& g = *profiles_group;
       write_dataset(g, "z", {B}, z, context);
       write_dataset(g, "density", {P, S, B}, density, context);
       write_dataset(g, "density_error", {P, S, B}, density_error, context);
