@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -19,6 +20,38 @@ bool is_key(std::string_view key) {
 
 // Keys that the sweep sets itself.
 bool is_reserved(std::string_view key) { return key == "initial.seed"; }
+
+// An axis value as a title shows it: a TOML string without its quotes.
+std::string shown(const std::string& value) {
+  if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') && value.back() == value.front())
+    return value.substr(1, value.size() - 2);
+  return value;
+}
+
+// The names between braces in a title template, in order ("" for an
+// unclosed brace).
+std::vector<std::string> template_names(const std::string& text) {
+  std::vector<std::string> names;
+  for (std::size_t at = text.find('{'); at != std::string::npos; at = text.find('{', at + 1)) {
+    const std::size_t end = text.find('}', at);
+    names.push_back(end == std::string::npos ? std::string() : text.substr(at + 1, end - at - 1));
+    if (end == std::string::npos) break;
+  }
+  return names;
+}
+
+// The title of a scene file, or nothing when it cannot be read (its own
+// load says why, with the point).
+std::optional<std::string> scene_title(const std::filesystem::path& path) {
+  try {
+    const std::string text = read_text_file(path, std::size_t{1} << 20, "scene file");
+    const toml::table root = toml::parse(text, path.string());
+    if (const auto title = root["title"].value<std::string>()) return *title;
+    return std::string();
+  } catch (...) {
+    return std::nullopt;
+  }
+}
 
 std::filesystem::path scene_path(const std::filesystem::path& folder, const std::string& value) {
   const std::filesystem::path p(value);
@@ -115,7 +148,20 @@ SweepFile parse_sweep(std::string_view text, const std::string& source, const st
       sweep.set.push_back(key + "=" + toml_value_text(*node));
     }
   }
-  top.finish({"scene", "seeds", "quality", "axes", "set"});
+  if (const auto title = top.string("title", "a title template: text with {KEY} for an axis's value, {seed} for the seed")) {
+    const bool fixed = std::any_of(sweep.set.begin(), sweep.set.end(), [](const std::string& w) { return w.rfind("title=", 0) == 0; });
+    if (fixed || (axes && axes->contains("title")))
+      top.fail_at(top.node("title"), "title", std::string("given twice: here and in ") + (fixed ? "[set]" : "[axes]"));
+    for (const auto& name : template_names(*title)) {
+      const bool axis = std::any_of(sweep.axes.begin(), sweep.axes.end(), [&](const SweepAxis& a) { return a.key == name; });
+      if (name != "seed" && !axis)
+        top.fail_at(top.node("title"), "title",
+                    name.empty() ? std::string("a { without its }: write {KEY} for an axis's value, {seed} for the seed")
+                                 : "{" + name + "} is neither an axis of [axes] nor {seed}");
+    }
+    sweep.title = *title;
+  }
+  top.finish({"scene", "seeds", "quality", "axes", "set", "title"});
 
   double runs = static_cast<double>(sweep.seeds.size());
   for (const auto& axis : sweep.axes) runs *= static_cast<double>(axis.values.size());
@@ -130,7 +176,16 @@ SweepFile load_sweep_file(const std::filesystem::path& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw SceneError(path.string() + ": a folder, not a sweep file");
   const std::string text = read_text_file(path, std::size_t{1} << 20, "sweep file");
-  return parse_sweep(text, path.string(), path.parent_path());
+  SweepFile sweep = parse_sweep(text, path.string(), path.parent_path());
+  // The base scenes' titles, for the runs' default titles: the base scene,
+  // or each of a scene axis's.
+  std::vector<std::string> scenes;
+  if (!sweep.scene.empty()) scenes.push_back(sweep.scene.string());
+  for (const auto& axis : sweep.axes)
+    if (axis.key == "scene") scenes.insert(scenes.end(), axis.values.begin(), axis.values.end());
+  for (const auto& scene : scenes)
+    if (const auto title = scene_title(scene)) sweep.scene_titles[scene] = *title;
+  return sweep;
 }
 
 std::size_t SweepFile::points() const {
@@ -156,6 +211,38 @@ std::filesystem::path SweepFile::point_scene(std::size_t point) const {
   return scene;
 }
 
+std::string SweepFile::run_title(std::size_t point, std::int64_t seed) const {
+  const std::vector<std::string> words = point_overrides(point);
+  if (!title.empty()) {
+    std::string out;
+    std::size_t at = 0;
+    for (std::size_t open = title.find('{'); open != std::string::npos; open = title.find('{', at)) {
+      const std::size_t close = title.find('}', open);  // checked by parse_sweep
+      out += title.substr(at, open - at);
+      const std::string name = title.substr(open + 1, close - open - 1);
+      if (name == "seed") out += std::to_string(seed);
+      for (std::size_t a = 0; a < axes.size(); ++a)
+        if (axes[a].key == name) out += shown(words[a].substr(name.size() + 1));
+      at = close + 1;
+    }
+    return toml_string(out + title.substr(at));
+  }
+  // The default: the base title followed by the point's axis values.
+  std::string values;
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (axes[a].key == "title") return {};  // the axis is the title
+    if (axes[a].key == "scene") continue;   // the scene's own title names it
+    values += (values.empty() ? "" : ", ") + words[a];
+  }
+  if (values.empty()) return {};
+  std::string base;
+  for (const auto& w : set)
+    if (w.rfind("title=", 0) == 0) base = shown(w.substr(6));
+  if (base.empty())
+    if (const auto found = scene_titles.find(point_scene(point).string()); found != scene_titles.end()) base = found->second;
+  return toml_string(base.empty() ? values : base + ", " + values);
+}
+
 SweepRun SweepFile::run(std::size_t index) const {
   SweepRun r;
   r.index = index;
@@ -169,6 +256,8 @@ SweepRun SweepFile::run(std::size_t index) const {
   r.overrides = set;
   for (const auto& word : point_overrides(r.point))
     if (word.rfind("scene=", 0) != 0) r.overrides.push_back(word);
+  if (const std::string run_title_text = run_title(r.point, r.seed); !run_title_text.empty())
+    r.overrides.push_back("title=" + run_title_text);
   r.overrides.push_back("initial.seed=" + std::to_string(r.seed));
   return r;
 }

@@ -181,6 +181,30 @@ bad bad_seeds "seeds: expected a number of seeds" 'scene = "base.toml"' 'seeds =
 bad unknown_top "colour: unknown key" 'scene = "base.toml"' 'seeds = 2' 'colour = 3'
 bad bins "the points of a sweep share one shape of profiles" \
   'scene = "base.toml"' 'seeds = 1' '[axes]' '"profiles.bins" = [10, 20]'
+bad bad_title "title: {collisions.restitutio} is neither an axis of \[axes\] nor {seed}" \
+  'scene = "base.toml"' 'seeds = 1' 'title = "r = {collisions.restitutio}"' '[axes]' '"collisions.restitution" = [0.9]'
+bad title_twice "title: given twice: here and in \[set\]" \
+  'scene = "base.toml"' 'seeds = 1' 'title = "r"' '[set]' 'title = "s"'
+
+# Each run's title: from the template, or the base title followed by the axis values.
+printf '%s\n' 'scene = "base.toml"' 'seeds = [3, 4]' 'title = "r = {collisions.restitution}, seed {seed}"' \
+  '[axes]' '"collisions.restitution" = [1.0, 0.9]' '[set]' '"run.duration" = 0.02' > "$work/titled.toml"
+printf '%s\n' 'scene = "base.toml"' 'seeds = 1' '[axes]' '"collisions.restitution" = [1.0, 0.9]' \
+  '"run.duration" = [0.02]' > "$work/untitled.toml"
+timeout -k 5 120 "$bin" sweep "$work/titled.toml" -o "$work/titled" -j 2 --quiet || fail "titled sweep exited $?"
+timeout -k 5 120 "$bin" sweep "$work/untitled.toml" -o "$work/untitled" -j 2 --quiet || fail "untitled sweep exited $?"
+$py - "$work" <<'EOF' || fail "the runs' titles"
+import sys, os, h5py, tomllib
+def title(path):
+    text = h5py.File(os.path.join(sys.argv[1], path), "r").attrs["scene"]
+    return tomllib.loads(text.decode() if isinstance(text, bytes) else text)["title"]
+for p, r in enumerate(["1.0", "0.9"]):
+    for s in (3, 4):
+        assert title(f"titled/runs/p{p}-s{s}/run.h5") == f"r = {r}, seed {s}", title(f"titled/runs/p{p}-s{s}/run.h5")
+    want = f"small mixture, collisions.restitution={r}, run.duration=0.02"
+    assert title(f"untitled/runs/p{p}-s1/run.h5") == want, title(f"untitled/runs/p{p}-s1/run.h5")
+EOF
+
 mkdir -p "$work/ro" && chmod 500 "$work/ro"
 if [ "$(id -u)" -ne 0 ]; then
   msg=$("$bin" sweep "$work/sweep.toml" -o "$work/ro/x" 2>&1); [ $? -eq 2 ] || fail "an unwritable folder: $msg"

@@ -11,15 +11,21 @@
 //   "reservoir.0.temperature" = [1, 2, 3, 5, 9]
 //   [set]                                # optional: fixed overrides for every run
 //   "run.duration" = 10
+//   title = "r = {collisions.restitution}, seed {seed}"   # optional: each run's title
 //
 // The points are the cartesian product of the axes, the first axis varying
 // slowest (in the file's order); the runs are the points times the seeds. An
 // axis named `scene` varies the base scene itself (paths, relative to the
 // sweep file). A run is its point's scene with the [set] overrides, then the
-// point's axis values, then `initial.seed`.
+// point's axis values, its title, then `initial.seed`. A run's title is the
+// template `title` with {KEY} replaced by the point's value of axis KEY and
+// {seed} by the seed; without one, the base scene's title (or [set]'s)
+// followed by the point's axis values (not a scene axis's paths, nor when
+// an axis is the title itself), and without axes the scene's title as it is.
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -49,12 +55,19 @@ struct SweepFile {
   Quality quality = Quality::Paper;
   std::vector<SweepAxis> axes;
   std::vector<std::string> set;  // key=value, in the file's order
+  std::string title;             // the runs' title template; empty: the base title and the axis values
+  // Each base scene's title (by path, as SweepRun::scene), read by
+  // load_sweep_file; a scene missing here has none.
+  std::map<std::string, std::string> scene_titles;
 
   std::size_t points() const;
   std::size_t runs() const { return points() * seeds.size(); }
   // The point's axis values as --set words ("key=value"; a scene axis as "scene=PATH").
   std::vector<std::string> point_overrides(std::size_t point) const;
   std::filesystem::path point_scene(std::size_t point) const;
+  // The title of the point's runs with this seed, as a --set value (a TOML
+  // string); empty when the runs keep their scene's title.
+  std::string run_title(std::size_t point, std::int64_t seed) const;
   SweepRun run(std::size_t index) const;
 };
 
