@@ -114,3 +114,6 @@ target_include_directories(test_analysis PRIVATE ${PROJECT_SOURCE_DIR}/render/sr
 # granmovie analyze: its datasets against the run file, its measures against tools/paper/claims.py.
 add_test(NAME cli.analyze COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.analyze PROPERTIES LABELS cli TIMEOUT 300)
+# Progress lines in a log file (stdout not a terminal): run and sweep, --progress-every.
+add_test(NAME cli.progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.progress PROPERTIES LABELS cli TIMEOUT 300)

@@ -96,8 +96,8 @@ RunResult refuse_run(const PlannedRun& run) {
   return result_of(refused, 2);
 }
 
-SweepProgress::SweepProgress(const SweepQueue& queue, bool show)
-    : queue_(queue), start_(std::chrono::steady_clock::now()), line_(show) {}
+SweepProgress::SweepProgress(const SweepQueue& queue, bool show, double log_every)
+    : queue_(queue), start_(std::chrono::steady_clock::now()), line_(show, log_every) {}
 
 void SweepProgress::done(const RunResult& result) {
   ++finished_;
@@ -117,11 +117,11 @@ void SweepProgress::show() {
 }
 
 SweepResults run_sweep_locally(const SweepPlan& plan, SweepQueue& queue, int jobs, bool progress,
-                               const std::atomic<bool>& stop) {
+                               double progress_every, const std::atomic<bool>& stop) {
   SweepResults results;
   results.workers = jobs;
   const auto start = std::chrono::steady_clock::now();
-  SweepProgress line(queue, progress);
+  SweepProgress line(queue, progress, progress_every);
   std::map<pid_t, PlannedRun> running;
   bool more = true, forwarded = false;
   while ((!stop && more) || !running.empty()) {

@@ -57,7 +57,7 @@ MpiSession::MpiSession() {
 }
 MpiSession::~MpiSession() = default;
 void MpiSession::abort(int code) { std::exit(code); }
-SweepResults run_sweep_over_mpi(const MpiSession&, const SweepPlan&, SweepQueue&, bool, const std::atomic<bool>&) {
+SweepResults run_sweep_over_mpi(const MpiSession&, const SweepPlan&, SweepQueue&, bool, double, const std::atomic<bool>&) {
   return {};
 }
 
@@ -110,7 +110,7 @@ void MpiSession::abort(int code) {
 }
 
 SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, SweepQueue& queue, bool progress,
-                                const std::atomic<bool>& stop) {
+                                double progress_every, const std::atomic<bool>& stop) {
   SweepResults results;
   if (mpi.rank() != 0) {
     long long last[4] = {-1, 0, 0, 0};
@@ -132,7 +132,7 @@ SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, Sw
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   results.workers = mpi.size() - 1;
-  SweepProgress line(queue, progress);
+  SweepProgress line(queue, progress, progress_every);
   std::map<std::size_t, std::filesystem::path> dispatched;  // run -> folder, until its result comes
   bool more = true;
   int working = mpi.size() - 1;  // ranks not yet told to stop

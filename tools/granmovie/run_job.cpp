@@ -334,7 +334,7 @@ int run_scene(const RunJob& options, const std::atomic<bool>& stop) {
   const auto save = [&] { save_checkpoint(false); };
   const auto save_finished = [&] { save_checkpoint(true); };
 
-  ProgressLine line(!options.quiet);
+  ProgressLine line(!options.quiet, options.progress_every);
   sim::RunCallbacks callbacks;
   if (scene.frame_interval) callbacks.frame = [&](const Frame& f) {
     writer->write_frame(f);

@@ -18,6 +18,7 @@ struct RunJob {
   std::vector<std::string> overrides;  // --set table.key=value
   scene::Quality quality = scene::Quality::Paper;
   bool quiet = false;  // no progress line and no summary
+  double progress_every = 60;  // s: a progress line this often where stdout is not a terminal; 0: never
   bool force = false;  // replace an earlier run's files in out_dir
   // Go on from out_dir's checkpoint (none: start afresh; a complete run: nothing to do).
   bool resume = false;

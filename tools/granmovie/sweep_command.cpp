@@ -31,6 +31,7 @@ struct SweepOptions {
   int jobs = 0;  // 0: the number of cores
   std::string shard;
   bool merge_only = false, quiet = false;
+  double progress_every = default_progress_every;  // s; 0: never
 };
 
 // "K/N" with 0 <= K < N.
@@ -104,13 +105,18 @@ std::string summary(const SweepPlan& plan, const SweepQueue& queue, const SweepR
   out << "sweep: " << plan.runs() << " runs";
   if (!merge_only) {
     if (queue.in_shard() != plan.runs()) out << ", " << queue.in_shard() << " in this shard";
-    out << " (" << queue.complete_before() << " complete before), made " << made
-        << (made == to_make ? "" : " of " + std::to_string(to_make))
-        << (unplanned > 0 ? " (" + std::to_string(unplanned) + " runs not reached)" : std::string()) << " on "
-        << results.workers << " workers in "
-        << human_seconds(results.wall_seconds) << ", "
-        << human_count(results.wall_seconds > 0 ? static_cast<double>(collisions) / results.wall_seconds : 0)
-        << "collisions/s";
+    out << " (" << queue.complete_before() << " complete before), ";
+    if (to_make == 0 && unplanned == 0) {
+      // Resumed with every run complete: no worker was started.
+      out << "nothing left to make";
+    } else {
+      out << "made " << made << (made == to_make ? "" : " of " + std::to_string(to_make))
+          << (unplanned > 0 ? " (" + std::to_string(unplanned) + " runs not reached)" : std::string()) << " on "
+          << results.workers << (results.workers == 1 ? " worker" : " workers") << " in "
+          << human_seconds(results.wall_seconds) << ", "
+          << human_count(results.wall_seconds > 0 ? static_cast<double>(collisions) / results.wall_seconds : 0)
+          << "collisions/s";
+    }
     if (results.dispatched > 0)
       out << ", " << 1e3 * results.dispatch_seconds / static_cast<double>(results.dispatched) << " ms per run dispatched";
   }
@@ -170,8 +176,8 @@ int sweep(const SweepOptions& o) {
   const std::size_t to_make = queue->planned() == queue->in_shard() ? queue->planned() - queue->complete_before() : queue->in_shard();
   jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(to_make, 1)));
   SweepResults results;
-  if (session) results = run_sweep_over_mpi(*session, plan, *queue, progress, stop);
-  else if (!o.merge_only) results = run_sweep_locally(plan, *queue, jobs, progress, stop);
+  if (session) results = run_sweep_over_mpi(*session, plan, *queue, progress, o.progress_every, stop);
+  else if (!o.merge_only) results = run_sweep_locally(plan, *queue, jobs, progress, o.progress_every, stop);
   if (!manager) return stop ? 128 + stop_signal() : 0;
 
   int code = exit_code_of(results, dir);
@@ -209,6 +215,9 @@ Command add_sweep_command(CLI::App& app) {
   cmd->add_option("--shard", o->shard, "Only every N-th run, from the K-th (K/N, 0 <= K < N), for job arrays");
   cmd->add_flag("--merge", o->merge_only, "Make no runs: write sweep.h5 from the complete runs there are");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress and no summary");
+  cmd->add_option("--progress-every", o->progress_every,
+                  "Where stdout is not a terminal (a log), a progress line every SECONDS (default 60; 0: never)")
+      ->check(CLI::NonNegativeNumber);
   return [o] { return sweep(*o); };
 }
 

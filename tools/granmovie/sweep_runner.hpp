@@ -41,7 +41,8 @@ RunResult refuse_run(const PlannedRun& run);
 // (those found complete count as done).
 class SweepProgress {
  public:
-  SweepProgress(const SweepQueue& queue, bool show);
+  // show: on a terminal, and every log_every seconds (0: never) where stdout is not one.
+  SweepProgress(const SweepQueue& queue, bool show, double log_every);
   void done(const RunResult& result);
   void show();
   void clear() { line_.clear(); }
@@ -55,7 +56,7 @@ class SweepProgress {
 };
 
 SweepResults run_sweep_locally(const SweepPlan& plan, SweepQueue& queue, int jobs, bool progress,
-                               const std::atomic<bool>& stop);
+                               double progress_every, const std::atomic<bool>& stop);
 
 // True when this process was started by mpirun or srun (an MPI launcher's
 // environment), whether or not this build has MPI.
@@ -83,7 +84,7 @@ class MpiSession {
 // Rank 0: hands out the queue's runs and collects the results. Other ranks:
 // make the runs they are given, then return (their results are empty).
 SweepResults run_sweep_over_mpi(const MpiSession& mpi, const SweepPlan& plan, SweepQueue& queue, bool progress,
-                                const std::atomic<bool>& stop);
+                                double progress_every, const std::atomic<bool>& stop);
 
 // A run's log.txt, made new: a stale log or a link planted there is unlinked,
 // never written through. -1 when it cannot be made (the run's messages then

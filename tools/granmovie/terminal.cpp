@@ -36,10 +36,22 @@ const std::atomic<bool>& install_stop_handlers() {
 
 int stop_signal() { return stop_signal_number.load(); }
 
-ProgressLine::ProgressLine(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
+ProgressLine::ProgressLine(bool enabled, double log_every) : enabled_(enabled && isatty(STDERR_FILENO)) {
+  if (enabled && log_every > 0 && !isatty(STDOUT_FILENO)) {
+    log_every_ = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(log_every));
+    next_log_ = std::chrono::steady_clock::now() + log_every_;
+  }
+}
 ProgressLine::~ProgressLine() { clear(); }
 
 void ProgressLine::show(const std::string& text) {
+  if (log_every_.count() > 0) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= next_log_) {
+      std::cout << text << std::endl;  // a whole line, flushed: a log read as it grows shows it
+      while (next_log_ <= now) next_log_ += log_every_;
+    }
+  }
   if (!enabled_) return;
   std::cerr << "\r\033[K" << text << std::flush;
   shown_ = true;
