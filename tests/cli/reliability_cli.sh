@@ -73,6 +73,12 @@ expect 2 "output.hdf5: expected a plain file name" -- "$bin" run "$S" -o "$work/
 "$bin" run "$S" -o "$work/r" --quiet || fail "the small mixture did not run"
 expect 2 "the run has frames 0 to 10" -- "$bin" render "$work/r/run.h5" --frame -1 -o "$work/x.png"
 expect 2 "expected a finite time" -- "$bin" render "$work/r/run.h5" --time nan -o "$work/x.png"
+# A time outside the stored frames (at 0.05 to 0.25 s, every 0.02 s) is refused, not taken as the last frame;
+# within half an interval of the ends it is the end's frame.
+expect 2 "--time 9 s is outside the run's frames, which are at t = 0.05 to 0.25 s (11 frames)" -- \
+  "$bin" render "$work/r/run.h5" --time 9 -o "$work/x.png"
+expect 2 "--time -1 s is outside the run's frames" -- "$bin" render "$work/r/run.h5" --time=-1 -o "$work/x.png"
+"$bin" render "$work/r/run.h5" --time 0.259 -o "$work/near_end.png" 2>/dev/null || fail "--time half an interval past the last frame"
 mkdir -p "$work/folder"
 expect 2 "expected a file name, got a folder" -- "$bin" render "$work/r/run.h5" -o "$work/folder/"
 expect 2 "is a folder" -- "$bin" render "$work/r/run.h5" -o "$work/folder"

@@ -35,6 +35,16 @@ h1=$(file "$work/mixed1.png" | sed -E 's/.* x ([0-9]+),.*/\1/'); h2=$(file "$wor
 "$bin" profiles "$work/run/run.h5" "$work/run/run.h5" -o "$work/prof.png" --csv "$work/prof.csv" --labels a b || fail "profiles"
 [ -s "$work/prof.png" ] || fail "no profile plot"
 [ "$(wc -l < "$work/prof.csv")" -eq $((1 + 2 * 2 * 20)) ] || fail "profile table rows: $(wc -l < "$work/prof.csv")"
+# Two seeds of one scene are told apart by their seeds in the default legend, one run given twice by its place.
+"$bin" run "$scene" -o "$work/seed2" --quiet --set run.duration=0.05 --set initial.seed=2 || fail "run (seed 2)"
+/usr/bin/python3 - "$src/tools/paper" "$work" <<'EOF' || fail "profiles' default labels"
+import os, sys
+sys.path.insert(0, sys.argv[1])
+import plot_profiles, runfile
+runs = [runfile.load(os.path.join(sys.argv[2], d, "run.h5")) for d in ("run", "seed2", "run")]
+labels = plot_profiles.distinct([plot_profiles.label_of(r, runs) for r in runs], runs)
+assert labels == ["r = 0.95, seed 1 (#1)", "r = 0.95, seed 2", "r = 0.95, seed 1 (#3)"], labels
+EOF
 "$bin" run "$scene" -o "$work/noprof" --quiet --set run.duration=0.05 --set profiles.bins=4 >/dev/null || fail "run"
 printf 'title = "x"\n[box]\nwidth = 0.02\nheight = 0.02\n[[species]]\nradius = 2.5e-4\ncount = 10\n[run]\nduration = 0.01\n[frames]\ninterval = 0.01\n' > "$work/np.toml"
 "$bin" run "$work/np.toml" -o "$work/np" --quiet || fail "run without profiles"

@@ -1,7 +1,9 @@
 // granmovie render RUN.h5 [--frame K | --time T | --all] -o OUT.png|PATTERN [--set render.key=value]...
 // Re-renders stored frames without simulating.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -39,7 +41,18 @@ int render_frames(const RenderOptions& o) {
   if (o.all) {
     for (std::size_t k = 0; k < times.size(); ++k) which.push_back(k);
   } else if (o.time) {
-    // The stored frame nearest in time.
+    // The stored frame nearest in time, of a time within the run's frames
+    // (to half a frame interval beyond the first and the last): a time
+    // outside them is a mistake, not a request for the first or last frame.
+    const double first = times.front(), last = times.back();
+    const double slack = times.size() > 1 ? 0.5 * (last - first) / static_cast<double>(times.size() - 1)
+                                          : 1e-9 * std::max(1.0, std::abs(first));
+    if (*o.time < first - slack || *o.time > last + slack) {
+      char text[256];
+      std::snprintf(text, sizeof text, "--time %g s is outside the run's frames, which are at t = %g to %g s (%zu frames); "
+                    "give a time in that range, or --frame K", *o.time, first, last, times.size());
+      throw UsageError(text);
+    }
     std::size_t best = 0;
     for (std::size_t k = 1; k < times.size(); ++k)
       if (std::abs(times[k] - *o.time) < std::abs(times[best] - *o.time)) best = k;

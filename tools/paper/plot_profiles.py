@@ -61,6 +61,27 @@ def label_of(run, runs):
     return ", ".join(parts)
 
 
+def seed_of(run):
+    """The run's seed ("seeds" and their number for an ensemble)."""
+    members = getattr(run, "members", ())
+    if members:
+        return f"{len(members)} seeds"
+    return f"seed {run.scene.get('initial', {}).get('seed', 1)}"
+
+
+def distinct(labels, runs):
+    """Labels told apart: runs of one scene that share a label get their seeds
+    added, and any still alike their place on the command line."""
+    labels = list(labels)
+    for label in list(labels):
+        if labels.count(label) > 1:
+            labels = [f"{lab}, {seed_of(r)}" if lab == label else lab for lab, r in zip(labels, runs)]
+    seen = {}
+    for k, label in enumerate(labels):
+        seen[label] = seen.get(label, 0) + 1
+    return [f"{lab} (#{k + 1})" if seen[lab] > 1 else lab for k, lab in enumerate(labels)]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("output")
@@ -72,7 +93,7 @@ def main():
     runs = [load_curve(p, args.fold) for p in args.runs]
     if args.labels and len(args.labels) != len(runs):
         sys.exit(f"plot_profiles: {len(args.labels)} labels for {len(runs)} runs")
-    labels = args.labels or [label_of(r, runs) for r in runs]
+    labels = args.labels or distinct([label_of(r, runs) for r in runs], runs)
 
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True, constrained_layout=True)
     colours = plt.cm.viridis(np.linspace(0, 0.9, len(runs)))
