@@ -77,7 +77,14 @@ SweepFile parse_sweep(std::string_view text, const std::string& source, const st
   const auto scene = top.string("scene", "the path of the base scene (relative to the sweep file)");
   const toml::table* axes = top.table("axes");
   const bool scene_axis = axes && axes->contains("scene");
-  if (!scene && !scene_axis)
+  const bool listed_scenes = [&] {
+    const toml::array* listed = root["points"].as_array();
+    if (!listed || listed->empty()) return false;
+    for (const toml::node& p : *listed)
+      if (!p.is_table() || !p.as_table()->contains("scene")) return false;
+    return !axes;  // with axes, the grid's points need a base scene
+  }();
+  if (!scene && !scene_axis && !listed_scenes)
     top.fail_at(nullptr, "scene", "missing; expected the path of the base scene (relative to the sweep file)");
   if (scene && scene_axis) top.fail_at(top.node("scene"), "scene", "given twice: here and as an axis [axes] scene");
   if (scene) sweep.scene = scene_path(folder, *scene);
@@ -132,6 +139,36 @@ SweepFile parse_sweep(std::string_view text, const std::string& source, const st
       sweep.axes.push_back(std::move(axis));
     }
   }
+  if (const toml::node* listed = top.node("points")) {
+    const toml::array* tables = listed->as_array();
+    if (!tables || !tables->is_array_of_tables() || tables->empty())
+      fail(listed->source(), source, "points", "expected [[points]] tables, each a set of --set keys and values");
+    for (std::size_t k = 0; k < tables->size(); ++k) {
+      const toml::table& t = *(*tables)[k].as_table();
+      std::vector<std::pair<std::string, const toml::node*>> ordered;
+      for (auto&& [key, value] : t) ordered.emplace_back(std::string(key.str()), &value);
+      std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
+        return a.second->source().begin < b.second->source().begin;
+      });
+      if (ordered.empty()) fail(t.source(), source, "points", "an empty [[points]] table: give the point's --set keys");
+      ListedPoint point;
+      for (const auto& [key, node] : ordered) {
+        const std::string name = "points." + std::to_string(k) + "." + key;
+        if (!is_key(key)) fail(node->source(), source, name, "expected a --set key (table.key), got \"" + key + "\"");
+        if (is_reserved(key)) fail(node->source(), source, name, "the seeds come from the top-level key seeds");
+        if (node->is_table() || node->is_array_of_tables())
+          fail(node->source(), source, name, "expected a value, got a table (quote a dotted key: \"" + key + ".x\" = 1)");
+        if (key == "scene") {
+          const auto* path = node->as_string();
+          if (!path) fail(node->source(), source, name, "expected a scene path (a string), got " + type_name(*node));
+          point.words.push_back("scene=" + scene_path(folder, path->get()).string());
+        } else {
+          point.words.push_back(key + "=" + toml_value_text(*node));
+        }
+      }
+      sweep.listed.push_back(std::move(point));
+    }
+  }
   if (const toml::table* set = top.table("set")) {
     std::vector<std::pair<std::string, const toml::node*>> ordered;
     for (auto&& [key, value] : *set) ordered.emplace_back(std::string(key.str()), &value);
@@ -153,18 +190,26 @@ SweepFile parse_sweep(std::string_view text, const std::string& source, const st
     if (fixed || (axes && axes->contains("title")))
       top.fail_at(top.node("title"), "title", std::string("given twice: here and in ") + (fixed ? "[set]" : "[axes]"));
     for (const auto& name : template_names(*title)) {
-      const bool axis = std::any_of(sweep.axes.begin(), sweep.axes.end(), [&](const SweepAxis& a) { return a.key == name; });
+      const bool axis = std::any_of(sweep.axes.begin(), sweep.axes.end(), [&](const SweepAxis& a) { return a.key == name; }) ||
+                        std::any_of(sweep.listed.begin(), sweep.listed.end(), [&](const ListedPoint& p) {
+                          return std::any_of(p.words.begin(), p.words.end(),
+                                             [&](const std::string& w) { return w.rfind(name + "=", 0) == 0; });
+                        });
       if (name != "seed" && !axis)
         top.fail_at(top.node("title"), "title",
                     name.empty() ? std::string("a { without its }: write {KEY} for an axis's value, {seed} for the seed")
-                                 : "{" + name + "} is neither an axis of [axes] nor {seed}");
+                                 : "{" + name + "} is neither an axis of [axes], a key of [[points]], nor {seed}");
     }
+    for (const auto& point : sweep.listed)
+      for (const auto& w : point.words)
+        if (w.rfind("title=", 0) == 0) top.fail_at(top.node("title"), "title", "given twice: here and in [[points]]");
     sweep.title = *title;
   }
-  top.finish({"scene", "seeds", "quality", "axes", "set", "title"});
+  top.finish({"scene", "seeds", "quality", "axes", "set", "title", "points"});
 
-  double runs = static_cast<double>(sweep.seeds.size());
-  for (const auto& axis : sweep.axes) runs *= static_cast<double>(axis.values.size());
+  double grid = sweep.axes.empty() && !sweep.listed.empty() ? 0.0 : 1.0;
+  for (const auto& axis : sweep.axes) grid *= static_cast<double>(axis.values.size());
+  const double runs = static_cast<double>(sweep.seeds.size()) * (grid + static_cast<double>(sweep.listed.size()));
   if (runs > static_cast<double>(max_sweep_runs))
     top.fail_at(axes ? top.node("axes") : top.node("seeds"), axes ? "axes" : "seeds",
                 "the axes and seeds make " + format_number(runs) + " runs, more than " +
@@ -183,18 +228,23 @@ SweepFile load_sweep_file(const std::filesystem::path& path) {
   if (!sweep.scene.empty()) scenes.push_back(sweep.scene.string());
   for (const auto& axis : sweep.axes)
     if (axis.key == "scene") scenes.insert(scenes.end(), axis.values.begin(), axis.values.end());
+  for (const auto& point : sweep.listed)
+    for (const auto& w : point.words)
+      if (w.rfind("scene=", 0) == 0) scenes.push_back(w.substr(6));
   for (const auto& scene : scenes)
     if (const auto title = scene_title(scene)) sweep.scene_titles[scene] = *title;
   return sweep;
 }
 
-std::size_t SweepFile::points() const {
+std::size_t SweepFile::grid_points() const {
+  if (axes.empty()) return listed.empty() ? 1 : 0;
   std::size_t p = 1;
   for (const auto& axis : axes) p *= axis.values.size();
   return p;
 }
 
 std::vector<std::string> SweepFile::point_overrides(std::size_t point) const {
+  if (point >= grid_points()) return listed[point - grid_points()].words;
   // Mixed radix, the last axis fastest.
   std::vector<std::string> out(axes.size());
   for (std::size_t a = axes.size(); a-- > 0;) {
@@ -221,18 +271,22 @@ std::string SweepFile::run_title(std::size_t point, std::int64_t seed) const {
       out += title.substr(at, open - at);
       const std::string name = title.substr(open + 1, close - open - 1);
       if (name == "seed") out += std::to_string(seed);
-      for (std::size_t a = 0; a < axes.size(); ++a)
-        if (axes[a].key == name) out += shown(words[a].substr(name.size() + 1));
+      // The point's value, else [set]'s; a key neither sets shows as nothing.
+      std::string value;
+      for (const auto* list : {&set, &words})
+        for (const auto& w : *list)
+          if (w.rfind(name + "=", 0) == 0) value = shown(w.substr(name.size() + 1));
+      out += value;
       at = close + 1;
     }
     return toml_string(out + title.substr(at));
   }
   // The default: the base title followed by the point's axis values.
   std::string values;
-  for (std::size_t a = 0; a < axes.size(); ++a) {
-    if (axes[a].key == "title") return {};  // the axis is the title
-    if (axes[a].key == "scene") continue;   // the scene's own title names it
-    values += (values.empty() ? "" : ", ") + words[a];
+  for (const auto& w : words) {
+    if (w.rfind("title=", 0) == 0) return {};  // the point sets its title
+    if (w.rfind("scene=", 0) == 0) continue;   // the scene's own title names it
+    values += (values.empty() ? "" : ", ") + w;
   }
   if (values.empty()) return {};
   std::string base;

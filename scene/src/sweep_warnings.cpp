@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,25 @@ std::vector<std::string> sweep_warnings(const SweepFile& sweep) {
                              std::to_string(j) + " and " + std::to_string(i) + "): each of its points is run twice");
           j = i;
         }
+  // A [[points]] table that repeats another (its keys and values alike, in any order).
+  const auto same_point = [](const ListedPoint& a, const ListedPoint& b) {
+    if (a.words.size() != b.words.size()) return false;
+    for (const auto& w : a.words) {
+      const std::string key = w.substr(0, w.find('='));
+      const bool found = std::any_of(b.words.begin(), b.words.end(), [&](const std::string& v) {
+        return v.substr(0, v.find('=')) == key && same_value(w.substr(key.size() + 1), v.substr(key.size() + 1));
+      });
+      if (!found) return false;
+    }
+    return true;
+  };
+  for (std::size_t i = 1; i < sweep.listed.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (same_point(sweep.listed[i], sweep.listed[j])) {
+        warnings.push_back(sweep.source + ": [[points]] " + std::to_string(i) + " repeats [[points]] " + std::to_string(j) +
+                           ": its runs are made twice");
+        break;
+      }
   // Species names, one axis value at a time (the points' scenes are checked
   // by check_sweep_scenes): a scene that fails to load is left to it.
   std::vector<std::string> base;

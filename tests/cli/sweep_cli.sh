@@ -181,7 +181,7 @@ bad bad_seeds "seeds: expected a number of seeds" 'scene = "base.toml"' 'seeds =
 bad unknown_top "colour: unknown key" 'scene = "base.toml"' 'seeds = 2' 'colour = 3'
 bad bins "the points of a sweep share one shape of profiles" \
   'scene = "base.toml"' 'seeds = 1' '[axes]' '"profiles.bins" = [10, 20]'
-bad bad_title "title: {collisions.restitutio} is neither an axis of \[axes\] nor {seed}" \
+bad bad_title "title: {collisions.restitutio} is neither an axis of \[axes\], a key of \[\[points\]\], nor {seed}" \
   'scene = "base.toml"' 'seeds = 1' 'title = "r = {collisions.restitutio}"' '[axes]' '"collisions.restitution" = [0.9]'
 bad title_twice "title: given twice: here and in \[set\]" \
   'scene = "base.toml"' 'seeds = 1' 'title = "r"' '[set]' 'title = "s"'
@@ -203,6 +203,32 @@ for p, r in enumerate(["1.0", "0.9"]):
         assert title(f"titled/runs/p{p}-s{s}/run.h5") == f"r = {r}, seed {s}", title(f"titled/runs/p{p}-s{s}/run.h5")
     want = f"small mixture, collisions.restitution={r}, run.duration=0.02"
     assert title(f"untitled/runs/p{p}-s1/run.h5") == want, title(f"untitled/runs/p{p}-s1/run.h5")
+EOF
+
+bad empty_point "an empty \[\[points\]\] table" 'scene = "base.toml"' 'seeds = 1' '[[points]]'
+bad point_seed "points.0.initial.seed: the seeds come from the top-level key seeds" \
+  'scene = "base.toml"' 'seeds = 1' '[[points]]' '"initial.seed" = 3'
+
+# [[points]] after the grid: each its own overrides (over [set]'s), in /points/axes and the titles;
+# a repeated table is warned of.
+printf '%s\n' 'scene = "base.toml"' 'seeds = 1' 'title = "r = {collisions.restitution} for {run.duration} s"' \
+  '[axes]' '"collisions.restitution" = [1.0, 0.9]' '[set]' '"run.duration" = 0.02' \
+  '[[points]]' '"collisions.restitution" = 0.6' '"run.duration" = 0.04' \
+  '[[points]]' '"collisions.restitution" = 0.5' '[[points]]' '"collisions.restitution" = 0.50' > "$work/listed.toml"
+msg=$(timeout -k 5 120 "$bin" sweep "$work/listed.toml" -o "$work/listed" -j 2 2>&1) || fail "listed sweep exited $?: $msg"
+echo "$msg" | grep -q "warning: .*listed.toml: \[\[points\]\] 2 repeats \[\[points\]\] 1" || fail "no warning of a repeated point: $msg"
+$py - "$work/listed" <<'EOF' || fail "[[points]]"
+import sys, os, h5py, tomllib
+d = sys.argv[1]
+s = h5py.File(os.path.join(d, "sweep.h5"), "r")
+assert s["points/axes/collisions.restitution"][()].tolist() == [1.0, 0.9, 0.6, 0.5, 0.5]
+assert s["points/axes/run.duration"][()].tolist() == [0.02, 0.02, 0.04, 0.02, 0.02]
+assert s["points/complete"][()].tolist() == [[1]] * 5
+for p, (r, t) in enumerate([("1.0", 0.02), ("0.9", 0.02), ("0.6", 0.04), ("0.5", 0.02)]):
+    text = h5py.File(os.path.join(d, "runs", f"p{p}-s1", "run.h5"), "r").attrs["scene"]
+    scene = tomllib.loads(text.decode() if isinstance(text, bytes) else text)
+    assert scene["title"] == f"r = {r} for {t:g} s", scene["title"]
+    assert scene["run"]["duration"] == t and scene["collisions"]["restitution"] == float(r), scene
 EOF
 
 mkdir -p "$work/ro" && chmod 500 "$work/ro"

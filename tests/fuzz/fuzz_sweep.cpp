@@ -87,6 +87,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (axis.key == state_key) return 0;
   for (const auto& word : sweep.set)
     if (word.rfind(state_key + "=", 0) == 0) return 0;
+  for (const auto& point : sweep.listed)
+    for (const auto& word : point.words)
+      if (word.rfind(state_key + "=", 0) == 0) return 0;
   try {
     const auto scenes = scene::check_sweep_scenes(sweep);
     if (scenes.size() != sweep.points()) finding("check_sweep_scenes returns a scene count other than the points'");

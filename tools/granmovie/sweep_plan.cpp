@@ -63,12 +63,15 @@ SweepPlan make_sweep_plan(const std::filesystem::path& sweep_file, const std::fi
   plan.shape = scene::load_sweep_run(sweep, sweep.run(0), nullptr);
   // Each value of each axis once, the other axes at their first values: a
   // wrong value is found before anything runs, whatever the sweep's size.
-  std::size_t stride = sweep.points();
+  std::size_t stride = sweep.grid_points();
   for (const auto& axis : sweep.axes) {
     stride /= axis.values.size();
     for (std::size_t v = 1; v < axis.values.size(); ++v)
       scene::load_sweep_run(sweep, sweep.run(v * stride * sweep.seeds.size()), &plan.shape);
   }
+  // And each [[points]] table (a few, written by hand).
+  for (std::size_t p = std::max<std::size_t>(sweep.grid_points(), 1); p < sweep.points(); ++p)
+    scene::load_sweep_run(sweep, sweep.run(p * sweep.seeds.size()), &plan.shape);
   return plan;
 }
 

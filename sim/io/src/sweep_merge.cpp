@@ -80,37 +80,47 @@ RunScalars scalars_of(const sim::Series& series, std::size_t species, double par
   return r;
 }
 
-// /points/axes/KEY [P]: each point's value of each axis, as numbers when
-// every value of the axis is one (TOML integers and floats), else as their
-// TOML text (strings keep their quotes; a scene axis its paths).
+// /points/axes/KEY [P]: each point's value of each key its axes or
+// [[points]] tables set ([set]'s where a point does not set it), as numbers
+// when every value given is a TOML number (NaN where none is), else as their
+// TOML text (strings keep their quotes, a scene is its path; empty where none).
 void write_axes(hid_t points, const scene::SweepFile& sweep, const std::string& context) {
   Handle axes = make_group(points, "axes", context);
   const std::size_t P = sweep.points();
-  std::size_t stride = P;
-  for (const auto& axis : sweep.axes) {
-    stride /= axis.values.size();  // the first axis varies slowest
-    std::vector<double> numbers;
-    for (const auto& text : axis.values) {
-      double v = 0;
+  std::vector<std::string> keys;
+  for (const auto& axis : sweep.axes) keys.push_back(axis.key);
+  for (const auto& point : sweep.listed)
+    for (const auto& w : point.words)
+      if (const std::string key = w.substr(0, w.find('=')); std::find(keys.begin(), keys.end(), key) == keys.end())
+        keys.push_back(key);
+  // Where a point does not set a key, [set]'s value, if it has one.
+  std::vector<std::string> fixed(keys.size());
+  for (const auto& w : sweep.set) {
+    const std::size_t eq = w.find('=');
+    const auto at = static_cast<std::size_t>(std::find(keys.begin(), keys.end(), w.substr(0, eq)) - keys.begin());
+    if (at < keys.size()) fixed[at] = w.substr(eq + 1);
+  }
+  std::vector<std::vector<std::string>> text(keys.size(), std::vector<std::string>(P));
+  for (std::size_t k = 0; k < keys.size(); ++k) std::fill(text[k].begin(), text[k].end(), fixed[k]);
+  for (std::size_t p = 0; p < P; ++p)
+    for (const auto& w : sweep.point_overrides(p)) {
+      const std::size_t eq = w.find('=');
+      const auto at = static_cast<std::size_t>(std::find(keys.begin(), keys.end(), w.substr(0, eq)) - keys.begin());
+      text[at][p] = w.substr(eq + 1);
+    }
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    std::vector<double> numbers(P, nan);
+    bool numeric = keys[k] != "scene";
+    for (std::size_t p = 0; p < P && numeric; ++p) {
+      if (text[k][p].empty()) continue;
       std::string digits;
-      for (const char c : text) if (c != '_') digits += c;  // TOML's 1_000
-      const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-      if (axis.key == "scene" || digits.empty() || error != std::errc() || end != digits.data() + digits.size()) {
-        numbers.clear();
-        break;
-      }
-      numbers.push_back(v);
+      for (const char c : text[k][p])
+        if (c != '_') digits += c;  // TOML's 1_000
+      const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), numbers[p]);
+      numeric = error == std::errc() && end == digits.data() + digits.size();
     }
-    const std::string name = axis.key;
-    if (!numbers.empty()) {
-      std::vector<double> per_point(P);
-      for (std::size_t p = 0; p < P; ++p) per_point[p] = numbers[(p / stride) % numbers.size()];
-      write_dataset(axes, name, {P}, per_point, context);
-    } else {
-      std::vector<std::string> per_point(P);
-      for (std::size_t p = 0; p < P; ++p) per_point[p] = axis.values[(p / stride) % axis.values.size()];
-      write_strings(axes, name, per_point, context);
-    }
+    if (numeric) write_dataset(axes, keys[k], {P}, numbers, context);
+    else write_strings(axes, keys[k], text[k], context);
   }
 }
 

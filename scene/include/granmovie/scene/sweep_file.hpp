@@ -12,9 +12,14 @@
 //   [set]                                # optional: fixed overrides for every run
 //   "run.duration" = 10
 //   title = "r = {collisions.restitution}, seed {seed}"   # optional: each run's title
+//   [[points]]                           # optional: points of their own, after the grid
+//   "collisions.restitution" = 0.6
+//   "run.duration" = 20
 //
 // The points are the cartesian product of the axes, the first axis varying
-// slowest (in the file's order); the runs are the points times the seeds. An
+// slowest (in the file's order), followed by the [[points]] tables, each a
+// point of its own overrides (applied after [set]); the runs are the points
+// times the seeds. An
 // axis named `scene` varies the base scene itself (paths, relative to the
 // sweep file). A run is its point's scene with the [set] overrides, then the
 // point's axis values, its title, then `initial.seed`. A run's title is the
@@ -38,6 +43,12 @@ struct SweepAxis {
   std::vector<std::string> values;  // as --set values (TOML text), or scene paths
 };
 
+// A point of a [[points]] table: its --set words ("key=value", TOML text),
+// in the file's order; a "scene" key names its scene.
+struct ListedPoint {
+  std::vector<std::string> words;
+};
+
 struct SweepRun {
   std::size_t index = 0;  // in [0, runs): point * seeds + seed index
   std::size_t point = 0;
@@ -54,15 +65,20 @@ struct SweepFile {
   std::vector<std::int64_t> seeds;
   Quality quality = Quality::Paper;
   std::vector<SweepAxis> axes;
+  std::vector<ListedPoint> listed;  // [[points]], after the grid's points
   std::vector<std::string> set;  // key=value, in the file's order
   std::string title;             // the runs' title template; empty: the base title and the axis values
   // Each base scene's title (by path, as SweepRun::scene), read by
   // load_sweep_file; a scene missing here has none.
   std::map<std::string, std::string> scene_titles;
 
-  std::size_t points() const;
+  std::size_t points() const { return grid_points() + listed.size(); }
+  // The points of the axes' product (1 without axes and without [[points]]:
+  // the base scene; 0 without axes but with [[points]]).
+  std::size_t grid_points() const;
   std::size_t runs() const { return points() * seeds.size(); }
-  // The point's axis values as --set words ("key=value"; a scene axis as "scene=PATH").
+  // The point's axis values, or its [[points]] table's, as --set words
+  // ("key=value"; a scene as "scene=PATH").
   std::vector<std::string> point_overrides(std::size_t point) const;
   std::filesystem::path point_scene(std::size_t point) const;
   // The title of the point's runs with this seed, as a --set value (a TOML
