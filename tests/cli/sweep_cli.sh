@@ -97,6 +97,14 @@ with h5py.File(os.path.join(d, "sweep.h5"), "r") as s:
             assert np.isclose(s["points/clustering"][p, k], claims.clustering(run)[0], rtol=1e-12, atol=0)
 EOF
 
+# granmovie profiles of the merge: a curve per point (the mean over seeds, with its error), plot and table.
+"$bin" profiles "$work/j1/sweep.h5" -o "$work/sweep_profiles.png" --csv "$work/sweep_profiles.csv" || fail "profiles of sweep.h5"
+[ -s "$work/sweep_profiles.png" ] || fail "no plot of the sweep's profiles"
+[ "$(wc -l < "$work/sweep_profiles.csv")" -eq $((1 + 2 * 2 * 20)) ] || fail "sweep profile rows: $(wc -l < "$work/sweep_profiles.csv")"
+grep -q "^$work/j1/sweep.h5#1 collisions.restitution=0.9,large," "$work/sweep_profiles.csv" || fail "the table's run column names the point"
+msg=$("$bin" profiles "$work/j1/sweep.h5" -o "$work/x.png" --labels a b c 2>&1); [ $? -eq 2 ] || fail "3 labels for 2 curves"
+echo "$msg" | grep -q "3 labels for 2 curves" || fail "message: $msg"
+
 # Stopped midway by SIGTERM, then run again: the complete runs are kept, untouched,
 # and the result is the sweep never stopped.
 cat > "$work/long.toml" <<'EOF'

@@ -17,6 +17,7 @@
 
 #include "commands.hpp"
 #include "granmovie/io/run_reader.hpp"
+#include "granmovie/io/sweep_reader.hpp"
 #include "granmovie/files/output_files.hpp"
 #include "granmovie/render/data_files.hpp"
 #include "run_files.hpp"
@@ -29,10 +30,56 @@ struct ProfilesOptions {
   std::string plot, csv, title;
 };
 
+// The points of a sweep with a complete run, and one of those runs (the
+// species' sizes, for Z), or UsageError when it has none.
+struct SweepCurves {
+  io::SweepProfiles merge;
+  std::vector<std::size_t> points;
+  std::filesystem::path some_run;
+};
+SweepCurves sweep_curves(const std::string& path) {
+  SweepCurves c;
+  c.merge = io::read_sweep_profiles(path);
+  if (c.merge.bins == 0) throw UsageError(path + ": the sweep's runs have no profiles (no [profiles] table)");
+  for (std::size_t p = 0; p < c.merge.points; ++p)
+    for (std::size_t k = 0; k < c.merge.seeds; ++k)
+      if (c.merge.complete[p * c.merge.seeds + k] == 1) {
+        if (c.points.empty() || c.points.back() != p) c.points.push_back(p);
+        if (c.some_run.empty()) c.some_run = c.merge.run_file(path, p, k);
+      }
+  if (c.points.empty()) throw UsageError(path + ": the sweep has no complete run");
+  return c;
+}
+
+// A sweep's rows: one curve per point with a complete run, its mean over the
+// seeds and their standard error, "SWEEP.h5#p POINT'S OVERRIDES" in the run column.
+std::string sweep_rows(const std::string& path) {
+  const SweepCurves c = sweep_curves(path);
+  const io::RunReader run(c.some_run);
+  const double unit = run.scene().physics.largest_radius();
+  const io::SweepProfiles& m = c.merge;
+  std::string out;
+  for (const std::size_t p : c.points)
+    for (std::size_t k = 0; k < m.species; ++k)
+      for (std::size_t b = 0; b < m.bins; ++b) {
+        const std::size_t at = (p * m.species + k) * m.bins + b;
+        char line[1024];
+        std::snprintf(line, sizeof line, "%s#%zu %s,%s,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g\n", path.c_str(), p,
+                      m.overrides[p].c_str(), m.species_name[k].c_str(), m.z[b], m.z[b] / unit, m.density[at],
+                      m.density_error[at], m.temperature[at], m.temperature_error[at]);
+        out += line;
+      }
+  return out;
+}
+
 // Written as NAME.partial.csv, made new, and renamed when complete.
 int write_csv(const ProfilesOptions& o) {
   std::string out = "run,species,z_m,Z,density,density_error,temperature,temperature_error\n";
   for (const auto& path : o.runs) {
+    if (io::is_sweep_file(path)) {
+      out += sweep_rows(path);
+      continue;
+    }
     io::RunReader run(path);
     const auto p = run.profiles();
     const double unit = run.scene().physics.largest_radius();  // Z = z / a_L, the paper's axis
@@ -87,14 +134,18 @@ int plot(const ProfilesOptions& o) {
 
 int profiles(const ProfilesOptions& o) {
   if (o.plot.empty() && o.csv.empty()) throw UsageError("nothing to do: give -o PLOT.png and/or --csv OUT.csv");
-  if (!o.labels.empty() && o.labels.size() != o.runs.size())
-    throw UsageError(std::to_string(o.labels.size()) + " labels for " + std::to_string(o.runs.size()) + " runs");
+  // A sweep's merge is a curve per point with a complete run.
+  std::size_t curves = 0;
+  for (const auto& path : o.runs) curves += io::is_sweep_file(path) ? sweep_curves(path).points.size() : 1;
+  if (!o.labels.empty() && o.labels.size() != curves)
+    throw UsageError(std::to_string(o.labels.size()) + " labels for " + std::to_string(curves) + " curves");
   files::CommandFiles checked;
   for (const auto& run : o.runs) checked.input("the run file", run);
   if (!o.plot.empty()) checked.output("-o", o.plot);
   if (!o.csv.empty()) checked.output("--csv", o.csv);
   checked.check();
   for (const auto& path : o.runs) {
+    if (io::is_sweep_file(path)) continue;  // read above
     io::RunReader run(path);  // a clear error for a bad file, before python sees it
     warn_if_incomplete("profiles", run, path);
     if (run.profiles().bins == 0)
@@ -110,7 +161,7 @@ int profiles(const ProfilesOptions& o) {
 Command add_profiles_command(CLI::App& app) {
   auto o = std::make_shared<ProfilesOptions>();
   CLI::App* cmd = app.add_subcommand("profiles", "Plot (and tabulate) density and temperature profiles of runs");
-  cmd->add_option("runs", o->runs, "Run files (HDF5)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("runs", o->runs, "Run files (HDF5), or a sweep's sweep.h5 (a curve per point)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->plot, "Plot (PNG, PDF or SVG, by matplotlib)");
   cmd->add_option("--csv", o->csv, "Table of the profiles");
   cmd->add_option("--labels", o->labels, "One legend label per run (default: r or T2/T1)");

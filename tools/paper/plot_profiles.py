@@ -8,6 +8,8 @@ heights marked. Reads granmovie run files (HDF5) with runfile.py.
 
 A curve may be several runs of one scene with different seeds, given as
 RUN1.h5,RUN2.h5,...: it is their mean, with the seed-to-seed standard error.
+A sweep's merge (DIR/sweep.h5) is one such curve per point with a complete
+run, labelled by the point's axis values.
 --fold folds each curve whose two gaps between the lines are equivalent
 (two lines half a box apart at one temperature) onto one gap, repeated.
 """
@@ -82,6 +84,31 @@ def distinct(labels, runs):
     return [f"{lab} (#{k + 1})" if seen[lab] > 1 else lab for k, lab in enumerate(labels)]
 
 
+def curves_of(argument, fold):
+    """[(label or None, curve)]: a sweep's merge one per point with a complete
+    run (its label the point's axis values), anything else one curve."""
+    path = argument.split(",")[0]
+    try:
+        import h5py
+        with h5py.File(path, "r") as f:
+            sweep = f.attrs.get("format") in ("granmovie-sweep", b"granmovie-sweep")
+            complete = f["points/complete"][()] if sweep else None
+    except OSError:
+        sweep = False
+    if not sweep or "," in argument:
+        return [(None, load_curve(argument, fold))]
+    try:
+        points, files = runfile.load_sweep(os.path.dirname(os.path.abspath(path)))
+    except runfile.RunFileError as e:
+        sys.exit(f"plot_profiles: {e}")
+    curves = []
+    for p, point_files in enumerate(files):
+        done = [f for k, f in enumerate(point_files) if complete[p, k] == 1]
+        if done:
+            curves.append((points.points[p] or f"point {p}", load_curve(",".join(done), fold)))
+    return curves
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("output")
@@ -90,10 +117,11 @@ def main():
     parser.add_argument("--title", default="")
     parser.add_argument("--fold", action="store_true", help="fold curves with equivalent gaps onto one gap")
     args = parser.parse_args()
-    runs = [load_curve(p, args.fold) for p in args.runs]
+    named = [c for argument in args.runs for c in curves_of(argument, args.fold)]
+    runs = [run for _, run in named]
     if args.labels and len(args.labels) != len(runs):
-        sys.exit(f"plot_profiles: {len(args.labels)} labels for {len(runs)} runs")
-    labels = args.labels or distinct([label_of(r, runs) for r in runs], runs)
+        sys.exit(f"plot_profiles: {len(args.labels)} labels for {len(runs)} curves")
+    labels = args.labels or distinct([name or label_of(r, runs) for name, r in named], runs)
 
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True, constrained_layout=True)
     colours = plt.cm.viridis(np.linspace(0, 0.9, len(runs)))
