@@ -155,7 +155,7 @@ EOF
 expect 2 "none of the sweep's 4 runs is complete: nothing to merge" -- "$bin" sweep "$work/sweep.toml" -o "$work/empty" --merge
 [ ! -e "$work/empty/sweep.h5" ] || fail "an empty merge wrote sweep.h5"
 out=$(timeout -k 5 60 "$bin" sweep "$work/sweep.toml" -o "$work/shard" --shard 99/100 2>&1) || fail "an empty shard exited $?: $out"
-echo "$out" | grep -q "0 in this shard (0 complete before), made 0 on" || fail "an empty shard's summary: $out"
+echo "$out" | grep -q "0 in this shard (0 complete before), nothing left to make" || fail "an empty shard's summary: $out"
 timeout -k 5 60 "$bin" sweep "$work/sweep.toml" -o "$work/sw" -j 2 --quiet || fail "the sweep exited $?"
 cp "$work/sw/sweep.h5" "$work/sweep-ref.h5"
 for dataset in profiles series stats; do
