@@ -105,6 +105,25 @@ grep -q "^$work/j1/sweep.h5#1 collisions.restitution=0.9,large," "$work/sweep_pr
 msg=$("$bin" profiles "$work/j1/sweep.h5" -o "$work/x.png" --labels a b c 2>&1); [ $? -eq 2 ] || fail "3 labels for 2 curves"
 echo "$msg" | grep -q "3 labels for 2 curves" || fail "message: $msg"
 
+# granmovie analyze of the merge: every complete run analysed as analyze does one run; per point
+# g(r)'s mean and seed-to-seed error; S and C per run equal to sweep.h5's.
+"$bin" analyze "$work/j1/sweep.h5" -o "$work/sweep_analysis.h5" 2>/dev/null || fail "analyze of sweep.h5"
+"$bin" analyze "$work/j1/runs/p1-s2/run.h5" -o "$work/p1-s2_analysis.h5" 2>/dev/null || fail "analyze of a run"
+$py - "$work" <<'EOF' || fail "the sweep's analysis"
+import sys, os, h5py, numpy as np
+w = sys.argv[1]
+a, s = h5py.File(os.path.join(w, "sweep_analysis.h5"), "r"), h5py.File(os.path.join(w, "j1", "sweep.h5"), "r")
+one = h5py.File(os.path.join(w, "p1-s2_analysis.h5"), "r")
+assert sorted(a["runs"]) == [f"p{p}-s{k}" for p in range(2) for k in (1, 2, 3)], list(a["runs"])
+assert np.array_equal(a["runs/p1-s2/rdf/g"][()], one["rdf/g"][()])
+assert a["runs/p1-s2/measures"].attrs["clustering"] == one["measures"].attrs["clustering"]
+np.testing.assert_allclose(a["points/segregation"][()], s["points/segregation"][()], rtol=1e-12)
+np.testing.assert_allclose(a["points/clustering"][()], s["points/clustering"][()], rtol=1e-12)
+g = np.array([a[f"runs/p1-s{k}/rdf/g"][()] for k in (1, 2, 3)])
+np.testing.assert_allclose(a["points/rdf_g"][1], g.mean(axis=0), rtol=1e-12)
+np.testing.assert_allclose(a["points/rdf_g_error"][1], g.std(axis=0, ddof=1) / np.sqrt(3), rtol=1e-9, atol=1e-15)
+EOF
+
 # Stopped midway by SIGTERM, then run again: the complete runs are kept, untouched,
 # and the result is the sweep never stopped.
 cat > "$work/long.toml" <<'EOF'

@@ -1,4 +1,4 @@
-// granmovie analyze RUN.h5 -o OUT.h5 [--csv DIR] [--frames K:L] [--rdf] [--clusters] [--msd] [--velocities] [--measures]
+// granmovie analyze RUN.h5|SWEEP.h5 -o OUT.h5 [--csv DIR] [--frames K:L] [--rdf] [--clusters] [--msd] [--velocities] [--measures]
 // Measurements over a run's stored frames (granmovie::analysis), as arrays in
 // an HDF5 file (docs/analysis.md) and, with --csv, as tables: the radial
 // distribution function per species pair, cluster statistics, the mean
@@ -6,7 +6,9 @@
 // the paper's measures S and C. Without a measurement flag, all of them.
 // The frames are read one at a time: a run of any length fits in memory.
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -21,6 +23,7 @@
 #include "granmovie/files/output_files.hpp"
 #include "granmovie/io/analysis_file.hpp"
 #include "granmovie/io/run_reader.hpp"
+#include "granmovie/io/sweep_reader.hpp"
 #include "run_files.hpp"
 
 namespace granmovie::tools {
@@ -97,23 +100,19 @@ void write_tables(const std::filesystem::path& dir, const io::AnalysisFile& a) {
   }
 }
 
-int analyze(AnalyzeOptions o) {
-  if (!o.any()) o.rdf = o.clusters = o.msd = o.velocities = o.measures = true;
-  files::CommandFiles checked;
-  checked.input("the run file", o.run);
-  checked.output("-o", o.output);
-  checked.check();
+// One run's analysis (the frames --frames selects); `command` names the run
+// in warnings.
+io::AnalysisFile analyze_run(const AnalyzeOptions& o, const std::string& path) {
   const auto range = parse_range(o.frames.empty() ? ":" : o.frames);  // checked by the option already
-
-  io::RunReader run(o.run);
-  warn_if_incomplete("analyze", run, o.run);
+  io::RunReader run(path);
+  warn_if_incomplete("analyze", run, path);
   const auto& times = run.frame_times();
-  if (times.empty()) throw UsageError(o.run + ": " + no_frames_reason(run));
+  if (times.empty()) throw UsageError(path + ": " + no_frames_reason(run));
   const auto [first, end] = select_frames(*range, o.frames, times.size());
   const auto& physics = run.scene().physics;
 
   io::AnalysisFile a;
-  a.run = o.run;
+  a.run = path;
   for (const auto& s : physics.species) a.species.push_back(s.name);
   a.first_frame = static_cast<std::int64_t>(first);
   a.end_frame = static_cast<std::int64_t>(end);
@@ -147,10 +146,10 @@ int analyze(AnalyzeOptions o) {
   if (msd) {
     a.msd = msd->result();
     if (!a.msd->trusted())
-      report("analyze", "warning: the MSD assumes every disk moves less than half a periodic side between frames; "
-                        "the longest step was " + number(a.msd->longest_step) + " and the longest flight " +
-                        number(a.msd->longest_flight) + " of half a side: store frames more often "
-                        "(/msd/trusted = 0)");
+      report("analyze", "warning: " + path + ": the MSD assumes every disk moves less than half a periodic side "
+                        "between frames; the longest step was " + number(a.msd->longest_step) +
+                        " and the longest flight " + number(a.msd->longest_flight) +
+                        " of half a side: store frames more often (/msd/trusted = 0)");
   }
   if (velocities) a.velocities = velocities->result();
   if (clustering) {
@@ -171,6 +170,86 @@ int analyze(AnalyzeOptions o) {
     }
     a.measures = m;
   }
+  return a;
+}
+
+// A sweep's merge: every complete run analysed, and per point what its seeds
+// give (io::SweepAnalysis).
+int analyze_sweep(const AnalyzeOptions& o) {
+  const io::SweepProfiles merge = io::read_sweep_profiles(o.run);
+  const std::size_t P = merge.points, K = merge.seeds, S = merge.species;
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  io::SweepAnalysis out;
+  out.sweep = o.run;
+  out.overrides = merge.overrides;
+  out.species = merge.species_name;
+  out.seeds = merge.seed;
+  out.segregation.assign(P * K, nan);
+  out.clustering.assign(P * K, nan);
+  out.mean_cluster_size.assign(P * K, nan);
+  out.kurtosis.assign(P * K * S, nan);
+  bool same_bins = o.rdf;
+  std::vector<std::vector<const analysis::Rdf*>> rdfs(P);
+  for (std::size_t p = 0; p < P; ++p)
+    for (std::size_t k = 0; k < K; ++k) {
+      if (merge.complete[p * K + k] != 1) continue;
+      const std::filesystem::path file = merge.run_file(o.run, p, k);
+      io::AnalysisFile a = analyze_run(o, file.string());
+      if (a.measures) {
+        out.segregation[p * K + k] = a.measures->segregation.value_or(nan);
+        out.clustering[p * K + k] = a.measures->clustering.value;
+      }
+      if (a.clusters) {
+        double sum = 0;
+        for (const double m : a.clusters->mean_size) sum += m;
+        out.mean_cluster_size[p * K + k] = sum / static_cast<double>(a.clusters->mean_size.size());
+      }
+      if (a.velocities)
+        for (std::size_t s = 0; s < S && s < a.velocities->kurtosis.size(); ++s)
+          out.kurtosis[(p * K + k) * S + s] = a.velocities->kurtosis[s];
+      out.runs.emplace_back(file.parent_path().filename().string(), std::move(a));
+    }
+  if (out.runs.empty()) throw UsageError(o.run + ": the sweep has no complete run to analyse");
+  // g(r) per point: the mean over its seeds and their standard error, when
+  // every run has the first one's bins.
+  for (const auto& [name, a] : out.runs)
+    same_bins = same_bins && a.rdf && a.rdf->r_edges == out.runs.front().second.rdf->r_edges && a.rdf->species == S;
+  if (same_bins) {
+    out.rdf_r = out.runs.front().second.rdf->r;
+    const std::size_t R = out.rdf_r.size(), per_point = S * S * R;
+    out.rdf_g.assign(P * per_point, nan);
+    out.rdf_g_error.assign(P * per_point, nan);
+    std::size_t at = 0;
+    for (std::size_t p = 0; p < P; ++p) {
+      std::vector<const analysis::Rdf*> seeds;
+      for (std::size_t k = 0; k < K; ++k)
+        if (merge.complete[p * K + k] == 1) seeds.push_back(&*out.runs[at++].second.rdf);
+      if (seeds.empty()) continue;
+      const auto n = static_cast<double>(seeds.size());
+      for (std::size_t i = 0; i < per_point; ++i) {
+        double mean = 0, spread = 0;
+        for (const auto* r : seeds) mean += r->g[i] / n;
+        for (const auto* r : seeds) spread += (r->g[i] - mean) * (r->g[i] - mean);
+        out.rdf_g[p * per_point + i] = mean;
+        if (seeds.size() > 1) out.rdf_g_error[p * per_point + i] = std::sqrt(spread / (n - 1) / n);
+      }
+    }
+  }
+  io::write_sweep_analysis_file(o.output, out);
+  return 0;
+}
+
+int analyze(AnalyzeOptions o) {
+  if (!o.any()) o.rdf = o.clusters = o.msd = o.velocities = o.measures = true;
+  files::CommandFiles checked;
+  checked.input("the run file", o.run);
+  checked.output("-o", o.output);
+  checked.check();
+  if (io::is_sweep_file(o.run)) {
+    if (!o.csv.empty()) throw UsageError("--csv: the tables are of one run; a sweep's analysis is its HDF5 file");
+    return analyze_sweep(o);
+  }
+  const io::AnalysisFile a = analyze_run(o, o.run);
   io::write_analysis_file(o.output, a);
   if (!o.csv.empty()) write_tables(o.csv, a);
   return 0;
@@ -182,7 +261,7 @@ Command add_analyze_command(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
   CLI::App* cmd = app.add_subcommand(
       "analyze", "Measure a run's frames: g(r), clusters, MSD, velocity distributions, the paper's S and C (HDF5, CSV)");
-  cmd->add_option("run", o->run, "Run file (HDF5)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("run", o->run, "Run file (HDF5), or a sweep's sweep.h5 (its complete runs, per point)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "Analysis file (HDF5; docs/analysis.md)")->required();
   cmd->add_option("--csv", o->csv, "Also write the tables rdf.csv, clusters.csv, msd.csv, velocities.csv, measures.csv into this folder");
   cmd->add_option("--frames", o->frames,

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "granmovie/analysis/clusters.hpp"
@@ -43,5 +44,24 @@ struct AnalysisFile {
 // Throws IoError naming the file when it cannot be written (nothing is left
 // at OUT then).
 void write_analysis_file(const std::filesystem::path& out, const AnalysisFile& analysis);
+
+// The analysis of a sweep's complete runs (docs/analysis.md): per point and
+// seed ([P, K], NaN where a run is not complete) S, C, the mean cluster size
+// over the frames and the kurtosis of v_x ([P, K, S]); per point g(r)'s mean
+// over its seeds and their standard error ([P, S, S, R], when every run has
+// the same bins); and each run's whole analysis in /runs/NAME (its folder's
+// name).
+struct SweepAnalysis {
+  std::string sweep;                   // the sweep.h5 analysed
+  std::vector<std::string> overrides;  // [P]
+  std::vector<std::string> species;    // [S]
+  std::vector<std::int64_t> seeds;     // [P, K]
+  std::vector<double> segregation, clustering, mean_cluster_size;  // [P, K]
+  std::vector<double> kurtosis;        // [P, K, S]
+  std::vector<double> rdf_r;           // [R]; empty when the runs' bins differ
+  std::vector<double> rdf_g, rdf_g_error;  // [P, S, S, R]
+  std::vector<std::pair<std::string, AnalysisFile>> runs;
+};
+void write_sweep_analysis_file(const std::filesystem::path& out, const SweepAnalysis& sweep);
 
 }  // namespace granmovie::io
