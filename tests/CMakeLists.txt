@@ -66,6 +66,7 @@ set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 600)
 
 granmovie_add_test(test_render
   SOURCES render/test_renderer.cpp render/test_compare.cpp render/test_movie.cpp render/test_instances.cpp render/test_looks.cpp
+          render/test_panel_units.cpp
   LIBS granmovie::render granmovie::sim granmovie::scene granmovie::io)
 # The renderer's CPU half (render/src/disk_instances.hpp) is tested alone, without GL.
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/render/src)

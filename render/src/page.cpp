@@ -17,6 +17,7 @@ constexpr Rgb white{255, 255, 255};
 // The panel's axis names; each plot is at least as wide as its name.
 constexpr const char* density_name = "density (1 = uniform)";
 constexpr const char* temperature_name = "temperature (mass-unit (m/s)²)";
+constexpr const char* tau_name = "τ = T / T1 (coldest reservoir)";
 
 // One row of the rectangle pixel by pixel, the others copied from it: the
 // margins are filled every frame, and beside a 1024 px box the profiles
@@ -200,7 +201,8 @@ PageLayout page_layout(const RenderStyle& style, Fonts& fonts) {
     const int plots = style.panel == Panel::DensityAndTemperature ? 2 : 1;
     const int gutter = pad + small.line_height() + pad / 2 + small.text_width("000") + pad / 2 + tick;
     int plot_w = std::max({64, h * 3 / 8, small.text_width(density_name) + pad});
-    if (plots == 2) plot_w = std::max(plot_w, small.text_width(temperature_name) + pad);
+    if (plots == 2)
+      plot_w = std::max(plot_w, small.text_width(style.panel_temperature_unit ? tau_name : temperature_name) + pad);
     const int sub = gutter + plot_w + pad;
     bottom = 3 * small.line_height() + pad;
     p.panel = {x, top, plots * sub, h + bottom};
@@ -263,8 +265,8 @@ PanelAxes take_in_profiles(const Frame& frame, const RenderStyle& style, History
   if (history) {
     if (history->sums.bins != bins || history->sums.species != frame_sums.species)
       history->sums.clear(frame_sums.species, bins);
-    if (!history->is_repeat(frame)) history->sums.add(frame_sums);
-    mean_sums = history->sums;
+    if (!history->is_repeat(frame) && frame.time >= style.panel_mean_from) history->sums.add(frame_sums);
+    mean_sums = history->sums.frames > 0 ? history->sums : frame_sums;  // before panel_mean_from: this frame
   } else {
     mean_sums = frame_sums;
   }
@@ -274,7 +276,7 @@ PanelAxes take_in_profiles(const Frame& frame, const RenderStyle& style, History
   for (int k = 0; k < mean_sums.species; ++k)
     for (int b = 0; b < mean_sums.bins; ++b) {
       density = std::max(density, mean_sums.density(k, b));
-      const double t = mean_sums.temperature(k, b);
+      const double t = mean_sums.temperature(k, b) / style.panel_temperature_unit.value_or(1.0);
       if (std::isfinite(t)) temperature = std::max(temperature, t);
     }
   PanelAxes axes{nice_ceiling(1.05 * density), nice_ceiling(1.05 * temperature)};
@@ -386,7 +388,7 @@ void PageDecorator::draw_panel(Image& page, const PageLayout& layout, const Rend
   const Rect area = layout.panel;
   std::string key = number_key(axes.density) + number_key(axes.temperature) + number_key(z_max) +
                     number_key(area.width) + number_key(area.height) + std::to_string(static_cast<int>(style.panel)) +
-                    to_string(style.reservoir_color);
+                    to_string(style.reservoir_color) + (style.panel_temperature_unit ? "tau" : "T");
   for (double z : frame.reservoir_z) key += number_key(z / largest);
   for (std::size_t k = 0; k < frame.species_radius.size(); ++k)
     key += (k < style.species_name.size() ? style.species_name[k] : "species " + std::to_string(k)) + "|";
@@ -420,7 +422,7 @@ void PageDecorator::draw_panel(Image& page, const PageLayout& layout, const Rend
         for (int y = plot.y + plot.height + 1; y <= plot.y + plot.height + tick; ++y) blend(panel_, all, x, y, ink, 1);
         small.draw(panel_, x - small.text_width(t.label) / 2, plot.y + plot.height + tick, t.label, ink);
       }
-      const std::string name = density ? density_name : temperature_name;
+      const std::string name = density ? density_name : style.panel_temperature_unit ? tau_name : temperature_name;
       small.draw(panel_, plot.x + (plot.width - small.text_width(name)) / 2, plot.y + plot.height + tick + line, name, ink);
       if (q == 0) {
         const std::string z_name = "Z = z / largest radius";
@@ -459,7 +461,8 @@ void PageDecorator::draw_panel(Image& page, const PageLayout& layout, const Rend
       for (int k = 0; k < sums->species; ++k) {
         std::vector<std::array<double, 2>> points;
         for (int b = sums->bins - 1; b >= 0; --b) {  // top to bottom: y increasing
-          const double value = q == 0 ? sums->density(k, b) : sums->temperature(k, b);
+          const double value =
+              q == 0 ? sums->density(k, b) : sums->temperature(k, b) / style.panel_temperature_unit.value_or(1.0);
           const double z = (b + 0.5) / sums->bins * z_max;
           points.push_back({std::isfinite(value) ? plot_x(plot, value, axis) : value, plot_y(plot, z, z_max)});
         }

@@ -113,10 +113,23 @@ void read_render(TableReader& top, const Scene& scene, render::RenderStyle& styl
   style.panel = read_choice<render::Panel>(r, "panel", render::panel_names()).value_or(style.panel);
   style.profile_bins = static_cast<int>(
       r.integer("profile_bins", "an integer in [1, 1000]", [](std::int64_t v) { return v >= 1 && v <= 1000; }).value_or(style.profile_bins));
+  if (const auto unit = r.string("panel_temperature", "\"T\" or \"tau\"")) {
+    if (*unit != "T" && *unit != "tau")
+      r.fail_at(r.node("panel_temperature"), "panel_temperature", "expected \"T\" or \"tau\", got \"" + *unit + "\"");
+    if (*unit == "tau") {
+      if (scene.reservoirs.empty())
+        r.fail_at(r.node("panel_temperature"), "panel_temperature",
+                  "\"tau\" is T over the coldest reservoir's temperature, and the scene has no [[reservoir]]");
+      double coldest = scene.reservoirs.front().temperature;
+      for (const auto& line : scene.reservoirs) coldest = std::min(coldest, line.temperature);
+      style.panel_temperature_unit = coldest;
+    }
+  }
+  style.panel_mean_from = r.number("panel_mean_from", "a time (s) >= 0", [](double v) { return v >= 0; }).value_or(0.0);
   r.finish({"width", "height", "background", "reservoir_color", "reservoir_width", "wall_color", "thermal_wall_color",
             "wall_width", "outline", "outline_width",
             "antialias", "color_by", "colormap", "color_scale", "range", "colorbar", "neighbourhood", "cluster_gap",
-            "cluster_colors", "region", "tile", "panel", "profile_bins"});
+            "cluster_colors", "region", "tile", "panel", "profile_bins", "panel_temperature", "panel_mean_from"});
 }
 
 void read_output(TableReader& top, const Scene& scene, OutputSpec& out, render::RenderStyle& style, const std::string& source) {

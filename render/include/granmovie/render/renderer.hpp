@@ -86,6 +86,13 @@ struct RenderStyle {
   Layout layout = Layout::Frame;
   Panel panel = Panel::Density;
   int profile_bins = 40;
+  // The panel's temperatures over this unit (mass-unit (m/s)^2): with the
+  // coldest reservoir's temperature T1, tau = T / T1 as `granmovie profiles`
+  // draws it; none: T itself.
+  std::optional<double> panel_temperature_unit;
+  // The running mean takes only the frames at this simulated time (s) or
+  // later: a transient left out; before it the panel shows each frame alone.
+  double panel_mean_from = 0;
   std::vector<std::string> species_name;  // the panel's legend; "species K" beyond the list
 
   // The simulated time and title (movie frames): none by default; in a
