@@ -78,6 +78,7 @@ set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 600)
 
 granmovie_add_test(test_render
   SOURCES render/test_renderer.cpp render/test_compare.cpp render/test_movie.cpp render/test_instances.cpp render/test_looks.cpp render/test_rough_render.cpp
+          render/test_panel_units.cpp
   LIBS granmovie::render granmovie::sim granmovie::scene granmovie::io)
 # The renderer's CPU half (render/src/disk_instances.hpp) is tested alone, without GL.
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
@@ -126,3 +127,15 @@ endif()
 add_test(NAME rough.segregation_claim
   COMMAND ${in_temp_dir} ${CMAKE_CURRENT_SOURCE_DIR}/cli/rough_claims.sh $<TARGET_FILE:granmovie> ${PROJECT_SOURCE_DIR} @TMP@)
 set_tests_properties(rough.segregation_claim PROPERTIES LABELS "cli;long" TIMEOUT 1800)
+# granmovie::analysis: g(r) of ideal gases and of elastic disks (Henderson),
+# clusters of hand-made frames, the MSD of free flight, velocity moments, the
+# paper's measures; and the renderer's clusters against analysis::find_clusters.
+granmovie_add_test(test_analysis SOURCES analysis/test_analysis.cpp analysis/test_cluster_rule.cpp
+  LIBS granmovie::analysis granmovie::sim granmovie::render)
+target_include_directories(test_analysis PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
+# granmovie analyze: its datasets against the run file, its measures against tools/paper/claims.py.
+add_test(NAME cli.analyze COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.analyze PROPERTIES LABELS cli TIMEOUT 300)
+# Progress lines in a log file (stdout not a terminal): run and sweep, --progress-every.
+add_test(NAME cli.progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.progress PROPERTIES LABELS cli TIMEOUT 300)

@@ -63,7 +63,7 @@ else
 fi
 
 # The merge against the run files: mean over seeds, std (ddof 1) / sqrt(K).
-$py - "$work/j1" <<'EOF' || fail "merged profiles differ from the run files"
+$py - "$work/j1" "$src" <<'EOF' || fail "merged profiles differ from the run files"
 import sys, os, h5py, numpy as np
 d = sys.argv[1]
 with h5py.File(os.path.join(d, "sweep.h5"), "r") as s:
@@ -79,6 +79,49 @@ with h5py.File(os.path.join(d, "sweep.h5"), "r") as s:
         pressure = np.array([r["series/pressure"][()].mean() for r in runs])
         assert np.isclose(s["scalars/pressure"][p], pressure.mean(), rtol=1e-12)
         assert s["points/collisions"][p].tolist() == [int(r["stats"].attrs["collisions"]) for r in runs]
+        # Each run's own profiles and measures, against its file and claims.py's definitions.
+        for name in ("density", "temperature"):
+            values = np.array([r["profiles/" + name][()] for r in runs])
+            assert np.array_equal(s["profiles/" + name + "_runs"][p], values, equal_nan=True), name
+        for k, r in enumerate(runs):
+            st = r["stats"].attrs
+            assert s["points/tc_elastic_share"][p, k] == st["tc_elastic"] / (st["collisions"] + st.get("wall_collisions", 0))
+    assert s["points/axes/collisions.restitution"][()].tolist() == [1.0, 0.9]
+sys.path.insert(0, os.path.join(sys.argv[2], "tools", "paper"))
+import claims, runfile
+with h5py.File(os.path.join(d, "sweep.h5"), "r") as s:
+    for p in range(2):
+        for k in range(3):
+            run = runfile.load(os.path.join(d, "runs", f"p{p}-s{k + 1}", "run.h5"))
+            assert np.isclose(s["points/segregation"][p, k], claims.segregation(run)[0], rtol=1e-12, atol=0)
+            assert np.isclose(s["points/clustering"][p, k], claims.clustering(run)[0], rtol=1e-12, atol=0)
+EOF
+
+# granmovie profiles of the merge: a curve per point (the mean over seeds, with its error), plot and table.
+"$bin" profiles "$work/j1/sweep.h5" -o "$work/sweep_profiles.png" --csv "$work/sweep_profiles.csv" || fail "profiles of sweep.h5"
+[ -s "$work/sweep_profiles.png" ] || fail "no plot of the sweep's profiles"
+[ "$(wc -l < "$work/sweep_profiles.csv")" -eq $((1 + 2 * 2 * 20)) ] || fail "sweep profile rows: $(wc -l < "$work/sweep_profiles.csv")"
+grep -q "^$work/j1/sweep.h5#1 collisions.restitution=0.9,large," "$work/sweep_profiles.csv" || fail "the table's run column names the point"
+msg=$("$bin" profiles "$work/j1/sweep.h5" -o "$work/x.png" --labels a b c 2>&1); [ $? -eq 2 ] || fail "3 labels for 2 curves"
+echo "$msg" | grep -q "3 labels for 2 curves" || fail "message: $msg"
+
+# granmovie analyze of the merge: every complete run analysed as analyze does one run; per point
+# g(r)'s mean and seed-to-seed error; S and C per run equal to sweep.h5's.
+"$bin" analyze "$work/j1/sweep.h5" -o "$work/sweep_analysis.h5" 2>/dev/null || fail "analyze of sweep.h5"
+"$bin" analyze "$work/j1/runs/p1-s2/run.h5" -o "$work/p1-s2_analysis.h5" 2>/dev/null || fail "analyze of a run"
+$py - "$work" <<'EOF' || fail "the sweep's analysis"
+import sys, os, h5py, numpy as np
+w = sys.argv[1]
+a, s = h5py.File(os.path.join(w, "sweep_analysis.h5"), "r"), h5py.File(os.path.join(w, "j1", "sweep.h5"), "r")
+one = h5py.File(os.path.join(w, "p1-s2_analysis.h5"), "r")
+assert sorted(a["runs"]) == [f"p{p}-s{k}" for p in range(2) for k in (1, 2, 3)], list(a["runs"])
+assert np.array_equal(a["runs/p1-s2/rdf/g"][()], one["rdf/g"][()])
+assert a["runs/p1-s2/measures"].attrs["clustering"] == one["measures"].attrs["clustering"]
+np.testing.assert_allclose(a["points/segregation"][()], s["points/segregation"][()], rtol=1e-12)
+np.testing.assert_allclose(a["points/clustering"][()], s["points/clustering"][()], rtol=1e-12)
+g = np.array([a[f"runs/p1-s{k}/rdf/g"][()] for k in (1, 2, 3)])
+np.testing.assert_allclose(a["points/rdf_g"][1], g.mean(axis=0), rtol=1e-12)
+np.testing.assert_allclose(a["points/rdf_g_error"][1], g.std(axis=0, ddof=1) / np.sqrt(3), rtol=1e-9, atol=1e-15)
 EOF
 
 # Stopped midway by SIGTERM, then run again: the complete runs are kept, untouched,
@@ -165,6 +208,56 @@ bad bad_seeds "seeds: expected a number of seeds" 'scene = "base.toml"' 'seeds =
 bad unknown_top "colour: unknown key" 'scene = "base.toml"' 'seeds = 2' 'colour = 3'
 bad bins "the points of a sweep share one shape of profiles" \
   'scene = "base.toml"' 'seeds = 1' '[axes]' '"profiles.bins" = [10, 20]'
+bad bad_title "title: {collisions.restitutio} is neither an axis of \[axes\], a key of \[\[points\]\], nor {seed}" \
+  'scene = "base.toml"' 'seeds = 1' 'title = "r = {collisions.restitutio}"' '[axes]' '"collisions.restitution" = [0.9]'
+bad title_twice "title: given twice: here and in \[set\]" \
+  'scene = "base.toml"' 'seeds = 1' 'title = "r"' '[set]' 'title = "s"'
+
+# Each run's title: from the template, or the base title followed by the axis values.
+printf '%s\n' 'scene = "base.toml"' 'seeds = [3, 4]' 'title = "r = {collisions.restitution}, seed {seed}"' \
+  '[axes]' '"collisions.restitution" = [1.0, 0.9]' '[set]' '"run.duration" = 0.02' > "$work/titled.toml"
+printf '%s\n' 'scene = "base.toml"' 'seeds = 1' '[axes]' '"collisions.restitution" = [1.0, 0.9]' \
+  '"run.duration" = [0.02]' > "$work/untitled.toml"
+timeout -k 5 120 "$bin" sweep "$work/titled.toml" -o "$work/titled" -j 2 --quiet || fail "titled sweep exited $?"
+timeout -k 5 120 "$bin" sweep "$work/untitled.toml" -o "$work/untitled" -j 2 --quiet || fail "untitled sweep exited $?"
+$py - "$work" <<'EOF' || fail "the runs' titles"
+import sys, os, h5py, tomllib
+def title(path):
+    text = h5py.File(os.path.join(sys.argv[1], path), "r").attrs["scene"]
+    return tomllib.loads(text.decode() if isinstance(text, bytes) else text)["title"]
+for p, r in enumerate(["1.0", "0.9"]):
+    for s in (3, 4):
+        assert title(f"titled/runs/p{p}-s{s}/run.h5") == f"r = {r}, seed {s}", title(f"titled/runs/p{p}-s{s}/run.h5")
+    want = f"small mixture, collisions.restitution={r}, run.duration=0.02"
+    assert title(f"untitled/runs/p{p}-s1/run.h5") == want, title(f"untitled/runs/p{p}-s1/run.h5")
+EOF
+
+bad empty_point "an empty \[\[points\]\] table" 'scene = "base.toml"' 'seeds = 1' '[[points]]'
+bad point_seed "points.0.initial.seed: the seeds come from the top-level key seeds" \
+  'scene = "base.toml"' 'seeds = 1' '[[points]]' '"initial.seed" = 3'
+
+# [[points]] after the grid: each its own overrides (over [set]'s), in /points/axes and the titles;
+# a repeated table is warned of.
+printf '%s\n' 'scene = "base.toml"' 'seeds = 1' 'title = "r = {collisions.restitution} for {run.duration} s"' \
+  '[axes]' '"collisions.restitution" = [1.0, 0.9]' '[set]' '"run.duration" = 0.02' \
+  '[[points]]' '"collisions.restitution" = 0.6' '"run.duration" = 0.04' \
+  '[[points]]' '"collisions.restitution" = 0.5' '[[points]]' '"collisions.restitution" = 0.50' > "$work/listed.toml"
+msg=$(timeout -k 5 120 "$bin" sweep "$work/listed.toml" -o "$work/listed" -j 2 2>&1) || fail "listed sweep exited $?: $msg"
+echo "$msg" | grep -q "warning: .*listed.toml: \[\[points\]\] 2 repeats \[\[points\]\] 1" || fail "no warning of a repeated point: $msg"
+$py - "$work/listed" <<'EOF' || fail "[[points]]"
+import sys, os, h5py, tomllib
+d = sys.argv[1]
+s = h5py.File(os.path.join(d, "sweep.h5"), "r")
+assert s["points/axes/collisions.restitution"][()].tolist() == [1.0, 0.9, 0.6, 0.5, 0.5]
+assert s["points/axes/run.duration"][()].tolist() == [0.02, 0.02, 0.04, 0.02, 0.02]
+assert s["points/complete"][()].tolist() == [[1]] * 5
+for p, (r, t) in enumerate([("1.0", 0.02), ("0.9", 0.02), ("0.6", 0.04), ("0.5", 0.02)]):
+    text = h5py.File(os.path.join(d, "runs", f"p{p}-s1", "run.h5"), "r").attrs["scene"]
+    scene = tomllib.loads(text.decode() if isinstance(text, bytes) else text)
+    assert scene["title"] == f"r = {r} for {t:g} s", scene["title"]
+    assert scene["run"]["duration"] == t and scene["collisions"]["restitution"] == float(r), scene
+EOF
+
 mkdir -p "$work/ro" && chmod 500 "$work/ro"
 if [ "$(id -u)" -ne 0 ]; then
   msg=$("$bin" sweep "$work/sweep.toml" -o "$work/ro/x" 2>&1); [ $? -eq 2 ] || fail "an unwritable folder: $msg"
