@@ -276,6 +276,9 @@ void read_initial(TableReader& top, toml::table& root, Scene& scene, const std::
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(v[0]) || !std::isfinite(v[1]))
       refuse(where_row(i), "expected finite numbers, got x = " + format_number(p[0]) + ", z = " + format_number(p[1]) +
                                ", vx = " + format_number(v[0]) + ", vz = " + format_number(v[1]));
+    if (i < given.angular_velocity.size() &&
+        (!std::isfinite(given.angular_velocity[i]) || i >= given.orientation.size() || !std::isfinite(given.orientation[i])))
+      refuse(where_row(i), "a spin (angular velocity, orientation) that is not finite");
     if (std::hypot(v[0], v[1]) > 1e100)
       refuse(where_row(i), "a speed of " + format_number(std::hypot(v[0], v[1])) +
                                " m/s, beyond what double precision can track (1e100 m/s)");

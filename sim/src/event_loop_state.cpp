@@ -84,10 +84,19 @@ void EventLoop::start_spins() {
   const double rotational_temperature = scene.initial_rotational_temperature.value_or(scene.initial_temperature);
   spins.spin.resize(n);
   spins.inertia.resize(n);
+  // A state with spins (a run file of rough disks) goes on with them, unless
+  // the scene names its own rotational temperature.
+  const GivenState* given = scene.initial_state ? &*scene.initial_state : nullptr;
+  const bool given_spins = given && !scene.initial_rotational_temperature && given->angular_velocity.size() == n &&
+                           given->orientation.size() == n;
   for (std::size_t i = 0; i < n; ++i) {
     spins.inertia[i] = scene.species[static_cast<std::size_t>(p.species[i])].inertia;
     spins.spin[i].omega = std::sqrt(rotational_temperature / body(i).moment()) * spin_rng.normal();
     spins.spin[i].phi = std::remainder(2.0 * std::numbers::pi * spin_rng.uniform(), 2.0 * std::numbers::pi);
+    if (given_spins) {
+      spins.spin[i].omega = given->angular_velocity[i];
+      spins.spin[i].phi = std::remainder(given->orientation[i], 2.0 * std::numbers::pi);
+    }
   }
 }
 

@@ -40,6 +40,18 @@ msg=$("$bin" run "$scene" -o "$work/r3" --set species.small.inertia=0 2>&1); cod
 [ $code -eq 2 ] || fail "inertia 0 exited $code"
 echo "$msg" | grep -q "inertia: expected a number in (0, 1\]" || fail "message: $msg"
 ls "$work/r" "$work/r2" "$work/r3" >/dev/null 2>&1 && fail "a refused rough scene left an output folder"
+# A rough run's last frame as the state of another: the spins go on (frame 0 of
+# the second run is the first's last, angular velocities and orientations too).
+"$bin" run "$scene" -o "$work/spin1" --set collisions.tangential_restitution=0.5 --quiet || fail "rough run"
+sed -e 's/^count = .*//' -e 's/^restitution = .*/&\ntangential_restitution = 0.5/' "$scene" > "$work/tail.toml"
+printf '[initial]\nstate = "spin1/run.h5"\n' >> "$work/tail.toml"
+"$bin" run "$work/tail.toml" -o "$work/spin2" --set run.warmup=0 --quiet || fail "rough run from a rough state"
+/usr/bin/python3 - "$work/spin1/run.h5" "$work/spin2/run.h5" <<'PY' || fail "the spins did not go on"
+import sys, h5py, numpy as np
+a, b = h5py.File(sys.argv[1]), h5py.File(sys.argv[2])
+assert np.array_equal(a["frames/angular_velocity"][-1], b["frames/angular_velocity"][0])
+assert np.allclose(a["frames/orientation"][-1], b["frames/orientation"][0], rtol=0, atol=1e-12)
+PY
 msg=$("$bin" run "$work/none.toml" 2>&1); code=$?
 [ $code -eq 2 ] || fail "missing scene exited $code"
 echo "$msg" | grep -q "none.toml: cannot open the scene file" || fail "message: $msg"

@@ -17,6 +17,8 @@ scene::StoredState read_run_state(const std::filesystem::path& run_file, std::op
   out.state.position = f.position;
   out.state.velocity = f.velocity;
   out.state.species = f.species;
+  out.state.angular_velocity = f.angular_velocity;  // rough disks: their spins go on too
+  out.state.orientation = f.orientation;
   for (const auto& sp : run.scene().physics.species) out.species_names.push_back(sp.name);
   return out;
 }

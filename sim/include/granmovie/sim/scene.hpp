@@ -61,6 +61,9 @@ struct WallSpec {
 struct GivenState {
   std::vector<std::array<double, 2>> position, velocity;
   std::vector<std::int32_t> species;
+  // Rough disks' spins (a run file of rough disks): angular velocity (rad/s)
+  // and orientation (rad) per disk; empty when the state has none.
+  std::vector<double> angular_velocity = {}, orientation = {};
 };
 
 // What Eq. (2) does with the sign of the redrawn speed.
