@@ -28,6 +28,8 @@ add_library(granmovie_render SHARED
   src/shaders.cpp
   src/png_file.cpp
   src/image_compare.cpp
+  src/antialiased_pixel.cpp
+  src/structural_similarity.cpp
   src/text.cpp
   src/data_files.cpp
   src/movie_encoder.cpp

@@ -4,6 +4,11 @@ add_executable(granmovie
   granmovie/run_job.cpp
   granmovie/render_command.cpp
   granmovie/compare_command.cpp
+  granmovie/comparison_text.cpp
+  granmovie/regress_command.cpp
+  granmovie/regress_case.cpp
+  granmovie/regress_report.cpp
+  granmovie/text_output.cpp
   granmovie/figure_command.cpp
   granmovie/movie_command.cpp
   granmovie/profiles_command.cpp

@@ -33,6 +33,7 @@ Command add_movie_command(CLI::App& app);
 Command add_profiles_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
 Command add_export_command(CLI::App& app);
+Command add_regress_command(CLI::App& app);
 
 // Prints "granmovie COMMAND: message" on stderr (for the outcomes that are not
 // exceptions: a collapse, a stop, a warning).

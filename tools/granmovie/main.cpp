@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
   commands.push_back({"figure", add_figure_command(app)});
   commands.push_back({"movie", add_movie_command(app)});
   commands.push_back({"compare", add_compare_command(app)});
+  commands.push_back({"regress", add_regress_command(app)});
   commands.push_back({"profiles", add_profiles_command(app)});
   commands.push_back({"export", add_export_command(app)});
   std::string help_topic;

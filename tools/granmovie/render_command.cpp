@@ -39,11 +39,7 @@ int render_frames(const RenderOptions& o) {
   if (o.all) {
     for (std::size_t k = 0; k < times.size(); ++k) which.push_back(k);
   } else if (o.time) {
-    // The stored frame nearest in time.
-    std::size_t best = 0;
-    for (std::size_t k = 1; k < times.size(); ++k)
-      if (std::abs(times[k] - *o.time) < std::abs(times[best] - *o.time)) best = k;
-    which.push_back(best);
+    which.push_back(nearest_frame(times, *o.time));
   } else {
     const long long k = o.frame.value_or(static_cast<long long>(times.size()) - 1);
     if (k < 0 || static_cast<std::size_t>(k) >= times.size())
@@ -63,10 +59,7 @@ int render_frames(const RenderOptions& o) {
   // profiles' running mean).
   const auto& style = run.scene().style;
   render::FrameHistory history;
-  const auto need = render::history_need(style);
-  const std::size_t before = need == render::HistoryNeed::EveryFrame ? which.front()
-                             : need == render::HistoryNeed::FirstFrame ? std::min<std::size_t>(1, which.front())
-                                                                       : 0;
+  const std::size_t before = history_frames_before(style, which.front());
   for (std::size_t k = 0; k < before; ++k) {
     if (stop) return 128 + stop_signal();
     history.observe(run.frame(k), style);

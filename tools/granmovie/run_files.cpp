@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 
 #include "commands.hpp"
+#include "granmovie/render/frame_history.hpp"
 
 namespace granmovie::tools {
 
@@ -44,6 +46,20 @@ void warn_if_incomplete(const std::string& command, const io::RunReader& run, co
 std::string no_frames_reason(const io::RunReader& run) {
   if (!run.scene().physics.frame_interval) return "the run has no frames (its scene has no [frames] table)";
   return "the run has no frames (it stopped before the first frame, at the end of its warm-up)";
+}
+
+std::size_t nearest_frame(const std::vector<double>& times, double t) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < times.size(); ++k)
+    if (std::abs(times[k] - t) < std::abs(times[best] - t)) best = k;
+  return best;
+}
+
+std::size_t history_frames_before(const render::RenderStyle& style, std::size_t first) {
+  const auto need = render::history_need(style);
+  return need == render::HistoryNeed::EveryFrame ? first
+         : need == render::HistoryNeed::FirstFrame ? std::min<std::size_t>(1, first)
+                                                   : 0;
 }
 
 }  // namespace granmovie::tools

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "granmovie/io/run_reader.hpp"
+#include "granmovie/render/renderer.hpp"
 
 namespace granmovie::tools {
 
@@ -21,5 +22,12 @@ void check_look_overrides(const std::vector<std::string>& overrides, LookCommand
 void warn_if_incomplete(const std::string& command, const io::RunReader& run, const std::string& path);
 // Why a run file holds no frames.
 std::string no_frames_reason(const io::RunReader& run);
+// The stored frame nearest to simulated time t (s); times must not be empty.
+std::size_t nearest_frame(const std::vector<double>& times, double t);
+// How many frames from the first must be taken into a history before frame
+// `first` is drawn, so that it looks as it does in the run's movie: the first
+// (an automatic colour range), all before it (cluster labels, the profiles'
+// running mean), or none.
+std::size_t history_frames_before(const render::RenderStyle& style, std::size_t first);
 
 }  // namespace granmovie::tools

@@ -1,0 +1,43 @@
+#pragma once
+// What `granmovie regress` writes for people and for CI: the HTML report
+// (--report DIR) and the JUnit XML file (--junit FILE).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "granmovie/scene/suite_file.hpp"
+#include "regress_case.hpp"
+
+namespace granmovie::tools {
+
+// The files a report writes into DIR for case k: its images (written only
+// for failing and missing cases) and the page.
+struct ReportFiles {
+  static std::filesystem::path expected(const std::filesystem::path& dir, const scene::SuiteCase& c) {
+    return dir / (c.name + ".expected.png");
+  }
+  static std::filesystem::path actual(const std::filesystem::path& dir, const scene::SuiteCase& c) {
+    return dir / (c.name + ".actual.png");
+  }
+  static std::filesystem::path diff(const std::filesystem::path& dir, const scene::SuiteCase& c) {
+    return dir / (c.name + ".diff.png");
+  }
+  static std::filesystem::path page(const std::filesystem::path& dir) { return dir / "index.html"; }
+};
+
+// DIR/index.html (DIR made if missing): a summary, one row per case (name,
+// verdict, numbers); each failing case with its expected, actual and
+// difference images side by side and a flip and a slider between expected
+// and actual; missing cases with their actual image; passing cases in a
+// collapsed list. Plain HTML, CSS and a few lines of script, nothing fetched.
+void write_report(const std::filesystem::path& dir, const scene::SuiteFile& suite,
+                  const std::vector<CaseResult>& results, double seconds);
+
+// One <testsuite> named after the suite file, one <testcase> per case
+// (classname "regress.SUITE"), <failure> with the numbers for failing and
+// missing cases, <error> for cases that could not be drawn.
+void write_junit(const std::filesystem::path& file, const scene::SuiteFile& suite,
+                 const std::vector<CaseResult>& results, double seconds);
+
+}  // namespace granmovie::tools
