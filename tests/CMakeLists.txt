@@ -104,3 +104,10 @@ add_test(NAME bench.tradeoffs
           ${PROJECT_SOURCE_DIR}/tools/bench/tradeoffs -o @TMP@/tradeoffs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench.tradeoffs PROPERTIES LABELS "bench;long" TIMEOUT 3600 RUN_SERIAL TRUE)
+
+# granmovie regress and compare's tolerances end to end (docs/image-regression.md);
+# SSIM against scikit-image's structural_similarity with the same parameters.
+add_test(NAME cli.regress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/regress_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.regress PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.ssim_reference COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_ssim.py $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.ssim_reference PROPERTIES LABELS cli TIMEOUT 120)
