@@ -111,3 +111,7 @@ add_test(NAME cli.regress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/regress_cli.sh
 set_tests_properties(cli.regress PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.ssim_reference COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_ssim.py $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.ssim_reference PROPERTIES LABELS cli TIMEOUT 120)
+# The HTML report in headless Chromium: it loads, shows every image, has no
+# console errors, and its slider and flip work (skipped without Chromium).
+add_test(NAME cli.regress_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.py $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.regress_report PROPERTIES LABELS "cli;browser" TIMEOUT 180 SKIP_RETURN_CODE 77)
