@@ -47,6 +47,7 @@ endif()
 
 include(cmake/granmovie_helpers.cmake)
 include(cmake/granmovie_data.cmake)
+include(cmake/granmovie_image_regression.cmake)
 
 add_subdirectory(files)
 add_subdirectory(sim)

@@ -22,9 +22,9 @@ endforeach()
 set(package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/granmovie)
 install(EXPORT granmovieTargets NAMESPACE granmovie:: DESTINATION ${package_dir})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/granmovieConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/granmovieConfig.cmake INSTALL_DESTINATION ${package_dir})
+  ${PROJECT_BINARY_DIR}/granmovieConfig.cmake INSTALL_DESTINATION ${package_dir} PATH_VARS CMAKE_INSTALL_BINDIR)
 # 0.x: a minor release may change the API, so only the same minor version matches.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/granmovieConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/granmovieConfig.cmake ${PROJECT_BINARY_DIR}/granmovieConfigVersion.cmake
-  DESTINATION ${package_dir})
+  ${CMAKE_CURRENT_LIST_DIR}/granmovie_image_regression.cmake DESTINATION ${package_dir})

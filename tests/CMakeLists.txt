@@ -49,7 +49,8 @@ set_tests_properties(cli.export PROPERTIES LABELS cli TIMEOUT 300)
 # alone (source and build trees hidden when run as root), and
 # examples/image-regression built against it through find_package(granmovie).
 add_test(NAME install.relocatable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(install.relocatable PROPERTIES LABELS install TIMEOUT 300 ENVIRONMENT CMAKE=${CMAKE_COMMAND})
+set_tests_properties(install.relocatable PROPERTIES LABELS install TIMEOUT 300
+  ENVIRONMENT "CMAKE=${CMAKE_COMMAND};CTEST=${CMAKE_CTEST_COMMAND}")
 
 # The Debian package built from this tree, its file list checked, installed with
 # apt-get, used from a folder of its own and removed (root only: skipped
@@ -115,3 +116,7 @@ set_tests_properties(cli.ssim_reference PROPERTIES LABELS cli TIMEOUT 120)
 # console errors, and its slider and flip work (skipped without Chromium).
 add_test(NAME cli.regress_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.py $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.regress_report PROPERTIES LABELS "cli;browser" TIMEOUT 180 SKIP_RETURN_CODE 77)
+# The project's goldens of scene frames through its own suite and granmovie
+# regress, as a project that draws with granmovie would check them
+# (tests/regress/suite.toml; docs/testing.md says how to update them).
+granmovie_add_image_regression(render.goldens_suite ${CMAKE_CURRENT_SOURCE_DIR}/regress/suite.toml -j 2)

@@ -31,6 +31,8 @@ set_target_properties(granmovie PROPERTIES INSTALL_RPATH "$ORIGIN/${lib_from_bin
 # with the program, which looks for them next to itself.
 add_dependencies(granmovie granmovie_data)
 install(TARGETS granmovie RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The name the installed package gives the program (granmovie_add_image_regression).
+add_executable(granmovie::granmovie ALIAS granmovie)
 if(MPI_C_FOUND)
   target_link_libraries(granmovie PRIVATE MPI::MPI_C)
   target_compile_definitions(granmovie PRIVATE GRANMOVIE_HAVE_MPI)

@@ -11,7 +11,8 @@
 #    and its absence is one clear error;
 #  - examples/image-regression builds against the prefix through
 #    find_package(granmovie) and gives the verdict and difference image of
-#    granmovie compare.
+#    granmovie compare; its suite, added with granmovie_add_image_regression,
+#    passes under ctest, and fails once a golden is wrong.
 set -u
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -108,4 +109,18 @@ cmp -s diff-example.png diff-compare.png || fail "the example's difference image
 "$g" render run/run.h5 -o small.png --set render.width=64 --set render.height=64 || fail "render small"
 msg=$("$example" snap.png small.png 2>&1); [ $? -eq 2 ] || fail "different sizes should exit 2"
 echo "$msg" | grep -q "sizes differ" || fail "message: $msg"
+
+# The example's image-regression suite through the package's CMake function.
+"${CTEST:-ctest}" --test-dir "$work/example" --output-on-failure >"$work/example-ctest.log" 2>&1 ||
+  { cat "$work/example-ctest.log"; fail "the example's suite under ctest"; }
+grep -q "example.goldens .*Passed" "$work/example-ctest.log" || { cat "$work/example-ctest.log"; fail "no example.goldens test"; }
+[ -f "$work/example/example.goldens-report/index.html" ] && [ -f "$work/example/example.goldens.junit.xml" ] ||
+  fail "the example's test left no report or JUnit file in its build tree"
+# A wrong golden fails the test.
+cp -r "$src/examples/image-regression" "$work/example-wrong"
+cp "$work/example-wrong/goldens/first-frame-by-speed.png" "$work/example-wrong/goldens/last-frame.png"
+"${CMAKE:-cmake}" -S "$work/example-wrong" -B "$work/example-wrong-build" -DCMAKE_PREFIX_PATH="$moved" \
+  >"$work/example-wrong.log" 2>&1 || { cat "$work/example-wrong.log"; fail "configuring the example (wrong golden)"; }
+"${CTEST:-ctest}" --test-dir "$work/example-wrong-build" -R example.goldens >>"$work/example-wrong.log" 2>&1 &&
+  { cat "$work/example-wrong.log"; fail "a wrong golden passed the example's suite"; }
 echo "install ok"
