@@ -121,6 +121,8 @@ cp -r "$src/examples/image-regression" "$work/example-wrong"
 cp "$work/example-wrong/goldens/first-frame-by-speed.png" "$work/example-wrong/goldens/last-frame.png"
 "${CMAKE:-cmake}" -S "$work/example-wrong" -B "$work/example-wrong-build" -DCMAKE_PREFIX_PATH="$moved" \
   >"$work/example-wrong.log" 2>&1 || { cat "$work/example-wrong.log"; fail "configuring the example (wrong golden)"; }
-"${CTEST:-ctest}" --test-dir "$work/example-wrong-build" -R example.goldens >>"$work/example-wrong.log" 2>&1 &&
-  { cat "$work/example-wrong.log"; fail "a wrong golden passed the example's suite"; }
+"${CTEST:-ctest}" --test-dir "$work/example-wrong-build" -R example.goldens --output-on-failure \
+  >>"$work/example-wrong.log" 2>&1 && { cat "$work/example-wrong.log"; fail "a wrong golden passed the example's suite"; }
+grep -q "example.goldens .*\*\*\*Failed" "$work/example-wrong.log" && grep -q "^FAIL     last-frame: " "$work/example-wrong.log" ||
+  { cat "$work/example-wrong.log"; fail "the example's suite with a wrong golden did not fail on it"; }
 echo "install ok"
