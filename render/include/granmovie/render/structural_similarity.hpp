@@ -18,7 +18,9 @@
 // 1 for identical images; lower as structure differs.
 //
 // Cost: two passes of the 11-tap window over 5 products, 3 channels, in
-// double precision: about 0.1 s for a 1024 x 1024 image.
+// double precision (so that it is scikit-image's number to 1e-9), along rows
+// that the compiler vectorizes (cloned for AVX2): about 0.13 s of one core
+// for 1024 x 1024 (tools/bench/regress_suite).
 
 #include "granmovie/render/image.hpp"
 
