@@ -32,8 +32,10 @@ struct CaseResult {
   double frame_time = 0;      // s
   std::vector<bool> golden_exists;  // per golden of the case
   render::GoldenVerdict comparison;  // over the goldens that exist (comparisons[k] for golden k; absent ones unmatched)
-  render::Image actual;    // kept for failing and missing cases (the report, --update)
-  render::Image expected;  // the closest golden, kept for failing cases (the report)
+  render::Image actual;    // failing and missing cases: until their report images and golden are written
+  render::Image expected;  // failing cases: the closest golden, until the report's images are written
+  bool diff_written = false;        // the report has this case's difference image (and expected, actual)
+  std::filesystem::path updated;    // the golden --update wrote
   std::string title;       // the scene's title, for the PNG's metadata
   double seconds = 0;      // wall time of the case
 };

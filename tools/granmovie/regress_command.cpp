@@ -147,6 +147,15 @@ int regress(const RegressOptions& o) {
         } else {
           r = run_case(renderer, c, runs[k], io, keep_images);
         }
+        // The case's files at once, on this worker: a suite's images are never all held.
+        if (!o.report.empty()) write_case_images(o.report, c, r);
+        if (o.update && (r.verdict == Verdict::Fail || r.verdict == Verdict::Missing)) {
+          r.updated = update_target(c, r);
+          std::error_code error;
+          if (r.updated.has_parent_path()) std::filesystem::create_directories(r.updated.parent_path(), error);
+          render::write_png(r.updated, r.actual, png_options(r.title, r.frame_time));
+        }
+        r.actual = {}, r.expected = {};
         std::lock_guard lock(print);
         if (r.verdict == Verdict::Pass)
           std::printf("pass     %s\n", c.name.c_str());
@@ -188,18 +197,11 @@ int regress(const RegressOptions& o) {
   if (!o.junit.empty()) write_junit(o.junit, suite, results, seconds);
 
   std::size_t updated = 0;
-  if (o.update) {
-    for (std::size_t k = 0; k < results.size(); ++k) {
-      const auto& r = results[k];
-      if (r.verdict != Verdict::Fail && r.verdict != Verdict::Missing) continue;
-      const auto target = update_target(suite.cases[k], r);
-      std::error_code error;
-      if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path(), error);
-      render::write_png(target, r.actual, png_options(r.title, r.frame_time));
-      std::printf("updated  %s: %s\n", suite.cases[k].name.c_str(), target.c_str());
+  for (std::size_t k = 0; k < results.size(); ++k)
+    if (!results[k].updated.empty()) {
+      std::printf("updated  %s: %s\n", suite.cases[k].name.c_str(), results[k].updated.c_str());
       ++updated;
     }
-  }
   std::printf("regress: %zu cases, %zu passed, %zu failed, %zu missing a golden, %zu errors", results.size(), passed,
               failed, missing, errors);
   if (o.update) std::printf("; %zu goldens written", updated);

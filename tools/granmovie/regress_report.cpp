@@ -109,6 +109,20 @@ for (const box of document.querySelectorAll('.compare')) {
 
 }  // namespace
 
+void write_case_images(const std::filesystem::path& dir, const scene::SuiteCase& c, CaseResult& r) {
+  if (r.verdict != Verdict::Fail && r.verdict != Verdict::Missing) return;
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw UsageError("--report " + dir.string() + ": cannot make the folder: " + error.message());
+  render::write_png(ReportFiles::actual(dir, c), r.actual);
+  if (r.verdict != Verdict::Fail) return;
+  render::write_png(ReportFiles::expected(dir, c), r.expected);
+  if (r.expected.width == r.actual.width && r.expected.height == r.actual.height) {
+    render::write_png(ReportFiles::diff(dir, c), render::difference_image(r.expected, r.actual, c.tolerance));
+    r.diff_written = true;
+  }
+}
+
 void write_report(const std::filesystem::path& dir, const scene::SuiteFile& suite,
                   const std::vector<CaseResult>& results, double seconds) {
   std::error_code error;
@@ -137,7 +151,6 @@ void write_report(const std::filesystem::path& dir, const scene::SuiteFile& suit
     const auto& r = results[k];
     if (r.verdict != Verdict::Fail && r.verdict != Verdict::Missing) continue;
     const std::string actual = ReportFiles::actual(dir, c).filename().string();
-    render::write_png(ReportFiles::actual(dir, c), r.actual);
     html += "<section class=\"case\" id=\"case-" + markup_text(c.name) + "\">\n<h3>" + markup_text(c.name) + ": " +
             verdict_name(r.verdict) + "</h3>\n<p>" + markup_text(r.message) + "</p>\n<p>run " +
             markup_text(r.run.string()) + ", frame " + std::to_string(r.frame) + " (t = " + json_number(r.frame_time) +
@@ -149,11 +162,9 @@ void write_report(const std::filesystem::path& dir, const scene::SuiteFile& suit
     const std::string expected = ReportFiles::expected(dir, c).filename().string();
     const std::string diff = ReportFiles::diff(dir, c).filename().string();
     const std::string golden = c.goldens[r.comparison.closest].string();
-    render::write_png(ReportFiles::expected(dir, c), r.expected);
-    const bool same_size = r.expected.width == r.actual.width && r.expected.height == r.actual.height;
+    const bool same_size = r.diff_written;
     html += "<div class=\"images\">" + figure(expected, "expected: " + golden) + figure(actual, "actual");
     if (same_size) {
-      render::write_png(ReportFiles::diff(dir, c), render::difference_image(r.expected, r.actual, c.tolerance));
       html += figure(diff, "difference: red beyond the threshold, orange within it" +
                                std::string(c.tolerance.antialias ? ", yellow forgiven as anti-aliasing" : ""));
     }

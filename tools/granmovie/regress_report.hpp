@@ -26,7 +26,14 @@ struct ReportFiles {
   static std::filesystem::path page(const std::filesystem::path& dir) { return dir / "index.html"; }
 };
 
-// DIR/index.html (DIR made if missing): a summary, one row per case (name,
+// Writes a failing or missing case's images into DIR (made if missing), as
+// soon as the case is done (so that a suite's images are never all held at
+// once): NAME.actual.png, and for a failing case NAME.expected.png (its
+// closest golden) and, when the sizes agree, NAME.diff.png. Sets
+// diff_written.
+void write_case_images(const std::filesystem::path& dir, const scene::SuiteCase& c, CaseResult& r);
+
+// DIR/index.html, after every case's images: a summary, one row per case (name,
 // verdict, numbers); each failing case with its expected, actual and
 // difference images side by side and a flip and a slider between expected
 // and actual; missing cases with their actual image; passing cases in a
