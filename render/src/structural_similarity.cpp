@@ -27,17 +27,12 @@ std::array<double, ssim_window> gaussian_taps() {
   return w;
 }
 
-// out[c] = sum_k taps[k] src[c + k * stride], c < n: the window along a row
-// (stride 1) or down a column (stride = the row's length). Cloned for AVX2,
-// which takes four doubles a step; the sums are in the same order either way.
-__attribute__((target_clones("avx2", "default"))) void filter(const double* src, std::size_t stride, std::size_t n,
-                                                              const std::array<double, ssim_window>& taps, double* out) {
-  std::fill(out, out + n, 0.0);
-  for (std::size_t k = 0; k < ssim_window; ++k) {
-    const double wk = taps[k];
-    const double* s = src + k * stride;
-    for (std::size_t c = 0; c < n; ++c) out[c] += wk * s[c];
-  }
+// out[c] += weight * src[c], c < n: one tap of the window, along a row.
+// Cloned for AVX2, which takes four doubles a step (the same sums in the
+// same order either way).
+__attribute__((target_clones("avx2", "default"))) void add_scaled(double* out, const double* src, double weight,
+                                                                  std::size_t n) {
+  for (std::size_t c = 0; c < n; ++c) out[c] += weight * src[c];
 }
 
 }  // namespace
@@ -56,26 +51,42 @@ double structural_similarity(const Image& a, const Image& b) {
   // no border rule (reflection) is ever used.
   const std::size_t width = static_cast<std::size_t>(w), cols = width - 2 * radius;
   const std::size_t rows = static_cast<std::size_t>(h);
-  // The five quantities the window averages: x, y, x^2, y^2, x y, a plane
-  // each; then the same planes filtered along rows. Every inner loop runs
-  // along a row, contiguous, so the compiler vectorizes it.
-  std::array<std::vector<double>, 5> plane, filtered;
-  for (auto& p : plane) p.resize(width * rows);
-  for (auto& f : filtered) f.resize(cols * rows);
+  // The five quantities the window averages, x, y, x^2, y^2 and x y, are
+  // made one image row at a time and filtered along it; the last 11 such
+  // rows are kept (a ring), and each output row is their weighted sum down
+  // the columns. So nothing the size of the image is allocated, and every
+  // inner loop runs along a row, contiguous.
+  std::array<std::vector<double>, 5> row;  // this image row's quantities
+  for (auto& v : row) v.resize(width);
+  std::array<std::vector<double>, 5> ring;  // ssim_window filtered rows of each quantity
+  for (auto& v : ring) v.resize(ssim_window * cols);
   std::array<std::vector<double>, 5> window;  // one output row of each, filtered both ways
   for (auto& v : window) v.resize(cols);
   double total = 0;
-  for (int channel = 0; channel < 3; ++channel) {
-    for (std::size_t i = 0; i < width * rows; ++i) {
-      const double x = a.rgba[4 * i + static_cast<std::size_t>(channel)];
-      const double y = b.rgba[4 * i + static_cast<std::size_t>(channel)];
-      plane[0][i] = x, plane[1][i] = y, plane[2][i] = x * x, plane[3][i] = y * y, plane[4][i] = x * y;
-    }
-    for (std::size_t q = 0; q < 5; ++q)
-      for (std::size_t y = 0; y < rows; ++y) filter(plane[q].data() + y * width, 1, cols, taps, filtered[q].data() + y * cols);
+  for (std::size_t channel = 0; channel < 3; ++channel) {
     double channel_sum = 0;
-    for (std::size_t y = radius; y + radius < rows; ++y) {
-      for (std::size_t q = 0; q < 5; ++q) filter(filtered[q].data() + (y - radius) * cols, cols, cols, taps, window[q].data());
+    for (std::size_t y = 0; y < rows; ++y) {
+      const std::uint8_t* pa = a.pixel(0, static_cast<int>(y)) + channel;
+      const std::uint8_t* pb = b.pixel(0, static_cast<int>(y)) + channel;
+      for (std::size_t x = 0; x < width; ++x) {
+        const double u = pa[4 * x], v = pb[4 * x];
+        row[0][x] = u, row[1][x] = v, row[2][x] = u * u, row[3][x] = v * v, row[4][x] = u * v;
+      }
+      const std::size_t slot = y % ssim_window;
+      for (std::size_t q = 0; q < 5; ++q) {
+        double* out = ring[q].data() + slot * cols;
+        std::fill(out, out + cols, 0.0);
+        for (std::size_t k = 0; k < ssim_window; ++k) add_scaled(out, row[q].data() + k, taps[k], cols);
+      }
+      if (y + 1 < ssim_window) continue;
+      // Rows y - 10 .. y are filtered: output row y - 5.
+      const std::size_t first = y + 1 - ssim_window;
+      for (std::size_t q = 0; q < 5; ++q) {
+        double* out = window[q].data();
+        std::fill(out, out + cols, 0.0);
+        for (std::size_t k = 0; k < ssim_window; ++k)
+          add_scaled(out, ring[q].data() + ((first + k) % ssim_window) * cols, taps[k], cols);
+      }
       for (std::size_t c = 0; c < cols; ++c) {
         const double ux = window[0][c], uy = window[1][c];
         const double vx = window[2][c] - ux * ux, vy = window[3][c] - uy * uy, vxy = window[4][c] - ux * uy;

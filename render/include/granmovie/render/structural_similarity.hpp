@@ -19,7 +19,8 @@
 //
 // Cost: two passes of the 11-tap window over 5 products, 3 channels, in
 // double precision (so that it is scikit-image's number to 1e-9), along rows
-// that the compiler vectorizes (cloned for AVX2): about 0.13 s of one core
+// that the compiler vectorizes (cloned for AVX2), nothing the size of the
+// image allocated (a ring of 11 filtered rows): about 0.07 s of one core
 // for 1024 x 1024 (tools/bench/regress_suite).
 
 #include "granmovie/render/image.hpp"
