@@ -44,6 +44,10 @@ double structural_similarity(const Image& a, const Image& b) {
     throw RenderError("structural similarity needs images of at least " + std::to_string(ssim_window) + " x " +
                       std::to_string(ssim_window) + " px, not " + std::to_string(a.width) + " x " +
                       std::to_string(a.height));
+  // Identical images: every window's two halves of the ratio are the same
+  // expression of the same numbers, so the mean is 1 exactly; a regression
+  // suite that passes is mostly such pairs.
+  if (a.rgba == b.rgba) return 1.0;
   static const auto taps = gaussian_taps();
   const int w = a.width, h = a.height;
   // Only the pixels whose window lies inside the image are averaged, so the

@@ -222,7 +222,12 @@ name = "beyond"
 run = "run/run.h5"
 frame = -12
 golden = "g/last.png"
+[[case]]
+name = "bad-scene"
+scene = "bad-scene.toml"
+golden = "g/last.png"
 TOML
+printf 'title = "x"\nnonsense = 1\n' > bad-scene.toml
 "$bin" regress broken.toml --junit broken.xml > out.txt 2> err.txt; code=$?
 [ $code -eq 2 ] || fail "absent and damaged run files: exit $code"
 grep -qx "pass     fine" out.txt || fail "the good case did not run: $(cat out.txt)"
@@ -230,10 +235,12 @@ grep -q "^granmovie regress: case absent (broken.toml:5): .*no/such.h5" err.txt 
 grep -q "^granmovie regress: case damaged (broken.toml:9): .*damaged.h5" err.txt || fail "damaged: $(cat err.txt)"
 grep -q "^granmovie regress: case beyond (broken.toml:13): frame -12: the run has frames 0 to 10" err.txt ||
   fail "beyond: $(cat err.txt)"
+grep -q "^granmovie regress: case bad-scene (broken.toml:18): scene bad-scene.toml: bad-scene.toml:1: box: missing" err.txt ||
+  fail "bad scene: $(cat err.txt)"
 $py -c "
 import xml.etree.ElementTree as ET
 s = ET.parse('broken.xml').getroot().find('testsuite')
-assert s.get('errors') == '3' and len(s.findall('testcase/error')) == 3, s.attrib" || fail "broken.xml"
+assert s.get('errors') == '4' and len(s.findall('testcase/error')) == 4, s.attrib" || fail "broken.xml"
 
 # Bad suites: file, line and key named, exit 2, nothing run.
 bad() {  # bad 'TOML text' 'expected message'

@@ -143,7 +143,7 @@ int regress(const RegressOptions& o) {
         CaseResult r;
         if (runs[k].empty()) {
           r.verdict = Verdict::Error;
-          r.message = "scene " + c.scene.string() + ": " + scene_failures[c.scene];
+          r.message = "scene " + c.scene.string() + ": " + scene_failures.at(c.scene);
         } else {
           r = run_case(renderer, c, runs[k], io, keep_images);
         }
