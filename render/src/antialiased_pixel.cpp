@@ -52,4 +52,51 @@ bool antialiased_pixel(const Image& image, const Image& other, int x, int y) {
          (in_flat_area(image, bright_x, bright_y) && in_flat_area(other, bright_x, bright_y));
 }
 
+void AntialiasedPixels::prepare() {
+  const int w = images_[0]->width, h = images_[0]->height;
+  for (int side = 0; side < 2; ++side) {
+    luma_[side].resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    flat_[side].resize(luma_[side].size());
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+        luma_[side][i] = luma(images_[side]->pixel(x, y));
+        flat_[side][i] = in_flat_area(*images_[side], x, y) ? 1 : 0;
+      }
+  }
+  prepared_ = true;
+}
+
+// antialiased_pixel(image `side`, the other, x, y), from the planes.
+bool AntialiasedPixels::in(int side, int x, int y) const {
+  const int w = images_[0]->width, h = images_[0]->height;
+  const auto at = [w](int u, int v) { return static_cast<std::size_t>(v) * static_cast<std::size_t>(w) + static_cast<std::size_t>(u); };
+  const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, w - 1);
+  const int y0 = std::max(y - 1, 0), y1 = std::min(y + 1, h - 1);
+  const std::vector<double>& luma_plane = luma_[side];
+  const double centre = luma_plane[at(x, y)];
+  int equal = (x == 0 || x == w - 1 || y == 0 || y == h - 1) ? 1 : 0;
+  double darkest = 0, brightest = 0;
+  std::size_t dark = 0, bright = 0;
+  for (int v = y0; v <= y1; ++v)
+    for (int u = x0; u <= x1; ++u) {
+      if (u == x && v == y) continue;
+      const double delta = luma_plane[at(u, v)] - centre;
+      if (delta == 0) {
+        if (++equal > 2) return false;
+      } else if (delta < darkest) {
+        darkest = delta, dark = at(u, v);
+      } else if (delta > brightest) {
+        brightest = delta, bright = at(u, v);
+      }
+    }
+  if (darkest == 0 || brightest == 0) return false;
+  return (flat_[0][dark] && flat_[1][dark]) || (flat_[0][bright] && flat_[1][bright]);
+}
+
+bool AntialiasedPixels::in_either(int x, int y) {
+  if (!prepared_) prepare();
+  return in(0, x, y) || in(1, x, y);
+}
+
 }  // namespace granmovie::render

@@ -23,10 +23,6 @@ int worst_channel(const std::uint8_t* e, const std::uint8_t* a) {
   return worst;
 }
 
-bool forgiven(const Image& expected, const Image& actual, int x, int y) {
-  return antialiased_pixel(expected, actual, x, y) || antialiased_pixel(actual, expected, x, y);
-}
-
 }  // namespace
 
 Comparison compare_images(const Image& expected, const Image& actual, const Tolerance& tolerance) {
@@ -36,6 +32,7 @@ Comparison compare_images(const Image& expected, const Image& actual, const Tole
     return c;
   }
   double sum = 0;
+  AntialiasedPixels antialiased(expected, actual);
   for (int y = 0; y < expected.height; ++y) {
     const std::uint8_t* e = expected.pixel(0, y);
     const std::uint8_t* a = actual.pixel(0, y);
@@ -48,7 +45,7 @@ Comparison compare_images(const Image& expected, const Image& actual, const Tole
       }
       c.max_difference = std::max(c.max_difference, worst);
       if (worst <= tolerance.threshold) continue;
-      if (tolerance.antialias && forgiven(expected, actual, x, y))
+      if (tolerance.antialias && antialiased.in_either(x, y))
         ++c.antialiased_pixels;
       else
         ++c.bad_pixels;
@@ -85,12 +82,13 @@ GoldenVerdict compare_with_goldens(const std::vector<Image>& goldens, const Imag
 Image difference_image(const Image& expected, const Image& actual, const Tolerance& tolerance) {
   Image out(expected.width, expected.height);
   if (expected.width != actual.width || expected.height != actual.height) return out;
+  AntialiasedPixels antialiased(expected, actual);
   for (int y = 0; y < expected.height; ++y)
     for (int x = 0; x < expected.width; ++x) {
       const std::uint8_t* e = expected.pixel(x, y);
       std::uint8_t* o = out.pixel(x, y);
       const int worst = worst_channel(e, actual.pixel(x, y));
-      if (worst > tolerance.threshold && tolerance.antialias && forgiven(expected, actual, x, y)) {
+      if (worst > tolerance.threshold && tolerance.antialias && antialiased.in_either(x, y)) {
         o[0] = 255, o[1] = 230, o[2] = 0;  // yellow: forgiven as anti-aliasing
       } else if (worst > tolerance.threshold) {
         o[0] = 255, o[1] = 0, o[2] = 0;

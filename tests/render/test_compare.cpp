@@ -183,3 +183,20 @@ TEST(Compare, AnyOfSeveralGoldens) {
   EXPECT_FALSE(w.match());
   EXPECT_EQ(w.closest, 2u);  // the fewest bad pixels among those of its size
 }
+
+// compare_images asks AntialiasedPixels (luma and flatness computed once per
+// pixel); it answers as the rule written pixel by pixel, everywhere.
+TEST(Compare, AntialiasedPixelsAgreesWithTheRule) {
+  const auto e = draw(30.3, 8), a = draw(30.7, 8), far = draw(33.3, 8, {90, 20, 200});
+  for (const auto* other : {&a, &far}) {
+    render::AntialiasedPixels planes(e, *other);
+    long long yes = 0;
+    for (int y = 0; y < e.height; ++y)
+      for (int x = 0; x < e.width; ++x) {
+        const bool rule = render::antialiased_pixel(e, *other, x, y) || render::antialiased_pixel(*other, e, x, y);
+        ASSERT_EQ(planes.in_either(x, y), rule) << x << ", " << y;
+        yes += rule;
+      }
+    EXPECT_GT(yes, 100);  // the disks' rims
+  }
+}

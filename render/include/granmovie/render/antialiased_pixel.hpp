@@ -20,6 +20,12 @@
 // moved by a whole pixel still fails: the pixels it uncovers are flat (rule 1).
 //
 // Cost: at most 9 x 9 pixel reads, done only for pixels that already differ.
+// AntialiasedPixels answers the same for a pair of images from their luma
+// and "inside a flat area" computed once per pixel (two planes a side): what
+// compare_images uses, since a frame that moved differs in most of its pixels.
+
+#include <cstdint>
+#include <vector>
 
 #include "granmovie/render/image.hpp"
 
@@ -27,5 +33,22 @@ namespace granmovie::render {
 
 // (x, y) in `image`, with `other` the image it is compared with (same size).
 bool antialiased_pixel(const Image& image, const Image& other, int x, int y);
+
+// The rule for two images of one size, each pixel's luma and flatness
+// computed once (on the first question).
+class AntialiasedPixels {
+ public:
+  AntialiasedPixels(const Image& expected, const Image& actual) : images_{&expected, &actual} {}
+  // antialiased_pixel(expected, actual, x, y) || antialiased_pixel(actual, expected, x, y)
+  bool in_either(int x, int y);
+
+ private:
+  bool in(int side, int x, int y) const;
+  void prepare();
+  const Image* images_[2];
+  std::vector<double> luma_[2];
+  std::vector<std::uint8_t> flat_[2];
+  bool prepared_ = false;
+};
 
 }  // namespace granmovie::render
