@@ -4,6 +4,11 @@ add_executable(granmovie
   granmovie/run_job.cpp
   granmovie/render_command.cpp
   granmovie/compare_command.cpp
+  granmovie/comparison_text.cpp
+  granmovie/regress_command.cpp
+  granmovie/regress_case.cpp
+  granmovie/regress_report.cpp
+  granmovie/text_output.cpp
   granmovie/figure_command.cpp
   granmovie/movie_command.cpp
   granmovie/profiles_command.cpp
@@ -27,6 +32,8 @@ set_target_properties(granmovie PROPERTIES INSTALL_RPATH "$ORIGIN/${lib_from_bin
 # with the program, which looks for them next to itself.
 add_dependencies(granmovie granmovie_data)
 install(TARGETS granmovie RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The name the installed package gives the program (granmovie_add_image_regression).
+add_executable(granmovie::granmovie ALIAS granmovie)
 if(MPI_C_FOUND)
   target_link_libraries(granmovie PRIVATE MPI::MPI_C)
   target_compile_definitions(granmovie PRIVATE GRANMOVIE_HAVE_MPI)

@@ -6,12 +6,15 @@
 #include <cctype>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
 
 #include "commands.hpp"
 #include "granmovie/files/output_files.hpp"
+#include "granmovie/render/frame_history.hpp"
 
 namespace granmovie::tools {
 
@@ -124,6 +127,32 @@ void write_text_output(const std::filesystem::path& path, const std::string& tex
     throw UsageError("writing " + partial.string() + " failed: " + std::strerror(error));
   files::move_into_place(partial, target);
   cleanup.renamed();
+}
+
+std::size_t nearest_frame(const std::vector<double>& times, double t, const std::string& what) {
+  // A time within the run's frames (to half a frame interval beyond the
+  // first and the last): one outside them is a mistake, not a request for
+  // the first or last frame.
+  const double first = times.front(), last = times.back();
+  const double slack = times.size() > 1 ? 0.5 * (last - first) / static_cast<double>(times.size() - 1)
+                                        : 1e-9 * std::max(1.0, std::abs(first));
+  if (t < first - slack || t > last + slack) {
+    char text[256];
+    std::snprintf(text, sizeof text, "%s %g s is outside the run's frames, which are at t = %g to %g s (%zu frames); "
+                  "give a time in that range, or a frame number", what.c_str(), t, first, last, times.size());
+    throw UsageError(text);
+  }
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < times.size(); ++k)
+    if (std::abs(times[k] - t) < std::abs(times[best] - t)) best = k;
+  return best;
+}
+
+std::size_t history_frames_before(const render::RenderStyle& style, std::size_t first) {
+  const auto need = render::history_need(style);
+  return need == render::HistoryNeed::EveryFrame ? first
+         : need == render::HistoryNeed::FirstFrame ? std::min<std::size_t>(1, first)
+                                                   : 0;
 }
 
 }  // namespace granmovie::tools

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "granmovie/io/run_reader.hpp"
+#include "granmovie/render/renderer.hpp"
 
 namespace granmovie::tools {
 
@@ -25,6 +26,14 @@ void check_look_overrides(const std::vector<std::string>& overrides, LookCommand
 void warn_if_incomplete(const std::string& command, const io::RunReader& run, const std::string& path);
 // Why a run file holds no frames.
 std::string no_frames_reason(const io::RunReader& run);
+// The stored frame nearest to simulated time t (s), named `what` in the
+// message that refuses a time outside the frames (UsageError).
+std::size_t nearest_frame(const std::vector<double>& times, double t, const std::string& what);
+// How many frames from the first must be taken into a history before frame
+// `first` is drawn, so that it looks as it does in the run's movie: the first
+// (an automatic colour range), all before it (cluster labels, the profiles'
+// running mean), or none.
+std::size_t history_frames_before(const render::RenderStyle& style, std::size_t first);
 
 // --frames K:L: frames K to L - 1, as a Python slice; either end may be left
 // out, a negative index counts from the end (-1 is the last frame), and a
