@@ -110,7 +110,7 @@ golden = "g/f9.png"
 [[case]]
 name = "by-time"
 run = "run/run.h5"
-time = 1e9
+time = 0.26
 golden = "g/last.png"
 [[case]]
 name = "set-look"
@@ -226,6 +226,11 @@ golden = "g/last.png"
 name = "bad-scene"
 scene = "bad-scene.toml"
 golden = "g/last.png"
+[[case]]
+name = "late"
+run = "run/run.h5"
+time = 1e9
+golden = "g/last.png"
 TOML
 printf 'title = "x"\nnonsense = 1\n' > bad-scene.toml
 "$bin" regress broken.toml --junit broken.xml > out.txt 2> err.txt; code=$?
@@ -237,10 +242,12 @@ grep -q "^granmovie regress: case beyond (broken.toml:13): frame -12: the run ha
   fail "beyond: $(cat err.txt)"
 grep -q "^granmovie regress: case bad-scene (broken.toml:18): scene bad-scene.toml: bad-scene.toml:1: box: missing" err.txt ||
   fail "bad scene: $(cat err.txt)"
+grep -q "^granmovie regress: case late (broken.toml:22): time 1e+09 s is outside the run's frames, which are at t = 0.05 to 0.25 s" err.txt ||
+  fail "late: $(cat err.txt)"
 $py -c "
 import xml.etree.ElementTree as ET
 s = ET.parse('broken.xml').getroot().find('testsuite')
-assert s.get('errors') == '4' and len(s.findall('testcase/error')) == 4, s.attrib" || fail "broken.xml"
+assert s.get('errors') == '5' and len(s.findall('testcase/error')) == 5, s.attrib" || fail "broken.xml"
 
 # Bad suites: file, line and key named, exit 2, nothing run.
 bad() {  # bad 'TOML text' 'expected message'
