@@ -53,6 +53,19 @@ std::optional<std::string> scene_title(const std::filesystem::path& path) {
   }
 }
 
+// A scene file's own value of a dotted key (a table path: "collisions.friction"),
+// as a title shows it; nothing when the file does not give it or cannot be read.
+std::optional<std::string> scene_value(const std::filesystem::path& path, const std::string& key) {
+  try {
+    const std::string text = read_text_file(path, std::size_t{1} << 20, "scene file");
+    const toml::table root = toml::parse(text, path.string());
+    if (const toml::node* node = root.at_path(key).node(); node && !node->is_table() && !node->is_array_of_tables())
+      return shown(toml_value_text(*node));
+  } catch (...) {
+  }
+  return std::nullopt;
+}
+
 std::filesystem::path scene_path(const std::filesystem::path& folder, const std::string& value) {
   const std::filesystem::path p(value);
   return p.is_absolute() ? p : folder / p;
@@ -233,6 +246,27 @@ SweepFile load_sweep_file(const std::filesystem::path& path) {
       if (w.rfind("scene=", 0) == 0) scenes.push_back(w.substr(6));
   for (const auto& scene : scenes)
     if (const auto title = scene_title(scene)) sweep.scene_titles[scene] = *title;
+  // A title's {KEY} that some point leaves to its scene (a key of some
+  // [[points]] tables only) shows the scene's own value; a scene that does
+  // not give it (its default) is refused rather than shown as nothing.
+  for (const auto& name : template_names(sweep.title)) {
+    const auto sets = [&](const std::vector<std::string>& words) {
+      return std::any_of(words.begin(), words.end(), [&](const std::string& w) { return w.rfind(name + "=", 0) == 0; });
+    };
+    const bool every_point = sweep.grid_points() == 0 &&
+                             std::all_of(sweep.listed.begin(), sweep.listed.end(), [&](const ListedPoint& p) { return sets(p.words); });
+    if (name == "seed" || sets(sweep.set) || every_point ||
+        std::any_of(sweep.axes.begin(), sweep.axes.end(), [&](const SweepAxis& a) { return a.key == name; }))
+      continue;
+    for (const auto& scene : scenes) {
+      const auto value = scene_value(scene, name);
+      if (!value)
+        throw SceneError(path.string() + ": title: {" + name + "} is not set by every point, and the scene " + scene +
+                         " does not give it either (its default would show as nothing): set it in [set], on [axes], "
+                         "or in the scene");
+      sweep.scene_values[scene][name] = *value;
+    }
+  }
   return sweep;
 }
 
@@ -276,6 +310,9 @@ std::string SweepFile::run_title(std::size_t point, std::int64_t seed) const {
       for (const auto* list : {&set, &words})
         for (const auto& w : *list)
           if (w.rfind(name + "=", 0) == 0) value = shown(w.substr(name.size() + 1));
+      if (value.empty() && name != "seed")
+        if (const auto found = scene_values.find(point_scene(point).string()); found != scene_values.end())
+          if (const auto v = found->second.find(name); v != found->second.end()) value = v->second;
       out += value;
       at = close + 1;
     }

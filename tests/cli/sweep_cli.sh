@@ -232,6 +232,22 @@ for p, r in enumerate(["1.0", "0.9"]):
     assert title(f"untitled/runs/p{p}-s1/run.h5") == want, title(f"untitled/runs/p{p}-s1/run.h5")
 EOF
 
+# A title's key that only some points set: the others show their scene's own value,
+# and a scene that does not give it (its default) is refused, not shown as nothing.
+bad title_default "title: {collisions.tangential_restitution} is not set by every point, and the scene .*base.toml does not give it" \
+  'scene = "base.toml"' 'seeds = 1' 'title = "beta {collisions.tangential_restitution}"' \
+  '[axes]' '"collisions.restitution" = [0.9]' '[[points]]' '"collisions.tangential_restitution" = 0.5'
+printf '%s\n' 'scene = "base.toml"' 'seeds = 1' 'title = "r = {collisions.restitution}"' \
+  '[axes]' '"run.duration" = [0.02]' '[[points]]' '"collisions.restitution" = 0.5' '"run.duration" = 0.02' > "$work/mixed.toml"
+timeout -k 5 120 "$bin" sweep "$work/mixed.toml" -o "$work/mixed" -j 2 --quiet || fail "mixed sweep exited $?"
+$py - "$work/mixed" <<'EOF2' || fail "a title's key from the scene"
+import sys, os, h5py, tomllib
+for p, r in enumerate(["0.95", "0.5"]):
+    text = h5py.File(os.path.join(sys.argv[1], "runs", f"p{p}-s1", "run.h5"), "r").attrs["scene"]
+    title = tomllib.loads(text.decode() if isinstance(text, bytes) else text)["title"]
+    assert title == f"r = {r}", title
+EOF2
+
 bad empty_point "an empty \[\[points\]\] table" 'scene = "base.toml"' 'seeds = 1' '[[points]]'
 bad point_seed "points.0.initial.seed: the seeds come from the top-level key seeds" \
   'scene = "base.toml"' 'seeds = 1' '[[points]]' '"initial.seed" = 3'

@@ -273,12 +273,12 @@ Command add_analyze_command(CLI::App& app) {
   cmd->add_flag("--velocities", o->velocities, "Distributions of v_x per species against the Maxwellian (/velocities)");
   cmd->add_flag("--measures", o->measures, "The paper's segregation S and clustering C (/measures)");
   cmd->add_option("--rdf-max", o->rdf_max, "g(r) out to this distance (m; default 5 largest diameters, within half the box)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--rdf-bin-width", o->rdf_bin_width, "g(r)'s bin width (m; default a twentieth of the smallest diameter)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--cluster-gap", o->cluster_gap,
                   "Contact gap of clusters (m; default the run's render.cluster_gap, else a tenth of the smallest radius)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   return [o] { return analyze(*o); };
 }
 

@@ -25,6 +25,12 @@ struct UsageError : std::runtime_error {
 // (".jpg") is refused, one without is not.
 std::string png_output(const std::string& path);
 
+// Checks of a number option that say what is expected in words: CLI11's
+// PositiveNumber and NonNegativeNumber write out the largest double (over
+// 300 digits) as the top of their range.
+const CLI::Validator& positive_number();
+const CLI::Validator& non_negative_number();
+
 Command add_run_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);

@@ -102,7 +102,7 @@ Command add_compare_command(CLI::App& app) {
       ->expected(2, CLI::detail::expected_max_vector_size);
   cmd->add_option("--threshold", o->tolerance.threshold, "Levels a channel may differ by")->check(CLI::Range(0, 255));
   cmd->add_option("--max-bad-pixels", o->tolerance.max_bad_pixels, "Pixels allowed beyond the threshold")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   cmd->add_flag("--antialias", o->tolerance.antialias, "Pixels on anti-aliased edges (in either image) do not count");
   cmd->add_option("--min-ssim", o->min_ssim, "Structural similarity floor (Wang et al. 2004), -1 to 1")
       ->check(CLI::Range(-1.0, 1.0));

@@ -24,7 +24,7 @@ Command add_run_command(CLI::App& app) {
   cmd->add_flag("-q,--quiet", options->quiet, "No progress and no summary");
   cmd->add_option("--progress-every", options->progress_every,
                   "Where stdout is not a terminal (a log), a progress line every SECONDS (default 60; 0: never)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   cmd->add_flag("--resume", options->resume,
                 "Go on from the checkpoint in the output folder (none: start afresh; a complete run: nothing to do)");
   cmd->add_flag("--force", options->force,

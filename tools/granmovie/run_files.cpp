@@ -45,6 +45,31 @@ std::string png_output(const std::string& path) {
   return "writes PNG images: the name should end in .png, not " + std::filesystem::path(path).extension().string();
 }
 
+namespace {
+
+// A number check: the option's text read as a double, then `holds` asked.
+CLI::Validator number_check(const std::string& expected, bool (*holds)(double)) {
+  return CLI::Validator(
+      [expected, holds](std::string& text) {
+        double value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || !holds(value)) return "expected " + expected + ", got \"" + text + "\"";
+        return std::string();
+      },
+      "NUMBER");
+}
+
+}  // namespace
+
+const CLI::Validator& positive_number() {
+  static const CLI::Validator check = number_check("a number > 0", [](double v) { return v > 0; });
+  return check;
+}
+
+const CLI::Validator& non_negative_number() {
+  static const CLI::Validator check = number_check("a number ≥ 0", [](double v) { return v >= 0; });
+  return check;
+}
+
 void warn_if_incomplete(const std::string& command, const io::RunReader& run, const std::string& path) {
   if (!run.complete())
     report(command, "warning: " + path + " is the file of a run that did not finish (complete = 0); it holds " +

@@ -217,7 +217,7 @@ Command add_sweep_command(CLI::App& app) {
   cmd->add_flag("-q,--quiet", o->quiet, "No progress and no summary");
   cmd->add_option("--progress-every", o->progress_every,
                   "Where stdout is not a terminal (a log), a progress line every SECONDS (default 60; 0: never)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   return [o] { return sweep(*o); };
 }
 

@@ -71,6 +71,10 @@ struct SweepFile {
   // Each base scene's title (by path, as SweepRun::scene), read by
   // load_sweep_file; a scene missing here has none.
   std::map<std::string, std::string> scene_titles;
+  // For a title template's key that the points do not all set (not an axis,
+  // not in [set]): each base scene's own value of it, as the title shows it
+  // (by scene path, then key), read by load_sweep_file.
+  std::map<std::string, std::map<std::string, std::string>> scene_values;
 
   std::size_t points() const { return grid_points() + listed.size(); }
   // The points of the axes' product (1 without axes and without [[points]]:
