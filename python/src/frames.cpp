@@ -83,6 +83,22 @@ void bind_frames(py::module_& m) {
                              "(N, 2) float64, m: x, z in [0, width) x [0, height)")
       .def_property_readonly("velocity", [](py::object self) { return view(self.cast<const FrameValue&>().frame.velocity, self); },
                              "(N, 2) float64, m/s ((0, 2) when the frame has none)")
+      .def_property_readonly(
+          "angular_velocity",
+          [](py::object self) -> py::object {
+            const auto& f = self.cast<const FrameValue&>().frame;
+            if (f.angular_velocity.empty()) return py::none();
+            return view(f.angular_velocity, self);
+          },
+          "(N,) float64, rad/s counter-clockwise: rough disks' spins; None for smooth disks")
+      .def_property_readonly(
+          "orientation",
+          [](py::object self) -> py::object {
+            const auto& f = self.cast<const FrameValue&>().frame;
+            if (f.orientation.empty()) return py::none();
+            return view(f.orientation, self);
+          },
+          "(N,) float64, rad in [0, 2 pi): rough disks' orientations; None for smooth disks")
       .def_property_readonly("species", [](py::object self) { return view(self.cast<const FrameValue&>().frame.species, self); },
                              "(N,) int32: each disk's species, an index into species_radius")
       .def_property_readonly(

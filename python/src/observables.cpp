@@ -24,6 +24,15 @@ auto profile_table(std::vector<T> Value::*field) {
   };
 }
 
+// The rough disks' profiles: None for smooth ones.
+auto rotational_table(std::vector<double> sim::Profiles::*field) {
+  return [field](py::object self) -> py::object {
+    const auto& p = self.cast<const sim::Profiles&>();
+    if ((p.*field).empty()) return py::none();
+    return shaped(p.*field, {p.species, p.bins}, self);
+  };
+}
+
 }  // namespace
 
 py::object profiles_object(sim::Profiles profiles) {
@@ -70,6 +79,10 @@ void bind_observables(py::module_& m) {
       .def_property_readonly("temperature", profile_table(&sim::Profiles::temperature),
                              "(species, bins) <m_k |v|^2 / 2> in the bin")
       .def_property_readonly("temperature_error", profile_table(&sim::Profiles::temperature_error))
+      .def_property_readonly("rotational_temperature", rotational_table(&sim::Profiles::rotational_temperature),
+                             "(species, bins) <I w^2> in the bin with rough disks; None without")
+      .def_property_readonly("rotational_temperature_error", rotational_table(&sim::Profiles::rotational_temperature_error),
+                             "(species, bins) standard errors with rough disks; None without")
       .def_property_readonly(
           "density_blocks",
           [](py::object self) -> py::object {
@@ -97,6 +110,14 @@ void bind_observables(py::module_& m) {
             return shaped(s.temperature, {static_cast<py::ssize_t>(s.time.size()), s.species}, self);
           },
           "(M, species) at the sample time")
+      .def_property_readonly(
+          "rotational_temperature",
+          [](py::object self) -> py::object {
+            const auto& s = self.cast<const sim::Series&>();
+            if (s.rotational_temperature.empty()) return py::none();
+            return shaped(s.rotational_temperature, {static_cast<py::ssize_t>(s.time.size()), s.species}, self);
+          },
+          "(M, species) <I w^2> at the sample time with rough disks; None without")
       .def_property_readonly("collisions", [](py::object self) { return view(self.cast<const sim::Series&>().collisions, self); },
                              "(M,) int64, cumulative since t = 0")
       .def_property_readonly("pressure", [](py::object self) { return view(self.cast<const sim::Series&>().pressure, self); },

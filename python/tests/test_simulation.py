@@ -209,3 +209,48 @@ def test_walls_and_gravity_bit_for_bit(tmp_path):
     assert run.series.wall_collisions.shape == (len(run.series), 4)
     assert run.series.potential_energy.shape == (len(run.series),)
     assert np.array_equal(sim.series.wall_work, run.series.wall_work)
+
+
+# Rough disks for a moment: 256 of the cooling gas's disks over 0.05 s.
+ROUGH = SOURCE / "assets/scenes/rough/cooling.toml"
+ROUGH_SHORT = ["species.disk.count=256", "box.width=0.01", "box.height=0.01", "run.duration=0.05",
+               "frames.interval=0.01", "series.interval=0.01"]
+
+
+def test_rough_spins_are_those_of_granmovie_run(tmp_path):
+    """Frame.angular_velocity and .orientation, from a simulation and from the run file, are the
+    bits `granmovie run` stored (read back with h5py); Series.rotational_temperature too."""
+    from conftest import cli
+    cli("run", ROUGH, "-o", tmp_path, "--quiet", *[a for s in ROUGH_SHORT for a in ("--set", s)])
+    path = tmp_path / "run.h5"
+    with h5py.File(path, "r") as f:
+        times = f["frames/time"][:]
+        omega = f["frames/angular_velocity"][:]
+        phi = f["frames/orientation"][:]
+        rotational = f["series/rotational_temperature"][:]
+    assert len(times) == 6
+    sim = gm.Simulation(gm.Scene.load(ROUGH, set=ROUGH_SHORT))
+    run = gm.RunFile(path)
+    for k in (0, 2, len(times) - 1):
+        sim.run(until=float(times[k]))
+        for fr in (sim.frame(), run.frames[k]):
+            assert_same_bits(fr, path, k)
+            assert fr.angular_velocity.shape == fr.orientation.shape == (256,)
+            assert fr.angular_velocity.tobytes() == np.ascontiguousarray(omega[k], dtype=np.float64).tobytes()
+            assert fr.orientation.tobytes() == np.ascontiguousarray(phi[k], dtype=np.float64).tobytes()
+            assert np.all((fr.orientation >= 0) & (fr.orientation < 2 * np.pi))
+    assert run.series.rotational_temperature.shape == rotational.shape == (6, 1)
+    assert run.series.rotational_temperature.tobytes() == rotational.astype(np.float64).tobytes()
+    assert sim.series.rotational_temperature.tobytes() == rotational.astype(np.float64).tobytes()
+    # The rough gas spins up from rest or from equipartition: its rotational temperature is positive.
+    assert np.all(rotational > 0)
+
+
+def test_smooth_frames_have_no_spins(small_run):
+    scene_path, run_path = small_run
+    fr = gm.Simulation(gm.Scene.load(scene_path)).frame()
+    assert fr.angular_velocity is None and fr.orientation is None
+    stored = gm.RunFile(run_path)
+    assert stored.frames[0].angular_velocity is None and stored.frames[0].orientation is None
+    if stored.series is not None:
+        assert stored.series.rotational_temperature is None
