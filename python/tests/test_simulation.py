@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import granmovie as gm
-from conftest import PAPER, SMALL
+from conftest import PAPER, SMALL, SOURCE, cli
 
 
 def stored_frame(path, k):
@@ -220,7 +220,6 @@ ROUGH_SHORT = ["species.disk.count=256", "box.width=0.01", "box.height=0.01", "r
 def test_rough_spins_are_those_of_granmovie_run(tmp_path):
     """Frame.angular_velocity and .orientation, from a simulation and from the run file, are the
     bits `granmovie run` stored (read back with h5py); Series.rotational_temperature too."""
-    from conftest import cli
     cli("run", ROUGH, "-o", tmp_path, "--quiet", *[a for s in ROUGH_SHORT for a in ("--set", s)])
     path = tmp_path / "run.h5"
     with h5py.File(path, "r") as f:
@@ -239,7 +238,7 @@ def test_rough_spins_are_those_of_granmovie_run(tmp_path):
             assert fr.angular_velocity.tobytes() == np.ascontiguousarray(omega[k], dtype=np.float64).tobytes()
             assert fr.orientation.tobytes() == np.ascontiguousarray(phi[k], dtype=np.float64).tobytes()
             assert np.all((fr.orientation >= 0) & (fr.orientation < 2 * np.pi))
-    assert run.series.rotational_temperature.shape == rotational.shape == (6, 1)
+    assert run.series.rotational_temperature.shape == rotational.shape == (5, 1)  # at 0.01, ..., 0.05 s
     assert run.series.rotational_temperature.tobytes() == rotational.astype(np.float64).tobytes()
     assert sim.series.rotational_temperature.tobytes() == rotational.astype(np.float64).tobytes()
     # The rough gas spins up from rest or from equipartition: its rotational temperature is positive.
