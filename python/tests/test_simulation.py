@@ -214,7 +214,7 @@ def test_walls_and_gravity_bit_for_bit(tmp_path):
 # Rough disks for a moment: 256 of the cooling gas's disks over 0.05 s.
 ROUGH = SOURCE / "assets/scenes/rough/cooling.toml"
 ROUGH_SHORT = ["species.disk.count=256", "box.width=0.01", "box.height=0.01", "run.duration=0.05",
-               "frames.interval=0.01", "series.interval=0.01"]
+               "frames.interval=0.01", "series.interval=0.01", "profiles.bins=4", "profiles.interval=0.002"]
 
 
 def test_rough_spins_are_those_of_granmovie_run(tmp_path):
@@ -241,6 +241,12 @@ def test_rough_spins_are_those_of_granmovie_run(tmp_path):
     assert run.series.rotational_temperature.shape == rotational.shape == (5, 1)  # at 0.01, ..., 0.05 s
     assert run.series.rotational_temperature.tobytes() == rotational.astype(np.float64).tobytes()
     assert sim.series.rotational_temperature.tobytes() == rotational.astype(np.float64).tobytes()
+    with h5py.File(path, "r") as f:
+        for name in ("rotational_temperature", "rotational_temperature_error"):
+            stored = f["profiles/" + name][()]
+            assert stored.shape == (1, 4)
+            assert getattr(run.profiles, name).tobytes() == stored.astype(np.float64).tobytes(), name
+            assert getattr(sim.profiles, name).tobytes() == stored.astype(np.float64).tobytes(), name
     # The rough gas spins up from rest or from equipartition: its rotational temperature is positive.
     assert np.all(rotational > 0)
 
@@ -251,5 +257,5 @@ def test_smooth_frames_have_no_spins(small_run):
     assert fr.angular_velocity is None and fr.orientation is None
     stored = gm.RunFile(run_path)
     assert stored.frames[0].angular_velocity is None and stored.frames[0].orientation is None
-    if stored.series is not None:
-        assert stored.series.rotational_temperature is None
+    assert stored.series.rotational_temperature is None
+    assert stored.profiles.rotational_temperature is None and stored.profiles.rotational_temperature_error is None

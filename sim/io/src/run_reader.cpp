@@ -272,6 +272,11 @@ sim::Profiles RunReader::profiles() const {
   if (exists(s.file, "profiles/density_blocks"))  // absent from files written before it was added
     p.density_blocks =
         read_dataset<double>(s.file, "profiles/density_blocks", {static_cast<hsize_t>(p.blocks), S, B}, s.context);
+  if (exists(s.file, "profiles/rotational_temperature")) {  // rough disks only
+    p.rotational_temperature = read_dataset<double>(s.file, "profiles/rotational_temperature", {S, B}, s.context);
+    p.rotational_temperature_error =
+        read_dataset<double>(s.file, "profiles/rotational_temperature_error", {S, B}, s.context);
+  }
   return p;
 }
 
