@@ -80,6 +80,20 @@ RunScalars scalars_of(const sim::Series& series, std::size_t species, double par
   return r;
 }
 
+// Rough disks: the time average of each species' <I w^2> over the series
+// (NaN for a run without spins).
+std::vector<double> rotational_mean(const sim::Series& series, std::size_t species) {
+  std::vector<double> out(species, nan);
+  const std::size_t m = series.time.size();
+  if (m == 0 || series.rotational_temperature.size() != m * species) return out;
+  for (std::size_t k = 0; k < species; ++k) {
+    double t = 0;
+    for (std::size_t j = 0; j < m; ++j) t += series.rotational_temperature[j * species + k];
+    out[k] = t / static_cast<double>(m);
+  }
+  return out;
+}
+
 // /points/axes/KEY [P]: each point's value of each key its axes or
 // [[points]] tables set ([set]'s where a point does not set it), as numbers
 // when every value given is a TOML number (NaN where none is), else as their
@@ -139,6 +153,11 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
   std::vector<std::int64_t> seeds;
   std::vector<std::string> overrides;
   std::vector<double> z, density, density_error, temperature, temperature_error, scalars, scalars_error;
+  // Rough disks' <I w^2>: the profiles and the series' time average, where a
+  // point's runs have them (an axis over beta may make some points smooth:
+  // NaN there); written only when some run has them.
+  std::vector<double> rotational, rotational_error, rotational_scalars, rotational_scalars_error;
+  bool rotational_profiles = false, rotational_series = false;
   std::vector<std::int64_t> collisions(P * K, -1), complete(P * K, 0);
   std::int64_t total_collisions = 0;
   // Per run: the paper's measures, the collision rate and the TC model's
@@ -163,7 +182,7 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
   {
     Handle file = create_file(partial, "granmovie-sweep", sweep_format_version, context);
     Handle points = make_group(file, "points", context);
-    std::optional<Handle> profiles_group, density_runs, temperature_runs;
+    std::optional<Handle> profiles_group, density_runs, temperature_runs, rotational_runs;
     const std::vector<hsize_t> run_profile_dims{P, K, S, B};
     if (B > 0) {
       profiles_group = make_group(file, "profiles", context);
@@ -171,11 +190,12 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
       temperature_runs = create_filled_dataset(*profiles_group, "temperature_runs", run_profile_dims, nan, context);
     }
     for (std::size_t p = 0; p < P; ++p) {
-      std::vector<double> point_density(B > 0 ? K * S * B : 0, nan), point_temperature(B > 0 ? K * S * B : 0, nan);
+      std::vector<double> point_density(B > 0 ? K * S * B : 0, nan), point_temperature(B > 0 ? K * S * B : 0, nan),
+          point_rotational(B > 0 ? K * S * B : 0, nan);
       std::string words;
       for (const auto& w : sweep.point_overrides(p)) words += (words.empty() ? "" : " ") + w;
       overrides.push_back(words);
-      SeedAverage dens(S * B), temp(S * B), scal(2 + S);
+      SeedAverage dens(S * B), temp(S * B), scal(2 + S), rot(S * B), rot_scal(S);
       // Two passes over the point's complete runs: the means, then the spread.
       std::vector<std::pair<std::size_t, std::filesystem::path>> merged;
       for (std::size_t k = 0; k < K; ++k) {
@@ -201,14 +221,22 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
           const auto profiles = run.profiles();
           if (B > 0 && (profiles.bins != static_cast<int>(B) || profiles.species != static_cast<int>(S)))
             throw IoError(path.string() + ": its profiles do not have the sweep's shape");
-          const RunScalars sc = scalars_of(run.series(), S, static_cast<double>(run.particle_count()));
+          const sim::Series series = run.series();
+          const RunScalars sc = scalars_of(series, S, static_cast<double>(run.particle_count()));
+          const std::vector<double> rot_sc = rotational_mean(series, S);
           if (pass == 0) {
             const std::size_t k = r - p * K;
             if (B > 0) {
               std::copy(profiles.density.begin(), profiles.density.end(), point_density.begin() + static_cast<std::ptrdiff_t>(k * S * B));
               std::copy(profiles.temperature.begin(), profiles.temperature.end(),
                         point_temperature.begin() + static_cast<std::ptrdiff_t>(k * S * B));
+              if (profiles.rotational_temperature.size() == S * B) {
+                std::copy(profiles.rotational_temperature.begin(), profiles.rotational_temperature.end(),
+                          point_rotational.begin() + static_cast<std::ptrdiff_t>(k * S * B));
+                rotational_profiles = true;
+              }
             }
+            if (!series.rotational_temperature.empty()) rotational_series = true;
             if (segregation) {
               const auto row = [&](std::size_t sp) {
                 return std::vector<double>(profiles.density.begin() + static_cast<std::ptrdiff_t>(sp * B),
@@ -228,6 +256,8 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
             dens.add(profiles.density);
             temp.add(profiles.temperature);
             scal.add(sc.values);
+            rot.add(profiles.rotational_temperature);
+            rot_scal.add(rot_sc);
             if (z.empty()) z = profiles.z;
             collisions[r] = stats.collisions;
             complete[r] = 1;
@@ -237,11 +267,20 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
             dens.add_spread(profiles.density);
             temp.add_spread(profiles.temperature);
             scal.add_spread(sc.values);
+            rot.add_spread(profiles.rotational_temperature);
+            rot_scal.add_spread(rot_sc);
           }
         }
       if (B > 0) {
         write_row(*density_runs, run_profile_dims, p, point_density, "profiles/density_runs", context);
         write_row(*temperature_runs, run_profile_dims, p, point_temperature, "profiles/temperature_runs", context);
+        // Made at the first point with rough runs (the points before have none: NaN).
+        if (rotational_profiles && !rotational_runs)
+          rotational_runs =
+              create_filled_dataset(*profiles_group, "rotational_temperature_runs", run_profile_dims, nan, context);
+        if (rotational_runs)
+          write_row(*rotational_runs, run_profile_dims, p, point_rotational, "profiles/rotational_temperature_runs",
+                    context);
       }
       dens.mean_into(density);
       dens.error_into(density_error);
@@ -249,6 +288,10 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
       temp.error_into(temperature_error);
       scal.mean_into(scalars);
       scal.error_into(scalars_error);
+      rot.mean_into(rotational);
+      rot.error_into(rotational_error);
+      rot_scal.mean_into(rotational_scalars);
+      rot_scal.error_into(rotational_scalars_error);
     }
     if (merge.complete == 0)
       throw IoError(out.string() + ": none of the sweep's " + std::to_string(merge.runs) +
@@ -278,6 +321,10 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
       write_dataset(g, "density_error", {P, S, B}, density_error, context);
       write_dataset(g, "temperature", {P, S, B}, temperature, context);
       write_dataset(g, "temperature_error", {P, S, B}, temperature_error, context);
+      if (rotational_profiles) {
+        write_dataset(g, "rotational_temperature", {P, S, B}, rotational, context);
+        write_dataset(g, "rotational_temperature_error", {P, S, B}, rotational_error, context);
+      }
     }
     if (first.series_interval) {
       Handle g = make_group(file, "scalars", context);
@@ -299,6 +346,10 @@ SweepMerge merge_sweep(const scene::SweepFile& sweep, const scene::SceneFile& sh
       write_dataset(g, "collision_rate_error", {P}, rate_error, context);
       write_dataset(g, "temperature", {P, S}, temp, context);
       write_dataset(g, "temperature_error", {P, S}, temp_error, context);
+      if (rotational_series) {
+        write_dataset(g, "rotational_temperature", {P, S}, rotational_scalars, context);
+        write_dataset(g, "rotational_temperature_error", {P, S}, rotational_scalars_error, context);
+      }
     }
     Handle stats = make_group(file, "stats", context);
     write_attribute(stats, "runs", static_cast<long long>(merge.complete), context);
