@@ -75,7 +75,11 @@ set_tests_properties(package.deb PROPERTIES LABELS "package;long" TIMEOUT 900 RU
 add_test(NAME cli.recovery COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/recovery_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.recovery PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.sweep_rough COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_rough_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep PROPERTIES LABELS cli TIMEOUT 600)
+set_tests_properties(cli.sweep_rough PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.slurm_scripts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_scripts_cli.sh $<TARGET_FILE_DIR:granmovie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.slurm_scripts PROPERTIES LABELS cli TIMEOUT 300)
 
 granmovie_add_test(test_render
   SOURCES render/test_renderer.cpp render/test_compare.cpp render/test_movie.cpp render/test_instances.cpp render/test_looks.cpp render/test_rough_render.cpp
