@@ -10,6 +10,7 @@
 #include <tuple>
 #include <type_traits>
 
+#include "granmovie/analysis/box_geometry.hpp"
 #include "granmovie/analysis/contact_rule.hpp"
 #include "granmovie/render/error.hpp"
 
@@ -26,6 +27,10 @@ struct CellGrid {
   static constexpr std::size_t pad = 4;
   int gx = 1, gy = 1;
   double width = 0, height = 0;
+  // Whether runs wrap across the box's edges along x and z: always for the
+  // local area fraction; for clusters not across sides closed by walls
+  // (find_clusters sets them after build).
+  bool wrap_x = true, wrap_z = true;
   std::vector<std::uint32_t> start;  // per cell (row-major) and one past the last
   std::vector<double> x, z, weight;  // per placed disk, in cell order, then `pad` zeros
   std::vector<std::uint32_t> index;  // per placed disk: its index in the frame
@@ -45,6 +50,7 @@ struct CellGrid {
   void build(const Frame& f, double reach, Weight weight_of, bool two_threads) {
     width = f.box[0];
     height = f.box[1];
+    wrap_x = wrap_z = true;
     const std::size_t n = f.size();
     // Cells of about 3 disks at the least: smaller ones cost a run per disk
     // and more cells to sort into, for few disks fewer to compare.
@@ -140,6 +146,10 @@ struct CellGrid {
     for (int r = 0; r < 4; ++r) {
       int nx = cx + offsets[r][0], ny = cy + offsets[r][1];
       double sx = 0, sz = 0;
+      if (((nx < 0 || nx >= gx) && !wrap_x) || (ny >= gy && !wrap_z)) {
+        runs[r + 1] = {0, 0, 0, 0};  // across a walled side: nothing
+        continue;
+      }
       if (nx < 0) nx += gx, sx = -width;
       else if (nx >= gx) nx -= gx, sx = width;
       if (ny >= gy) ny -= gy, sz = height;
@@ -388,6 +398,10 @@ void find_clusters(const Frame& f, double gap, Clusters& out, std::size_t two_th
   thread_local CellGrid grid;  // kept, as in local_area_fractions
   const bool two = f.size() >= two_threads_from_disks;
   grid.build(f, 2 * largest + gap, [&f](std::size_t i) { return f.radius(i); }, two);
+  // Contacts through a side closed by walls are none, as in analysis::find_clusters.
+  const analysis::BoxGeometry::Periodic periodic = analysis::BoxGeometry::periodic(f);
+  grid.wrap_x = periodic.x;
+  grid.wrap_z = periodic.z;
   const std::size_t n = f.size();
   CellGrid& g = grid;
   const std::size_t placed = g.placed();

@@ -15,6 +15,13 @@ struct BoxGeometry {
 
   // The frame's box (AnalysisError for a box without a positive finite area).
   static BoxGeometry of(const Frame& frame);
+  // Whether x and z are periodic: not along sides closed by walls, at either
+  // end (Frame::walls). The one rule of the measurements and of the
+  // renderer's colour by cluster.
+  struct Periodic {
+    bool x = true, z = true;
+  };
+  static Periodic periodic(const Frame& frame);
   double area() const { return width * height; }
   // The largest distance a pair scan may reach: below half of each periodic
   // side (so that the minimum image is the only image within reach), and
