@@ -26,7 +26,7 @@ granmovie_add_test(test_rough SOURCES sim/test_rough_collision.cpp sim/test_roug
   LIBS granmovie::sim)
 granmovie_add_test(test_files SOURCES files/test_output_files.cpp LIBS granmovie::files)
 granmovie_add_test(test_scene SOURCES scene/test_scene_file.cpp scene/test_text_file.cpp scene/test_walls_keys.cpp
-  scene/test_initial_keys.cpp scene/test_rotation_keys.cpp LIBS granmovie::scene)
+  scene/test_initial_keys.cpp scene/test_rotation_keys.cpp scene/test_look_overrides.cpp LIBS granmovie::scene)
 granmovie_add_test(test_io SOURCES io/test_run_file.cpp io/test_run_file_status.cpp io/test_trajectory.cpp
   io/test_walls_run_file.cpp
   LIBS granmovie::io granmovie::scene HDF5::HDF5)

@@ -16,6 +16,7 @@
 #include "granmovie/render/image_compare.hpp"
 #include "granmovie/render/movie_encoder.hpp"
 #include "granmovie/render/png_file.hpp"
+#include "granmovie/scene/look_overrides.hpp"
 
 namespace granmovie::python {
 namespace {
@@ -33,15 +34,6 @@ SceneHandle scene_for(const FrameValue& frame, const SceneHandle& scene) {
   return s;
 }
 
-// The look of a scene's movie frames: its style with the simulated time
-// and/or title of [output] overlay, as `granmovie run` and `movie` draw them.
-render::RenderStyle movie_style(const scene::SceneFile& file) {
-  render::RenderStyle style = file.style;
-  style.overlay = file.output.overlay;
-  style.title = file.title;
-  return style;
-}
-
 struct Movie {
   SceneHandle scene;
   render::RenderStyle style;
@@ -52,7 +44,7 @@ struct Movie {
   long long count = 0;  // frames added
 
   Movie(const std::filesystem::path& p, SceneHandle s, std::optional<double> fps)
-      : scene(std::move(s)), style(movie_style(scene->file)), path(p) {
+      : scene(std::move(s)), style(scene::movie_style(scene->file)), path(p) {
     auto options = scene->file.output.movie_options;
     if (fps) {
       if (!(*fps > 0 && *fps <= 1000)) throw py::value_error("fps: expected frames per second in (0, 1000]");
@@ -98,14 +90,9 @@ struct Movie {
 }  // namespace
 
 void check_look_overrides(const std::vector<std::string>& overrides) {
-  for (const auto& o : overrides) {
-    const std::string key = o.substr(0, o.find('='));
-    const bool look = key.rfind("render.", 0) == 0 || key == "title" || key == "output.layout" ||
-                      (key.rfind("species.", 0) == 0 && key.size() > 6 && key.substr(key.size() - 6) == ".color");
-    if (!look)
-      throw py::value_error("set " + o + ": only the look can change here (render.*, species.NAME.color, title, "
-                            "output.layout); the physics is the frame's");
-  }
+  if (const auto problem = scene::look_override_problem(overrides, scene::LookUse::Render))
+    throw py::value_error("set " + problem->override_text + ": " + problem->why +
+                          (problem->not_a_look ? "; the physics is the frame's" : ""));
 }
 
 py::array image_array(const render::Image& image) {

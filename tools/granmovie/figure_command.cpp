@@ -32,7 +32,7 @@ std::string default_label(const scene::SceneFile& scene) {
 int figure(const FigureOptions& o) {
   if (!o.labels.empty() && o.labels.size() != o.runs.size())
     throw UsageError(std::to_string(o.labels.size()) + " labels for " + std::to_string(o.runs.size()) + " runs");
-  check_look_overrides(o.overrides, LookCommand::Figure);
+  check_look_overrides(o.overrides, scene::LookUse::Figure);
   files::CommandFiles checked;
   for (const auto& run : o.runs) checked.input("the run file", run);
   checked.output("-o", o.output);

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "granmovie/io/run_writer.hpp"
 #include "granmovie/render/text.hpp"
+#include "granmovie/scene/look_overrides.hpp"
 
 namespace granmovie::tools {
 
@@ -57,16 +58,9 @@ render::Image labelled_grid(const std::vector<render::Image>& panels, const std:
   return out;
 }
 
-render::RenderStyle movie_style(const scene::SceneFile& scene) {
-  render::RenderStyle style = scene.style;
-  style.overlay = scene.output.overlay;
-  style.title = scene.title;
-  return style;
-}
-
 MovieSink::MovieSink(const std::filesystem::path& path, const scene::SceneFile& scene,
                      const render::MovieOptions& options)
-    : style_(movie_style(scene)),
+    : style_(scene::movie_style(scene)),
       encoder_(path, render::page_size(style_).width, render::page_size(style_).height, options) {}
 
 void MovieSink::add(render::Renderer& renderer, const Frame& frame) {

@@ -29,11 +29,7 @@ void write_snapshot(render::Renderer& renderer, const Frame& frame, const render
 render::Image labelled_grid(const std::vector<render::Image>& panels, const std::vector<std::string>& labels,
                             int columns);
 
-// The look of a scene's movie frames: its style with the simulated time
-// and/or title of [output] overlay (snapshots have none).
-render::RenderStyle movie_style(const scene::SceneFile& scene);
-
-// Frames rendered in a scene's movie style (movie_style) and encoded, as one
+// Frames rendered in a scene's movie style (scene::movie_style) and encoded, as one
 // sequence: a colour means the same in every frame (render::FrameHistory).
 class MovieSink {
  public:

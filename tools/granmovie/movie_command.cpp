@@ -26,7 +26,7 @@ struct MovieOptions {
 };
 
 int make_movie(const MovieOptions& o) {
-  check_look_overrides(o.overrides, LookCommand::Movie);
+  check_look_overrides(o.overrides, scene::LookUse::Movie);
   std::vector<std::string> overrides = o.overrides;
   if (o.overlay) overrides.push_back("output.overlay=\"" + *o.overlay + "\"");
   io::RunReader run(o.run, overrides);

@@ -90,7 +90,7 @@ int regress(const RegressOptions& o) {
   // checked before anything is drawn.
   for (const auto& c : suite.cases) {
     try {
-      check_look_overrides(c.set, LookCommand::Render);
+      check_look_overrides(c.set, scene::LookUse::Render);
     } catch (const UsageError& e) {
       throw UsageError(c.where + ": case " + c.name + ": set: " + e.what());
     }

@@ -32,7 +32,7 @@ struct RenderOptions {
 };
 
 int render_frames(const RenderOptions& o) {
-  check_look_overrides(o.overrides, LookCommand::Render);
+  check_look_overrides(o.overrides, scene::LookUse::Render);
   io::RunReader run(o.run, o.overrides);
   warn_if_incomplete("render", run, o.run);
   const auto& times = run.frame_times();

@@ -18,24 +18,10 @@
 
 namespace granmovie::tools {
 
-void check_look_overrides(const std::vector<std::string>& overrides, LookCommand command) {
-  const bool movie = command == LookCommand::Movie;
-  for (const auto& o : overrides) {
-    const std::string key = o.substr(0, o.find('='));
-    const bool caption = key == "output.overlay" || key == "output.overlay_position" || key == "output.overlay_opacity";
-    const bool look = key.rfind("render.", 0) == 0 || key == "title" || key == "output.layout" || caption ||
-                      (key.rfind("species.", 0) == 0 && key.size() > 6 && key.substr(key.size() - 6) == ".color");
-    if (!look)
-      throw UsageError("--set " + o + ": only the look can change here (render.*, species.NAME.color, title, " +
-                       std::string(movie ? "output.overlay, output.overlay_position, output.overlay_opacity, " : "") +
-                       "output.layout); the physics is what the run stored");
-    if (caption && !movie)
-      throw UsageError("--set " + o + ": the caption (output.overlay*) is drawn on movie frames only (granmovie "
-                       "movie); a PNG keeps the time and title in its metadata");
-    if (command == LookCommand::Figure && (key == "render.width" || key == "render.height" || key == "title"))
-      throw UsageError("--set " + o + ": a figure's panels are --size wide (their height follows the box) and "
-                       "labelled by --labels; " + key + " has no part in them");
-  }
+void check_look_overrides(const std::vector<std::string>& overrides, scene::LookUse use) {
+  if (const auto problem = scene::look_override_problem(overrides, use))
+    throw UsageError("--set " + problem->override_text + ": " + problem->why +
+                     (problem->not_a_look ? "; the physics is what the run stored" : ""));
 }
 
 std::string png_output(const std::string& path) {

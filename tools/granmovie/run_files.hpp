@@ -12,16 +12,13 @@
 
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/render/renderer.hpp"
+#include "granmovie/scene/look_overrides.hpp"
 
 namespace granmovie::tools {
 
-// Throws UsageError for a --set key that would change more than the look
-// (render.*, species.NAME.color, title, output.layout, and for a movie the
-// caption: output.overlay, output.overlay_position, output.overlay_opacity),
-// or that the command would ignore (a figure's size and title come from its
-// --size and --labels).
-enum class LookCommand { Render, Figure, Movie };
-void check_look_overrides(const std::vector<std::string>& overrides, LookCommand command);
+// Throws UsageError for a --set key that would change more than the look, or
+// that the command would ignore (scene::look_override_problem).
+void check_look_overrides(const std::vector<std::string>& overrides, scene::LookUse use);
 // "granmovie COMMAND: warning: FILE is incomplete ..." for a stopped or failed run's file.
 void warn_if_incomplete(const std::string& command, const io::RunReader& run, const std::string& path);
 // Why a run file holds no frames.
