@@ -9,13 +9,13 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/granmovie-progress-XXXXXX"); trap 'rm -rf "$wo
 fail() { echo "FAIL: $*"; exit 1; }
 scene="$src/assets/scenes/tests/small_mixture.toml"
 
-# About 2 s of wall time: progress lines every 0.2 s.
-timeout -k 5 120 "$bin" run "$scene" -o "$work/run" --set run.duration=3 --progress-every 0.2 > "$work/run.log" 2>&1 </dev/null ||
+# About 2 s of wall time (a Release build makes 3 s of simulated time in 0.6 s): progress lines every 0.2 s.
+timeout -k 5 120 "$bin" run "$scene" -o "$work/run" --set run.duration=10 --progress-every 0.2 > "$work/run.log" 2>&1 </dev/null ||
   fail "run exited $?: $(cat "$work/run.log")"
-lines=$(grep -cE '^t = [0-9.e+-]+ / 3\.05 s  [0-9. ]+[kMG]?collisions/s  .* left$' "$work/run.log")
+lines=$(grep -cE '^t = [0-9.e+-]+ / 10\.05 s  [0-9. ]+[kMG]?collisions/s  .* left$' "$work/run.log")
 [ "$lines" -ge 2 ] || fail "run: $lines progress lines in its log: $(cat "$work/run.log")"
 grep -q $'\r' "$work/run.log" && fail "run: a terminal's carriage return in the log"
-grep -q "^simulated 3.05 s" "$work/run.log" || fail "run: no summary after the progress lines"
+grep -q "^simulated 10.05 s" "$work/run.log" || fail "run: no summary after the progress lines"
 
 timeout -k 5 120 "$bin" run "$scene" -o "$work/run0" --set run.duration=1 --progress-every 0 > "$work/run0.log" 2>&1 </dev/null ||
   fail "run --progress-every 0 exited $?"
