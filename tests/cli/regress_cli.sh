@@ -110,7 +110,7 @@ golden = "g/f9.png"
 [[case]]
 name = "by-time"
 run = "run/run.h5"
-time = 1e9
+time = 0.25  # s: the last frame
 golden = "g/last.png"
 [[case]]
 name = "set-look"
@@ -297,4 +297,8 @@ golden = \"x.png\"" "bad.toml:1: max_bad_pixels: expected a whole number of pixe
 bad "threshold = [" "bad.toml:1:"
 "$bin" regress no-such-suite.toml 2> err.txt; [ $? -eq 2 ] || fail "absent suite: not exit 2"
 grep -q "no-such-suite.toml" err.txt || fail "absent suite: $(cat err.txt)"
+# A case's time outside the run's frames is refused, as render --time refuses it: exit 2, the case named.
+printf '%s\n' '[[case]]' 'name = "too-late"' 'run = "run/run.h5"' 'time = 1e9' 'golden = "g/last.png"' > late.toml
+"$bin" regress late.toml > out.txt 2> err.txt; [ $? -eq 2 ] || fail "a time outside the frames: not exit 2"
+grep -q "too-late (late.toml:1): time 1e+09 s is outside the run's frames" err.txt || fail "a time outside the frames: $(cat err.txt)"
 echo "regress ok"
