@@ -66,6 +66,15 @@ py::dict stats_dict(const sim::RunStats& s) {
   return d;
 }
 
+py::dict stored_stats_dict(const sim::RunStats& s) {
+  const py::dict all = stats_dict(s);
+  py::dict d;
+  for (const char* key : {"events", "collisions", "cell_crossings", "reservoir_crossings", "band_kicks", "stale_events",
+                          "overlaps", "tc_elastic", "wall_seconds"})
+    d[key] = all[key];
+  return d;
+}
+
 void bind_observables(py::module_& m) {
   py::class_<sim::Profiles, ProfilesHandle>(m, "Profiles",
                                             "Density and temperature profiles over horizontal bins, per species: "

@@ -13,7 +13,10 @@ namespace granmovie::python {
 // the scene has no [series] or the file no /series).
 py::object profiles_object(sim::Profiles profiles);
 py::object series_object(sim::Series series, bool present);
+// The engine's counters, and wall_seconds.
 py::dict stats_dict(const sim::RunStats& stats);
+// Those a run file stores in /stats (the others are the engine's own).
+py::dict stored_stats_dict(const sim::RunStats& stats);
 void bind_observables(py::module_& m);
 
 }  // namespace granmovie::python

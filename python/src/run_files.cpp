@@ -109,7 +109,7 @@ void bind_run_files(py::module_& m) {
                              "gm.Profiles, or None without [profiles]")
       .def_property_readonly("series", [](const RunFileValue& r) { return series_object(r.reader->series(), r.reader->has("series")); },
                              "gm.Series, or None without [series]")
-      .def_property_readonly("stats", [](const RunFileValue& r) { return stats_dict(r.reader->stats()); },
+      .def_property_readonly("stats", [](const RunFileValue& r) { return stored_stats_dict(r.reader->stats()); },
                              "The run's counters (/stats; zeros in a run that failed)")
       .def_property_readonly("particles", [](const RunFileValue& r) { return r.reader->particle_count(); })
       .def("has", [](const RunFileValue& r, const std::string& name) { return r.reader->has(name); }, py::arg("name"),

@@ -37,7 +37,7 @@ def test_run_file_reads_what_h5py_reads(small_run):
             assert np.array_equal(getattr(run.series, name), g[name][:]), name
         assert run.series.wall_collisions is None and run.series.potential_energy is None
         stats = dict(f["stats"].attrs)
-        assert set(stats) <= set(run.stats)  # and zeros for counters a file of this kind lacks
+        assert set(stats) == set(run.stats)  # the counters the file stores, and no others
         for key, value in stats.items():
             assert run.stats[key] == value, key
     assert run.complete and run.particles == 330
