@@ -180,14 +180,7 @@ SceneFile build(toml::table& root, const std::string& source, const std::vector<
 
 SceneFile parse_scene_in(std::string_view text, const std::string& source, const std::vector<std::string>& overrides,
                          const std::optional<std::filesystem::path>& folder) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << source << ':' << e.source().begin.line << ": " << e.description();
-    throw SceneError(msg.str());
-  }
+  toml::table root = parse_toml(text, source);
   // A sweep file (a base scene, axes, seeds) is no scene: say which it is.
   if (!root.contains("box") && root.contains("scene") && (root.contains("axes") || root.contains("seeds")))
     throw SceneError(source + ": a sweep file (it has scene = and " + (root.contains("axes") ? "[axes]" : "seeds") +

@@ -62,14 +62,7 @@ std::vector<std::string> read_set(TableReader& r) {
 }  // namespace
 
 SuiteFile parse_suite(std::string_view text, const std::string& source, const std::filesystem::path& folder) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << source << ':' << e.source().begin.line << ": " << e.description();
-    throw SceneError(msg.str());
-  }
+  const toml::table root = parse_toml(text, source);
   SuiteFile suite;
   suite.source = source;
   suite.folder = folder;

@@ -74,14 +74,7 @@ std::filesystem::path scene_path(const std::filesystem::path& folder, const std:
 }  // namespace
 
 SweepFile parse_sweep(std::string_view text, const std::string& source, const std::filesystem::path& folder) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << source << ':' << e.source().begin.line << ": " << e.description();
-    throw SceneError(msg.str());
-  }
+  const toml::table root = parse_toml(text, source);
   SweepFile sweep;
   sweep.source = source;
   sweep.text = std::string(text);

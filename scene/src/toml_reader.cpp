@@ -92,4 +92,14 @@ std::optional<std::vector<double>> read_numbers(TableReader& r, const char* key,
   return values;
 }
 
+toml::table parse_toml(std::string_view text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << source << ':' << e.source().begin.line << ": " << e.description();
+    throw SceneError(msg.str());
+  }
+}
+
 }  // namespace granmovie::scene

@@ -30,6 +30,8 @@ std::string toml_string(const std::string& text);
 // A value as --set text: numbers in their shortest exact form (0.3, not
 // 0.29999999999999999), strings quoted, arrays bracketed.
 std::string toml_value_text(const toml::node& node);
+// A TOML text parsed, or SceneError "SOURCE:LINE: what is wrong".
+toml::table parse_toml(std::string_view text, const std::string& source);
 
 // Reads one table, remembering which keys were used, so that finish() can
 // reject any key the scene format does not know.

@@ -25,6 +25,7 @@
 #include "granmovie/io/run_reader.hpp"
 #include "granmovie/io/sweep_reader.hpp"
 #include "run_files.hpp"
+#include "text_output.hpp"
 
 namespace granmovie::tools {
 namespace {
@@ -55,7 +56,7 @@ void write_tables(const std::filesystem::path& dir, const io::AnalysisFile& a) {
         for (std::size_t k = 0; k < a.rdf->bins(); ++k)
           t += a.species[i] + "," + a.species[j] + "," + number(a.rdf->r[k]) + "," + number(a.rdf->at(i, j, k)) + "," +
                std::to_string(a.rdf->pairs[(i * S + j) * a.rdf->bins() + k]) + "\n";
-    write_text_output(dir / "rdf.csv", t);
+    write_text_file(dir / "rdf.csv", t);
   }
   if (a.clusters) {
     std::string t = "frame,time_s,clusters,mean_size,largest\n";
@@ -63,7 +64,7 @@ void write_tables(const std::filesystem::path& dir, const io::AnalysisFile& a) {
       t += std::to_string(a.first_frame + static_cast<std::int64_t>(f)) + "," + number(a.frame_time[f]) + "," +
            std::to_string(a.clusters->count[f]) + "," + number(a.clusters->mean_size[f]) + "," +
            std::to_string(a.clusters->largest[f]) + "\n";
-    write_text_output(dir / "clusters.csv", t);
+    write_text_file(dir / "clusters.csv", t);
   }
   if (a.msd) {
     std::string t = "frame,time_s,species,msd_m2\n";
@@ -71,7 +72,7 @@ void write_tables(const std::filesystem::path& dir, const io::AnalysisFile& a) {
       for (std::size_t s = 0; s < S; ++s)
         t += std::to_string(a.first_frame + static_cast<std::int64_t>(f)) + "," + number(a.msd->time[f]) + "," +
              a.species[s] + "," + number(a.msd->value[f * S + s]) + "\n";
-    write_text_output(dir / "msd.csv", t);
+    write_text_file(dir / "msd.csv", t);
   }
   if (a.velocities) {
     std::string t = "species,vx_m_per_s,density,maxwellian\n";
@@ -80,7 +81,7 @@ void write_tables(const std::filesystem::path& dir, const io::AnalysisFile& a) {
       for (std::size_t k = 0; k < V; ++k)
         t += a.species[s] + "," + number(a.velocities->v[s * V + k]) + "," + number(a.velocities->density[s * V + k]) +
              "," + number(a.velocities->maxwellian[s * V + k]) + "\n";
-    write_text_output(dir / "velocities.csv", t);
+    write_text_file(dir / "velocities.csv", t);
   }
   if (a.measures || a.velocities) {
     std::string t = "measure,species,value,error\n";
@@ -96,7 +97,7 @@ void write_tables(const std::filesystem::path& dir, const io::AnalysisFile& a) {
         t += "kurtosis_x," + a.species[s] + "," + number(a.velocities->kurtosis[s]) + "," +
              number(a.velocities->kurtosis_error[s]) + "\n";
       }
-    write_text_output(dir / "measures.csv", t);
+    write_text_file(dir / "measures.csv", t);
   }
 }
 

@@ -21,6 +21,7 @@
 #include "granmovie/files/output_files.hpp"
 #include "granmovie/render/data_files.hpp"
 #include "run_files.hpp"
+#include "text_output.hpp"
 
 namespace granmovie::tools {
 namespace {
@@ -94,7 +95,7 @@ int write_csv(const ProfilesOptions& o) {
         out += line;
       }
   }
-  write_text_output(o.csv, out);
+  write_text_file(o.csv, out);
   return 0;
 }
 

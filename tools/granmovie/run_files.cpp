@@ -1,19 +1,14 @@
 #include "run_files.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <system_error>
 
 #include "commands.hpp"
-#include "granmovie/files/output_files.hpp"
 #include "granmovie/render/frame_history.hpp"
 
 namespace granmovie::tools {
@@ -122,22 +117,6 @@ std::pair<std::size_t, std::size_t> select_frames(const FrameRange& range, const
   }
   if (first >= end) throw UsageError("--frames " + text + " selects no frame: the run has " + frames);
   return {first, end};
-}
-
-void write_text_output(const std::filesystem::path& path, const std::string& text) {
-  const auto target = files::output_target(path), partial = files::partial_name(target);
-  files::RemoveUnlessRenamed cleanup(partial);
-  files::UniqueFd fd = files::create_new_file(partial);
-  for (std::size_t done = 0; done < text.size();) {
-    const ssize_t n = write(fd.get(), text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw UsageError("writing " + partial.string() + " failed: " + std::strerror(errno));
-    done += static_cast<std::size_t>(n);
-  }
-  if (const int error = fd.close(); error != 0)
-    throw UsageError("writing " + partial.string() + " failed: " + std::strerror(error));
-  files::move_into_place(partial, target);
-  cleanup.renamed();
 }
 
 std::size_t nearest_frame(const std::vector<double>& times, double t, const std::string& what) {

@@ -48,9 +48,5 @@ std::string frame_range_check(const std::string& text);
 // none, or names a lone frame that does not exist.
 std::pair<std::size_t, std::size_t> select_frames(const FrameRange& range, const std::string& text, std::size_t count);
 
-// TEXT as the file PATH names (through symbolic links): written to
-// NAME.partial.EXT, made new, and renamed when complete; UsageError naming
-// the file when a write fails (and nothing left of it).
-void write_text_output(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace granmovie::tools
