@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "periodic_box.hpp"
+#include "granmovie/sim/prefetch.hpp"
 
 namespace granmovie::sim {
 
@@ -119,6 +120,18 @@ class CellGrid {
         count += members;
       }
     return count;
+  }
+
+  // Asks for the records of the cells (x, z), x in xs and z in zs, ahead of
+  // a gather: their counts and first members.
+  void prefetch(std::span<const std::int32_t> xs, std::span<const std::int32_t> zs) const {
+    for (const std::int32_t z : zs)
+      for (const std::int32_t x : xs) {
+        const std::int32_t* record = records_.data() + (static_cast<std::size_t>(z) * static_cast<std::size_t>(nx_) +
+                                                        static_cast<std::size_t>(x)) * stride_;
+        prefetch_line(record);
+        prefetch_line(record + 4);
+      }
   }
 
   // Membership. insert returns the member's slot in its cell; remove moves the

@@ -39,6 +39,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -47,6 +48,7 @@
 #include "granmovie/sim/event_queue.hpp"
 #include "granmovie/sim/random.hpp"
 #include "granmovie/sim/simulation.hpp"
+#include "look_ahead.hpp"
 #include "particles.hpp"
 #include "parabolic_flight.hpp"
 #include "periodic_box.hpp"
@@ -122,6 +124,14 @@ struct EventLoop {
   std::vector<double> species_rotational_temperature() const;
   void start_spins();
   void set_tangential_law();
+
+  // The prefetch pipeline over the next events (look_ahead.hpp): its depth
+  // as asked for (-1: chosen from N when a run starts), and its state. It
+  // is not part of a checkpoint: it changes no result.
+  static constexpr std::size_t look_ahead_from = 32768;  // disks
+  static constexpr std::size_t look_ahead_default = 4;   // events
+  int look_ahead_asked = -1;
+  LookAhead ahead;
 
   Frame make_frame() const;
 
@@ -240,6 +250,25 @@ struct EventLoopOf final : EventLoop {
   void resolve_wall(std::size_t i, WallSide side);
   // The particle event of slot s, due now.
   void resolve_particle(std::size_t s);
+
+  // The prefetch pipeline (look_ahead.hpp): before the event of slot s, each
+  // upcoming event advances one link of its chain.
+  void look_ahead(std::size_t s);
+  void prefetch_link(std::uint32_t s, int link);
+  // The cells the coming event of slot s will scan, as resolve_particle will
+  // choose them from its prediction as it stands: xs x zs (none for an
+  // event that scans nothing), and for a cell crossing the cell it joins.
+  struct Stencil {
+    std::array<std::int32_t, 3> xs, zs;
+    std::size_t columns = 0, rows = 0;
+    std::optional<CellGrid::Cell> joins;
+  };
+  Stencil cells_scanned(std::size_t s) const;
+  Stencil cells_around(CellGrid::Cell c) const;
+  // The partner of the coming event of slot s, if it is a collision (-1 if not).
+  std::int32_t coming_partner(std::size_t s) const;
+  void prefetch_members(const Stencil& cells);
+  std::vector<std::int32_t> ahead_members;  // scratch for prefetch_members
 };
 
 // The radii (m) that size the cell grid: the smallest and the largest disk

@@ -363,6 +363,147 @@ void EventLoopOf<R>::resolve_particle(std::size_t s) {
   }
 }
 
+// --- the look-ahead (look_ahead.hpp) -------------------------------------------------
+
+template <Rules R>
+typename EventLoopOf<R>::Stencil EventLoopOf<R>::cells_around(CellGrid::Cell c) const {
+  Stencil around;
+  around.columns = columns_around(c.x, around.xs);
+  around.rows = rows_around(c.z, around.zs);
+  return around;
+}
+
+template <Rules R>
+typename EventLoopOf<R>::Stencil EventLoopOf<R>::cells_scanned(std::size_t s) const {
+  const Kinematics& k = p.kin[s];
+  const Prediction& q = p.pred[s];
+  const CellGrid::Cell c{k.cx, k.cz};
+  if (q.collision_time <= q.crossing_time) return cells_around(c);  // a collision, or a stale one
+  switch (q.crossing) {
+    case Crossing::XPlus:
+    case Crossing::XMinus:
+    case Crossing::ZPlus:
+    case Crossing::ZMinus: {
+      if (!cells.full_stencil()) return cells_around(c);
+      // The row or column that comes into reach: two cells on (wrapped; a
+      // cell beyond a wall is merely fetched for nothing), and the cell the
+      // particle joins.
+      Stencil cells_in;
+      if (q.crossing == Crossing::XPlus || q.crossing == Crossing::XMinus) {
+        const std::int32_t d = q.crossing == Crossing::XPlus ? 1 : -1;
+        cells_in.joins = CellGrid::Cell{cells.wrap_x(c.x + d), c.z};
+        cells_in.xs[0] = cells.wrap_x(cells_in.joins->x + d);
+        cells_in.columns = 1;
+        cells_in.rows = rows_around(c.z, cells_in.zs);
+      } else {
+        const std::int32_t d = q.crossing == Crossing::ZPlus ? 1 : -1;
+        cells_in.joins = CellGrid::Cell{c.x, cells.wrap_z(c.z + d)};
+        cells_in.zs[0] = cells.wrap_z(cells_in.joins->z + d);
+        cells_in.rows = 1;
+        cells_in.columns = columns_around(c.x, cells_in.xs);
+      }
+      return cells_in;
+    }
+    case Crossing::LineUp:
+    case Crossing::LineDown:
+    case Crossing::Wall: return cells_around(c);
+    default: return {};
+  }
+}
+
+template <Rules R>
+std::int32_t EventLoopOf<R>::coming_partner(std::size_t s) const {
+  const Prediction& q = p.pred[s];
+  return q.collision_time <= q.crossing_time ? q.partner : -1;
+}
+
+template <Rules R>
+void EventLoopOf<R>::prefetch_members(const Stencil& c) {
+  const std::size_t room = cells.gather_room(c.columns * c.rows);
+  if (ahead_members.size() < room) ahead_members.resize(room);
+  const std::size_t count =
+      cells.gather({c.xs.data(), c.columns}, {c.zs.data(), c.rows}, ahead_members.data());
+  for (std::size_t k = 0; k < count; ++k) prefetch_line(&p.kin[static_cast<std::size_t>(ahead_members[k])]);
+}
+
+// One link of the chain of slot s's coming event. Link k reads only what
+// link k - 1 asked for a round before (and so, by now, is in cache).
+template <Rules R>
+void EventLoopOf<R>::prefetch_link(std::uint32_t s, int link) {
+  switch (link) {
+    case 0:
+      prefetch_line(&p.kin[s]);
+      prefetch_line(&p.pred[s]);
+      queue.prefetch(s);
+      break;
+    case 1: {
+      const Stencil c = cells_scanned(s);
+      cells.prefetch({c.xs.data(), c.columns}, {c.zs.data(), c.rows});
+      if (c.joins) {  // a cell crossing: the records it leaves and joins
+        cells.prefetch({&p.kin[s].cx, 1}, {&p.kin[s].cz, 1});
+        cells.prefetch({&c.joins->x, 1}, {&c.joins->z, 1});
+      }
+      queue.prefetch_neighbours(s);
+      lines.prefetch(s);
+      if (const std::int32_t j = coming_partner(s); j >= 0) {
+        const auto pj = static_cast<std::size_t>(j);
+        prefetch_line(&p.kin[pj]);
+        queue.prefetch(pj);
+        prefetch_line(&p.mass[s]);
+        prefetch_line(&p.last_collision[s]);
+        prefetch_line(&p.last_contact[s]);
+      }
+      break;
+    }
+    case 2: {
+      prefetch_members(cells_scanned(s));
+      if (const std::int32_t j = coming_partner(s); j >= 0) {
+        const auto pj = static_cast<std::size_t>(j);
+        const Stencil c = cells_around({p.kin[pj].cx, p.kin[pj].cz});
+        cells.prefetch({c.xs.data(), c.columns}, {c.zs.data(), c.rows});
+        prefetch_line(&p.pred[pj]);
+        prefetch_line(&p.mass[pj]);
+        prefetch_line(&p.last_collision[pj]);
+        prefetch_line(&p.last_contact[pj]);
+        queue.prefetch_neighbours(pj);
+        lines.prefetch(pj);
+      }
+      break;
+    }
+    case 3:
+      if (const std::int32_t j = coming_partner(s); j >= 0) {
+        const auto pj = static_cast<std::size_t>(j);
+        prefetch_members(cells_around({p.kin[pj].cx, p.kin[pj].cz}));
+      }
+      break;
+    default: break;
+  }
+}
+
+template <Rules R>
+void EventLoopOf<R>::look_ahead(std::size_t s) {
+  ++ahead.events_by_links[static_cast<std::size_t>(ahead.links_done(static_cast<std::uint32_t>(s)))];
+  std::array<std::uint32_t, LookAhead::remembered> next;
+  std::array<std::uint8_t, LookAhead::remembered> done;
+  const std::size_t seen = queue.peek(next.data(), ahead.depth + LookAhead::spare);
+  std::size_t count = 0, in_flight = 0;
+  for (std::size_t k = 0; k < seen; ++k) {
+    const std::uint32_t u = next[k];
+    if (u >= n) continue;  // a scheduled event: nothing to fetch
+    int d = ahead.links_done(u);
+    if (in_flight < ahead.depth) {
+      ++in_flight;
+      if (d < LookAhead::links) prefetch_link(u, d++);
+    }
+    next[count] = u;
+    done[count] = static_cast<std::uint8_t>(d);
+    ++count;
+  }
+  ahead.slot = next;
+  ahead.done = done;
+  ahead.count = count;
+}
+
 template <Rules R>
 RunStatus EventLoopOf<R>::run(double until, const RunCallbacks& callbacks) {
   using clock = std::chrono::steady_clock;
@@ -372,6 +513,9 @@ RunStatus EventLoopOf<R>::run(double until, const RunCallbacks& callbacks) {
   clock_events.stop_at(until);
   reschedule(Scheduled::End);
   RunStatus status = RunStatus::Completed;
+  ahead.depth = look_ahead_asked >= 0 ? static_cast<std::size_t>(look_ahead_asked)
+                                      : (n >= look_ahead_from ? look_ahead_default : 0);
+  ahead.count = 0;
   while (true) {
     // With nothing pending every slot's time is infinite, slot 0's too.
     const std::size_t s = queue.top();
@@ -383,6 +527,7 @@ RunStatus EventLoopOf<R>::run(double until, const RunCallbacks& callbacks) {
     if (scheduled) {
       if (resolve_scheduled(static_cast<Scheduled>(s - n), callbacks)) break;
     } else {
+      if (ahead.depth > 0) look_ahead(s);
       resolve_particle(s);
       if (++events_since_reorigin >= reorigin_every) {
         if (collapsing()) {
@@ -390,6 +535,7 @@ RunStatus EventLoopOf<R>::run(double until, const RunCallbacks& callbacks) {
           break;
         }
         reorigin();
+        ahead.count = 0;  // the particles may have been renumbered
       }
     }
     // The stop flag and the clock are read every 4096 events, and after every

@@ -36,14 +36,37 @@ std::int64_t EventQueue::bucket_of(double t) const {
 void EventQueue::update(std::size_t slot, double time) {
   assert(slot < slot_.size());
   const auto s = static_cast<std::uint32_t>(slot);
-  // The new bucket's head is a likely cache miss at large N: asked for now,
-  // it arrives while remove() unlinks the slot from its old place.
   const std::int64_t b = time < infinity ? bucket_of(time) : 0;
-  if (time < infinity && b > current_ && b < current_ + static_cast<std::int64_t>(buckets_))
-    __builtin_prefetch(&head_[static_cast<std::size_t>(b & static_cast<std::int64_t>(buckets_ - 1))]);
+  if (time < infinity && b > current_ && b < current_ + static_cast<std::int64_t>(buckets_)) {
+    // A later bucket within the year: linked in a few updates from now
+    // (pending_), its head asked for now.
+    prefetch_line(&head_[static_cast<std::size_t>(b & static_cast<std::int64_t>(buckets_ - 1))]);
+    remove(s);
+    slot_[slot].time = time;
+    if (pending_count_ == pending_capacity) link_oldest_pending();
+    pending_[pending_count_++] = {s, b};
+    slot_[slot].where = pending;
+    ++in_lists_;
+    return;
+  }
   remove(s);
   slot_[slot].time = time;
   insert(s, b);
+}
+
+void EventQueue::link_oldest_pending() {
+  const Pending oldest = pending_[0];
+  std::copy(pending_.begin() + 1, pending_.begin() + static_cast<std::ptrdiff_t>(pending_count_), pending_.begin());
+  --pending_count_;
+  list_push(static_cast<std::int32_t>(oldest.bucket & static_cast<std::int64_t>(buckets_ - 1)), oldest.slot);
+}
+
+void EventQueue::drop_pending(std::uint32_t slot) {
+  std::size_t k = 0;
+  while (pending_[k].slot != slot) ++k;
+  std::copy(pending_.begin() + static_cast<std::ptrdiff_t>(k) + 1,
+            pending_.begin() + static_cast<std::ptrdiff_t>(pending_count_), pending_.begin() + static_cast<std::ptrdiff_t>(k));
+  --pending_count_;
 }
 
 void EventQueue::insert(std::uint32_t slot) {
@@ -71,6 +94,9 @@ void EventQueue::remove(std::uint32_t slot) {
   if (w == none) return;
   if (w == in_heap) {
     heap_remove(slot);
+  } else if (w == pending) {
+    drop_pending(slot);
+    --in_lists_;
   } else {
     list_remove(slot);
     if (w == overflow_) --in_overflow_;
@@ -118,6 +144,17 @@ void EventQueue::advance() {
       }
     }
   }
+  // The slots pending for this bucket straight into the heap.
+  for (std::size_t k = 0; k < pending_count_;) {
+    if (pending_[k].bucket != current_) {
+      ++k;
+      continue;
+    }
+    const std::uint32_t slot = pending_[k].slot;
+    drop_pending(slot);
+    --in_lists_;
+    heap_push(slot);
+  }
   const auto list = static_cast<std::size_t>(current_ & static_cast<std::int64_t>(buckets_ - 1));
   for (std::int32_t s = head_[list]; s >= 0;) {
     const auto slot = static_cast<std::uint32_t>(s);
@@ -131,6 +168,33 @@ void EventQueue::advance() {
 std::size_t EventQueue::top() {
   while (heap_.empty() && (in_lists_ > 0 || in_overflow_ > 0)) advance();
   return heap_.empty() ? 0 : heap_.front();
+}
+
+std::size_t EventQueue::peek(std::uint32_t* out, std::size_t count) const {
+  std::size_t k = 0;
+  for (std::size_t h = 1; h < heap_.size() && k < count; ++h) out[k++] = heap_[h];
+  const auto mask = static_cast<std::int64_t>(buckets_ - 1);
+  auto head = [&](std::int64_t b) { return head_[static_cast<std::size_t>(b & mask)]; };
+  const std::int64_t year = static_cast<std::int64_t>(buckets_) - 1;
+  const std::int64_t last = current_ + std::min(peek_buckets, year);
+  // A bucket's first two slots: the first's record, which holds the link to
+  // the second, was asked for while the bucket was still beyond the range
+  // (below), and the second's is asked for now, for the rounds to come.
+  std::int64_t b = current_ + 1;
+  for (; b <= last && k < count; ++b) {
+    const std::int32_t s = head(b);
+    if (s < 0) continue;
+    out[k++] = static_cast<std::uint32_t>(s);
+    const std::int32_t second = slot_[static_cast<std::size_t>(s)].next;
+    if (second >= 0 && k < count) {
+      out[k++] = static_cast<std::uint32_t>(second);
+      prefetch_line(&slot_[static_cast<std::size_t>(second)]);
+    }
+  }
+  const std::int64_t beyond = std::min(b + peek_buckets / 2, current_ + year);
+  for (; b <= beyond; ++b)
+    if (const std::int32_t s = head(b); s >= 0) prefetch_line(&slot_[static_cast<std::size_t>(s)]);
+  return k;
 }
 
 double EventQueue::top_time() {
@@ -177,6 +241,7 @@ void EventQueue::rebuild() {
   std::fill(head_.begin(), head_.end(), -1);
   heap_.clear();
   in_lists_ = in_overflow_ = 0;
+  pending_count_ = 0;
   for (std::size_t s = 0; s < slot_.size(); ++s) {
     slot_[s].where = none;
     insert(static_cast<std::uint32_t>(s));

@@ -19,6 +19,7 @@
 #include "granmovie/sim/random.hpp"
 #include "granmovie/sim/scene.hpp"
 #include "periodic_box.hpp"
+#include "granmovie/sim/prefetch.hpp"
 
 namespace granmovie::sim {
 
@@ -30,6 +31,9 @@ class ReservoirLines {
 
   bool empty() const { return lines_.empty(); }
   std::int32_t band(std::size_t particle) const { return band_[particle]; }
+  void prefetch(std::size_t particle) const {
+    if (!band_.empty()) prefetch_line(&band_[particle]);
+  }
 
   // Time (s) until a particle at height z moving at vz != 0 leaves its band.
   // Inline: every prediction of a crossing asks it.

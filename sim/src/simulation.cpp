@@ -43,6 +43,13 @@ RunStatus Simulation::run(const RunCallbacks& callbacks) {
 RunStatus Simulation::run_until(double time, const RunCallbacks& callbacks) { return impl_->loop->run(time, callbacks); }
 std::size_t Simulation::size() const { return impl_->loop->n; }
 double Simulation::time() const { return impl_->loop->origin + impl_->loop->now; }
+void Simulation::set_look_ahead(std::size_t depth) {
+  impl_->loop->look_ahead_asked = static_cast<int>(std::min(depth, LookAhead::max_depth));
+}
+std::vector<std::int64_t> Simulation::look_ahead_events() const {
+  const auto& counts = impl_->loop->ahead.events_by_links;
+  return {counts.begin(), counts.end()};
+}
 const RunStats& Simulation::stats() const { return impl_->loop->stats; }
 const CollapseReport& Simulation::collapse() const { return impl_->loop->collapse.report(); }
 Frame Simulation::frame() const { return impl_->loop->make_frame(); }

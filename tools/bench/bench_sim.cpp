@@ -52,14 +52,17 @@
 // wait for the one before.
 
 #include <malloc.h>
+#include <sys/mman.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <numbers>
@@ -163,6 +166,10 @@ struct Measurement {
   double collisions_per_second, collisions_per_cpu_second, events_per_second, bytes_per_particle;
   // Per collision, over the window: what the other events were.
   double cell_crossings, line_crossings, stale_events, wall_contacts;
+  // The look-ahead (Simulation::set_look_ahead): the shares of the window's
+  // particle events by how many links of theirs it had asked for (0: not
+  // foreseen).
+  std::vector<double> by_links;
 };
 
 double thread_cpu_seconds() {
@@ -185,16 +192,18 @@ void run_collisions(sim::Simulation& simulation, double count) {
   }
 }
 
-Measurement measure(const sim::Scene& scene, double after, double window) {
+Measurement measure(const sim::Scene& scene, double after, double window, int depth) {
   malloc_trim(0);  // memory freed by the previous measurement back to the system
   const double before = resident_bytes();
   sim::Simulation simulation(scene);
+  if (depth >= 0) simulation.set_look_ahead(static_cast<std::size_t>(depth));
   const double after_setup = resident_bytes();
   const auto n = static_cast<double>(simulation.size());
   run_collisions(simulation, after * n);
   const sim::RunStats s0 = simulation.stats();
   const auto c0 = s0.collisions;
   const auto e0 = s0.events;
+  const std::vector<std::int64_t> a0 = simulation.look_ahead_events();
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = thread_cpu_seconds();
   run_collisions(simulation, window * n);
@@ -202,6 +211,13 @@ Measurement measure(const sim::Scene& scene, double after, double window) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const sim::RunStats& s1 = simulation.stats();
   const auto collisions = static_cast<double>(s1.collisions - c0);
+  const std::vector<std::int64_t> a1 = simulation.look_ahead_events();
+  double events = 0;
+  const std::size_t L = a1.size();
+  for (std::size_t k = 0; k < L; ++k) events += static_cast<double>(a1[k] - a0[k]);
+  std::vector<double> by_links;
+  for (std::size_t k = 0; k < L; ++k)
+    by_links.push_back(events > 0 ? static_cast<double>(a1[k] - a0[k]) / events : 0.0);
   auto per_collision = [&](std::int64_t before_count, std::int64_t after_count) {
     return static_cast<double>(after_count - before_count) / collisions;
   };
@@ -212,21 +228,30 @@ Measurement measure(const sim::Scene& scene, double after, double window) {
           per_collision(s0.cell_crossings, s1.cell_crossings),
           per_collision(s0.reservoir_crossings, s1.reservoir_crossings),
           per_collision(s0.stale_events, s1.stale_events),
-          per_collision(s0.wall_collisions, s1.wall_collisions)};
+          per_collision(s0.wall_collisions, s1.wall_collisions),
+          by_links};
 }
 
 void print(const char* gas, std::int64_t n, const Measurement& m) {
-  std::printf("| %s | %lld | %.3g | %.3g | %.3g | %.2f / %.3f / %.2f / %.3f | %.0f |\n", gas, static_cast<long long>(n),
+  std::printf("| %s | %lld | %.3g | %.3g | %.3g | %.2f / %.3f / %.2f / %.3f | %.0f |", gas, static_cast<long long>(n),
               m.collisions_per_second, m.collisions_per_cpu_second, m.events_per_second, m.cell_crossings,
               m.line_crossings, m.stale_events, m.wall_contacts, m.bytes_per_particle);
+  for (std::size_t k = 0; k < m.by_links.size(); ++k) std::printf("%s%.2f", k ? " / " : " ", m.by_links[k]);
+  std::printf(" |\n");
   std::fflush(stdout);
 }
 
-// ns per dependent load in a working set of `bytes`, each load a random
-// 64-byte line of it (one per line: no two loads share a line).
-double dependent_load_ns(std::size_t bytes) {
+// ns per load in a working set of `bytes`, each load a random 64-byte line
+// of it (one per line: no two loads share a line), in `chains` independent
+// chains of dependent loads advanced in turn: with 1, the latency of one
+// load; with more, how many misses the processor keeps in flight at once
+// (what the event loop's look-ahead can hope to overlap). `huge`: the set on
+// transparent huge pages (fewer TLB misses).
+double dependent_load_ns(std::size_t bytes, std::size_t chains = 1, bool huge = false) {
   const std::size_t lines = std::max<std::size_t>(2, bytes / 64);
-  std::vector<std::uint64_t> memory(lines * 8);
+  const std::size_t size = lines * 64;
+  auto* memory = static_cast<std::uint64_t*>(std::aligned_alloc(1 << 21, (size + (1 << 21) - 1) & ~std::size_t{(1 << 21) - 1}));
+  if (huge) madvise(memory, size, MADV_HUGEPAGE);
   std::vector<std::uint32_t> order(lines);
   for (std::size_t k = 0; k < lines; ++k) order[k] = static_cast<std::uint32_t>(k);
   std::mt19937_64 random(1);
@@ -234,11 +259,44 @@ double dependent_load_ns(std::size_t bytes) {
   for (std::size_t k = 0; k < lines; ++k) memory[order[k] * 8] = std::uint64_t{order[(k + 1) % lines]} * 8;
   std::uint64_t at = 0;
   for (std::size_t k = 0; k < lines; ++k) at = memory[at];  // every line touched once before the timing
-  const std::size_t steps = 20'000'000;
+  // The chains start evenly spaced along the cycle.
+  std::array<std::uint64_t, 16> heads{};
+  for (std::size_t c = 0; c < chains; ++c) heads[c] = std::uint64_t{order[c * lines / chains]} * 8;
+  const std::size_t steps = 20'000'000 / chains;
   const auto start = std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < steps; ++k) at = memory[at];
+  for (std::size_t k = 0; k < steps; ++k)
+    for (std::size_t c = 0; c < chains; ++c) heads[c] = memory[heads[c]];
   const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
-  volatile std::uint64_t keep = at;  // the chase is not optimised away
+  std::uint64_t sum = 0;
+  for (std::size_t c = 0; c < chains; ++c) sum += heads[c];
+  volatile std::uint64_t keep = sum;  // the chase is not optimised away
+  (void)keep;
+  std::free(memory);
+  return ns / static_cast<double>(steps * chains);
+}
+
+// ns per load of a chain of dependent loads whose addresses are known
+// ahead (a list), each prefetched `distance` loads before it is needed:
+// what software prefetching recovers of the latency on this machine.
+double prefetched_load_ns(std::size_t bytes, std::size_t distance) {
+  const std::size_t lines = std::max<std::size_t>(2, bytes / 64);
+  std::vector<std::uint64_t> memory(lines * 8, 0);
+  std::vector<std::uint32_t> order(lines);
+  for (std::size_t k = 0; k < lines; ++k) order[k] = static_cast<std::uint32_t>(k * 8);
+  std::mt19937_64 random(2);
+  std::shuffle(order.begin(), order.end(), random);
+  volatile std::uint64_t zero_source = 0;
+  const std::uint64_t zero = zero_source;  // unknown to the compiler: the loads stay dependent
+  std::uint64_t value = 0;
+  for (std::size_t k = 0; k < lines; ++k) value += memory[order[k]];
+  const std::size_t steps = std::min<std::size_t>(lines, 4'000'000);
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < steps; ++k) {
+    if (distance > 0 && k + distance < steps) __builtin_prefetch(&memory[order[k + distance]]);
+    value = memory[order[k] + (value & zero)];
+  }
+  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+  volatile std::uint64_t keep = value;
   (void)keep;
   return ns / static_cast<double>(steps);
 }
@@ -257,6 +315,7 @@ int main(int argc, char** argv) {
   std::vector<std::int64_t> sizes{1296, 12960, 129600, 1000000};
   std::string gas = "both";
   bool latency = false;
+  std::vector<int> depths{-1};  // -1: the engine's own choice
   for (int a = 1; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--memory-latency")) latency = true;
     else if (!std::strcmp(argv[a], "--after") && a + 1 < argc) after = std::atof(argv[++a]);
@@ -264,6 +323,10 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[a], "--per-particle") && a + 1 < argc) window = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--gas") && a + 1 < argc) gas = argv[++a];
     else if (!std::strcmp(argv[a], "--repeat") && a + 1 < argc) repeat = std::atoi(argv[++a]);
+    else if (!std::strcmp(argv[a], "--look-ahead") && a + 1 < argc) {
+      depths.clear();
+      for (char* tok = std::strtok(argv[++a], ","); tok; tok = std::strtok(nullptr, ",")) depths.push_back(std::atoi(tok));
+    }
     else if (!std::strcmp(argv[a], "--sizes") && a + 1 < argc) {
       sizes.clear();
       for (char* tok = std::strtok(argv[++a], ","); tok; tok = std::strtok(nullptr, ",")) sizes.push_back(std::atoll(tok));
@@ -271,18 +334,29 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: bench_sim [--gas one-size|mixture|both|walls|RULE,...] [--sizes N,N,...] [--after C] "
                    "[--window W] "
-                   "[--repeat K]\n       bench_sim --memory-latency [--sizes N,N,...]\n");
+                   "[--repeat K] [--look-ahead D,D,...]\n       bench_sim --memory-latency [--sizes N,N,...]\n");
       return 2;
     }
   }
   if (latency) {
-    std::printf("| N | working set (300 bytes a particle) | ns per dependent load |\n|---:|---:|---:|\n");
-    for (auto n : sizes) {
-      const auto bytes = static_cast<std::size_t>(n) * 300;
-      std::printf("| %lld | %.1f MB | %.0f |\n", static_cast<long long>(n), static_cast<double>(bytes) / 1e6,
-                  dependent_load_ns(bytes));
-      std::fflush(stdout);
-    }
+    // One chain is the latency; more chains show how many misses overlap.
+    const std::array<std::size_t, 5> chains{1, 2, 4, 8, 16};
+    std::printf("| N | working set (300 bytes a particle) | pages |");
+    for (auto c : chains) std::printf(" ns per load, %zu chain%s |", c, c > 1 ? "s" : "");
+    std::printf("\n|---:|---:|---|");
+    for (std::size_t k = 0; k < chains.size(); ++k) std::printf("---:|");
+    std::printf("\n");
+    for (auto n : sizes)
+      for (const bool huge : {false, true}) {
+        const auto bytes = static_cast<std::size_t>(n) * 300;
+        std::printf("| %lld | %.1f MB | %s |", static_cast<long long>(n), static_cast<double>(bytes) / 1e6,
+                    huge ? "huge (madvise)" : "4 KiB");
+        for (auto c : chains) std::printf(" %.1f |", dependent_load_ns(bytes, c, huge));
+        if (!huge)
+          for (std::size_t d : {0, 1, 2, 4, 8, 16}) std::printf(" pf%zu %.1f |", d, prefetched_load_ns(bytes, d));
+        std::printf("\n");
+        std::fflush(stdout);
+      }
     return 0;
   }
   // The mixture's variants asked for (--gas walls is the vibrated one).
@@ -305,22 +379,31 @@ int main(int argc, char** argv) {
   }
   std::printf("collisions per particle: %g before, %g measured\n\n", after, window);
   std::printf("| gas | N | collisions/s | collisions/CPU-s | events/s | per collision: cell / line crossings / stale "
-              "/ wall contacts | bytes/particle |\n|---|---:|---:|---:|---:|---:|---:|\n");
+              "/ wall contacts | bytes/particle | events by links fetched ahead: 0 / 1 / 2 / 3 / 4 |\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
   struct Case {
     std::string gas;
     std::int64_t n;
     bool mixed;
     std::string rule;  // a variant of the mixture, or empty
+    int depth;
     std::vector<double> rates;
   };
   std::vector<Case> cases;
-  for (auto n : sizes) {
-    if (rules.empty()) {
-      if (gas != "mixture") cases.push_back({"one size, area fraction 0.2", n, false, "", {}});
-      if (gas != "one-size") cases.push_back({"paper mixture, r = 0.9", n, true, "", {}});
+  const bool depth_asked = depths != std::vector<int>{-1};
+  for (auto n : sizes)
+    for (const int depth : depths) {
+      if (depth < -1 || depth > 8) {
+        std::fprintf(stderr, "bench_sim: --look-ahead takes depths from 0 to 8\n");
+        return 2;
+      }
+      const std::string ahead = depth_asked ? ", look-ahead " + std::to_string(depth) : "";
+      if (rules.empty()) {
+        if (gas != "mixture") cases.push_back({"one size, area fraction 0.2" + ahead, n, false, "", depth, {}});
+        if (gas != "one-size") cases.push_back({"paper mixture, r = 0.9" + ahead, n, true, "", depth, {}});
+      }
+      for (const auto& r : rules)
+        cases.push_back({(size_rule(r) ? "one size, " : "mixture, ") + r + ahead, n, true, r, depth, {}});
     }
-    for (const auto& r : rules) cases.push_back({(size_rule(r) ? "one size, " : "mixture, ") + r, n, true, r, {}});
-  }
   for (int round = 0; round < repeat; ++round)
     for (Case& c : cases) {
       const auto sized = size_rule(c.rule);
@@ -328,7 +411,7 @@ int main(int argc, char** argv) {
                                : !c.rule.empty() ? mixture_with(c.n, c.rule)
                                : c.mixed         ? mixture(c.n)
                                                  : one_size(c.n);
-      const Measurement m = measure(scene, after, window);
+      const Measurement m = measure(scene, after, window, c.depth);
       print(c.gas.c_str(), c.n, m);
       c.rates.push_back(m.collisions_per_second);
     }

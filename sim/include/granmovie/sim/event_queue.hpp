@@ -15,8 +15,10 @@
 // rebuild() (at each clock re-origin) sets it to a few mean intervals between
 // events, read off the pending times.
 
+#include <array>
 #include <cstdint>
 #include <vector>
+#include "granmovie/sim/prefetch.hpp"
 
 namespace granmovie::sim {
 
@@ -32,6 +34,27 @@ class EventQueue {
   // time (infinity when nothing is pending). May advance the calendar.
   std::size_t top();
   double top_time();
+  // Up to `count` slots due soon after the top, written to `out`, the likely
+  // next first: the rest of the current bucket's heap in its array order,
+  // then the first two slots of each of the next peek_buckets buckets. A
+  // hint for the event loop's look-ahead (look_ahead.hpp), not an order: the
+  // heap is sorted only at its root, and a bucket's third slot is found only
+  // when the bucket comes due. It reads only what is in cache (the heap, the
+  // bucket heads, slot records it asked for in earlier calls), prefetches
+  // the slot records the calls to come will read, and changes nothing. Call
+  // after top().
+  static constexpr std::int64_t peek_buckets = 16;
+  std::size_t peek(std::uint32_t* out, std::size_t count) const;
+  // Prefetches a slot's record (its time and list links), and once that has
+  // arrived, the records of its list neighbours, which its next update
+  // writes.
+  void prefetch(std::size_t slot) const { prefetch_line(&slot_[slot]); }
+  void prefetch_neighbours(std::size_t slot) const {
+    const Slot& s = slot_[slot];
+    if (s.where < 0) return;
+    if (s.prev >= 0) prefetch_line(&slot_[static_cast<std::size_t>(s.prev)]);
+    if (s.next >= 0) prefetch_line(&slot_[static_cast<std::size_t>(s.next)]);
+  }
   // Subtracts dt from every time (the clock re-origin) and rebuilds.
   void shift(double dt);
   // Re-buckets every slot with a bucket width fitted to the pending times.
@@ -40,6 +63,7 @@ class EventQueue {
  private:
   static constexpr std::int32_t none = -1;     // infinite time: stored nowhere
   static constexpr std::int32_t in_heap = -2;  // due in the current bucket
+  static constexpr std::int32_t pending = -3;  // bound for a later bucket, not linked in yet
   std::int64_t bucket_of(double t) const;
   void insert(std::uint32_t slot);
   void insert(std::uint32_t slot, std::int64_t bucket);  // bucket_of(its time), known
@@ -47,6 +71,8 @@ class EventQueue {
   void list_push(std::int32_t list, std::uint32_t slot);
   void list_remove(std::uint32_t slot);
   void advance();
+  void link_oldest_pending();
+  void drop_pending(std::uint32_t slot);
   bool before(std::uint32_t a, std::uint32_t b) const {
     return slot_[a].time < slot_[b].time || (slot_[a].time == slot_[b].time && a < b);
   }
@@ -72,6 +98,19 @@ class EventQueue {
   std::size_t in_overflow_ = 0;
   double base_ = 0, width_ = 1, inverse_width_ = 1;
   std::int64_t current_ = 0;         // absolute index of the current bucket
+  // Inserts into a later bucket wait here a few updates, their bucket's head
+  // prefetched, so that linking them in (a read of that head, a random line
+  // at large N) finds it in cache rather than waiting for it. Oldest first;
+  // counted in in_lists_. Results do not depend on it: the heap orders slots
+  // by (time, slot) whatever their order of arrival, and a pending slot is
+  // linked in before the calendar reaches its bucket.
+  static constexpr std::size_t pending_capacity = 8;
+  struct Pending {
+    std::uint32_t slot;
+    std::int64_t bucket;
+  };
+  std::array<Pending, pending_capacity> pending_{};
+  std::size_t pending_count_ = 0;
 };
 
 }  // namespace granmovie::sim

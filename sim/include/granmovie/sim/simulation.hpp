@@ -95,6 +95,14 @@ class Simulation {
   Profiles profiles() const;  // empty (bins = 0) without [profiles]
   const Series& series() const;
 
+  // The event loop's prefetch pipeline (for benchmarks; it changes no
+  // result): how many upcoming events it works on ahead of time, 0 for none
+  // (the default is chosen from N when a run starts), and the particle events
+  // so far by how many links of their chain of loads it had asked for when
+  // they came due (index 0: not foreseen).
+  void set_look_ahead(std::size_t depth);
+  std::vector<std::int64_t> look_ahead_events() const;
+
   // Checkpoints: the whole state as bytes (between two events: call it from a
   // callback of run(), or after run() returned), and a simulation of the same
   // scene from them, which goes on exactly, to the bit, as this one would.
