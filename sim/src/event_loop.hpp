@@ -39,7 +39,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -254,20 +253,15 @@ struct EventLoopOf final : EventLoop {
   // The prefetch pipeline (look_ahead.hpp): before the event of slot s, each
   // upcoming event advances one link of its chain.
   void look_ahead(std::size_t s);
-  void prefetch_link(std::uint32_t s, int link);
+  void prefetch_link(LookAhead::Event& e);
   // The cells the coming event of slot s will scan, as resolve_particle will
-  // choose them from its prediction as it stands: xs x zs (none for an
-  // event that scans nothing), and for a cell crossing the cell it joins.
-  struct Stencil {
-    std::array<std::int32_t, 3> xs, zs;
-    std::size_t columns = 0, rows = 0;
-    std::optional<CellGrid::Cell> joins;
-  };
-  Stencil cells_scanned(std::size_t s) const;
-  Stencil cells_around(CellGrid::Cell c) const;
-  // The partner of the coming event of slot s, if it is a collision (-1 if not).
+  // choose them from its prediction as it stands (none for an event that
+  // scans nothing), and its partner if it is a collision (-1 if not).
+  LookAhead::Stencil cells_scanned(std::size_t s) const;
+  LookAhead::Stencil cells_around(CellGrid::Cell c) const;
   std::int32_t coming_partner(std::size_t s) const;
-  void prefetch_members(const Stencil& cells);
+  void prefetch_records(const LookAhead::Stencil& c) const;
+  void prefetch_members(const LookAhead::Stencil& c);
   std::vector<std::int32_t> ahead_members;  // scratch for prefetch_members
 };
 

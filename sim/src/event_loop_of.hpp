@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cassert>
 #include <chrono>
 #include <cmath>
@@ -366,15 +367,15 @@ void EventLoopOf<R>::resolve_particle(std::size_t s) {
 // --- the look-ahead (look_ahead.hpp) -------------------------------------------------
 
 template <Rules R>
-typename EventLoopOf<R>::Stencil EventLoopOf<R>::cells_around(CellGrid::Cell c) const {
-  Stencil around;
-  around.columns = columns_around(c.x, around.xs);
-  around.rows = rows_around(c.z, around.zs);
+LookAhead::Stencil EventLoopOf<R>::cells_around(CellGrid::Cell c) const {
+  LookAhead::Stencil around;
+  around.columns = static_cast<std::uint8_t>(columns_around(c.x, around.xs));
+  around.rows = static_cast<std::uint8_t>(rows_around(c.z, around.zs));
   return around;
 }
 
 template <Rules R>
-typename EventLoopOf<R>::Stencil EventLoopOf<R>::cells_scanned(std::size_t s) const {
+LookAhead::Stencil EventLoopOf<R>::cells_scanned(std::size_t s) const {
   const Kinematics& k = p.kin[s];
   const Prediction& q = p.pred[s];
   const CellGrid::Cell c{k.cx, k.cz};
@@ -385,24 +386,27 @@ typename EventLoopOf<R>::Stencil EventLoopOf<R>::cells_scanned(std::size_t s) co
     case Crossing::ZPlus:
     case Crossing::ZMinus: {
       if (!cells.full_stencil()) return cells_around(c);
-      // The row or column that comes into reach: two cells on (wrapped; a
+      // The row or column that comes into reach, two cells on (wrapped; a
       // cell beyond a wall is merely fetched for nothing), and the cell the
       // particle joins.
-      Stencil cells_in;
+      LookAhead::Stencil in_reach;
+      in_reach.crossing = true;
       if (q.crossing == Crossing::XPlus || q.crossing == Crossing::XMinus) {
         const std::int32_t d = q.crossing == Crossing::XPlus ? 1 : -1;
-        cells_in.joins = CellGrid::Cell{cells.wrap_x(c.x + d), c.z};
-        cells_in.xs[0] = cells.wrap_x(cells_in.joins->x + d);
-        cells_in.columns = 1;
-        cells_in.rows = rows_around(c.z, cells_in.zs);
+        in_reach.joins_x = cells.wrap_x(c.x + d);
+        in_reach.joins_z = c.z;
+        in_reach.xs[0] = cells.wrap_x(in_reach.joins_x + d);
+        in_reach.columns = 1;
+        in_reach.rows = static_cast<std::uint8_t>(rows_around(c.z, in_reach.zs));
       } else {
         const std::int32_t d = q.crossing == Crossing::ZPlus ? 1 : -1;
-        cells_in.joins = CellGrid::Cell{c.x, cells.wrap_z(c.z + d)};
-        cells_in.zs[0] = cells.wrap_z(cells_in.joins->z + d);
-        cells_in.rows = 1;
-        cells_in.columns = columns_around(c.x, cells_in.xs);
+        in_reach.joins_x = c.x;
+        in_reach.joins_z = cells.wrap_z(c.z + d);
+        in_reach.zs[0] = cells.wrap_z(in_reach.joins_z + d);
+        in_reach.rows = 1;
+        in_reach.columns = static_cast<std::uint8_t>(columns_around(c.x, in_reach.xs));
       }
-      return cells_in;
+      return in_reach;
     }
     case Crossing::LineUp:
     case Crossing::LineDown:
@@ -418,63 +422,64 @@ std::int32_t EventLoopOf<R>::coming_partner(std::size_t s) const {
 }
 
 template <Rules R>
-void EventLoopOf<R>::prefetch_members(const Stencil& c) {
-  const std::size_t room = cells.gather_room(c.columns * c.rows);
+void EventLoopOf<R>::prefetch_records(const LookAhead::Stencil& c) const {
+  cells.prefetch({c.xs.data(), c.columns}, {c.zs.data(), c.rows});
+}
+
+template <Rules R>
+void EventLoopOf<R>::prefetch_members(const LookAhead::Stencil& c) {
+  const std::size_t room = cells.gather_room(std::size_t{c.columns} * c.rows);
   if (ahead_members.size() < room) ahead_members.resize(room);
-  const std::size_t count =
-      cells.gather({c.xs.data(), c.columns}, {c.zs.data(), c.rows}, ahead_members.data());
+  const std::size_t count = cells.gather({c.xs.data(), c.columns}, {c.zs.data(), c.rows}, ahead_members.data());
   for (std::size_t k = 0; k < count; ++k) prefetch_line(&p.kin[static_cast<std::size_t>(ahead_members[k])]);
 }
 
-// One link of the chain of slot s's coming event. Link k reads only what
-// link k - 1 asked for a round before (and so, by now, is in cache).
+// The next link of an upcoming event's chain. Link k reads only what link
+// k - 1 asked for a round before (and so, by now, is in cache).
 template <Rules R>
-void EventLoopOf<R>::prefetch_link(std::uint32_t s, int link) {
-  switch (link) {
+void EventLoopOf<R>::prefetch_link(LookAhead::Event& e) {
+  const std::size_t s = e.slot;
+  switch (e.done++) {
     case 0:
       prefetch_line(&p.kin[s]);
       prefetch_line(&p.pred[s]);
       queue.prefetch(s);
       break;
-    case 1: {
-      const Stencil c = cells_scanned(s);
-      cells.prefetch({c.xs.data(), c.columns}, {c.zs.data(), c.rows});
-      if (c.joins) {  // a cell crossing: the records it leaves and joins
+    case 1:
+      e.own = cells_scanned(s);
+      prefetch_records(e.own);
+      if (e.own.crossing) {  // the records it leaves and joins
         cells.prefetch({&p.kin[s].cx, 1}, {&p.kin[s].cz, 1});
-        cells.prefetch({&c.joins->x, 1}, {&c.joins->z, 1});
+        cells.prefetch({&e.own.joins_x, 1}, {&e.own.joins_z, 1});
       }
       queue.prefetch_neighbours(s);
       lines.prefetch(s);
-      if (const std::int32_t j = coming_partner(s); j >= 0) {
-        const auto pj = static_cast<std::size_t>(j);
-        prefetch_line(&p.kin[pj]);
-        queue.prefetch(pj);
+      e.partner = coming_partner(s);
+      if (e.partner >= 0) {
+        const auto j = static_cast<std::size_t>(e.partner);
+        prefetch_line(&p.kin[j]);
+        queue.prefetch(j);
         prefetch_line(&p.mass[s]);
         prefetch_line(&p.last_collision[s]);
         prefetch_line(&p.last_contact[s]);
       }
       break;
-    }
-    case 2: {
-      prefetch_members(cells_scanned(s));
-      if (const std::int32_t j = coming_partner(s); j >= 0) {
-        const auto pj = static_cast<std::size_t>(j);
-        const Stencil c = cells_around({p.kin[pj].cx, p.kin[pj].cz});
-        cells.prefetch({c.xs.data(), c.columns}, {c.zs.data(), c.rows});
-        prefetch_line(&p.pred[pj]);
-        prefetch_line(&p.mass[pj]);
-        prefetch_line(&p.last_collision[pj]);
-        prefetch_line(&p.last_contact[pj]);
-        queue.prefetch_neighbours(pj);
-        lines.prefetch(pj);
+    case 2:
+      prefetch_members(e.own);
+      if (e.partner >= 0) {
+        const auto j = static_cast<std::size_t>(e.partner);
+        e.partners = cells_around({p.kin[j].cx, p.kin[j].cz});
+        prefetch_records(e.partners);
+        prefetch_line(&p.pred[j]);
+        prefetch_line(&p.mass[j]);
+        prefetch_line(&p.last_collision[j]);
+        prefetch_line(&p.last_contact[j]);
+        queue.prefetch_neighbours(j);
+        lines.prefetch(j);
       }
       break;
-    }
     case 3:
-      if (const std::int32_t j = coming_partner(s); j >= 0) {
-        const auto pj = static_cast<std::size_t>(j);
-        prefetch_members(cells_around({p.kin[pj].cx, p.kin[pj].cz}));
-      }
+      if (e.partner >= 0) prefetch_members(e.partners);
       break;
     default: break;
   }
@@ -482,25 +487,36 @@ void EventLoopOf<R>::prefetch_link(std::uint32_t s, int link) {
 
 template <Rules R>
 void EventLoopOf<R>::look_ahead(std::size_t s) {
-  ++ahead.events_by_links[static_cast<std::size_t>(ahead.links_done(static_cast<std::uint32_t>(s)))];
-  std::array<std::uint32_t, LookAhead::remembered> next;
-  std::array<std::uint8_t, LookAhead::remembered> done;
-  const std::size_t seen = queue.peek(next.data(), ahead.depth + LookAhead::spare);
-  std::size_t count = 0, in_flight = 0;
+  const std::size_t at = ahead.find(static_cast<std::uint32_t>(s));
+  ++ahead.events_by_links[at < ahead.count ? ahead.pool[ahead.places[at]].done : 0];
+  std::array<std::uint32_t, LookAhead::remembered> slots;
+  const std::size_t seen = queue.peek(slots.data(), ahead.depth + LookAhead::spare);
+  // Pool places in use: by the events of the last round (until this round
+  // is built) and by this round's.
+  std::uint32_t old_used = 0, used = 0;
+  for (std::size_t k = 0; k < ahead.count; ++k) old_used |= 1u << ahead.places[k];
+  std::array<std::uint8_t, LookAhead::remembered> places;
+  std::size_t count = 0, from = 0;
   for (std::size_t k = 0; k < seen; ++k) {
-    const std::uint32_t u = next[k];
+    const std::uint32_t u = slots[k];
     if (u >= n) continue;  // a scheduled event: nothing to fetch
-    int d = ahead.links_done(u);
-    if (in_flight < ahead.depth) {
-      ++in_flight;
-      if (d < LookAhead::links) prefetch_link(u, d++);
+    std::uint8_t place;
+    if (const std::size_t known = ahead.find(u, from); known < ahead.count) {
+      place = ahead.places[known];
+      from = known + 1;
+    } else {
+      place = static_cast<std::uint8_t>(std::countr_zero(~(old_used | used)));
+      ahead.pool[place].slot = u;
+      ahead.pool[place].done = 0;
     }
-    next[count] = u;
-    done[count] = static_cast<std::uint8_t>(d);
+    used |= 1u << place;
+    if (count < ahead.depth && ahead.pool[place].done < LookAhead::links) prefetch_link(ahead.pool[place]);
+    slots[count] = u;
+    places[count] = place;
     ++count;
   }
-  ahead.slot = next;
-  ahead.done = done;
+  ahead.slots = slots;
+  ahead.places = places;
   ahead.count = count;
 }
 

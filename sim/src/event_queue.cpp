@@ -191,7 +191,7 @@ std::size_t EventQueue::peek(std::uint32_t* out, std::size_t count) const {
       prefetch_line(&slot_[static_cast<std::size_t>(second)]);
     }
   }
-  const std::int64_t beyond = std::min(b + peek_buckets / 2, current_ + year);
+  const std::int64_t beyond = std::min(b + peek_buckets / 4, current_ + year);
   for (; b <= beyond; ++b)
     if (const std::int32_t s = head(b); s >= 0) prefetch_line(&slot_[static_cast<std::size_t>(s)]);
   return k;

@@ -19,6 +19,7 @@
 // nothing else happens: the pipeline only reads, and results are the same
 // bits at every depth.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -26,30 +27,52 @@ namespace granmovie::sim {
 
 struct LookAhead {
   // The links of an event's chain, one per round, in order (EventLoopOf::
-  // prefetch_link): its particle, then its cells and its partner, then its
-  // candidates and the partner's cells, then the partner's candidates.
+  // prefetch_link): its particle; then its cells and its partner; then its
+  // candidates and the partner's cells; then the partner's candidates.
   static constexpr int links = 4;
   static constexpr std::size_t max_depth = 8;
-  // The upcoming events remembered: the `depth` first are in flight; those
-  // after them keep the links they had, should an event due earlier push
-  // them back for a while.
-  static constexpr std::size_t remembered = 10;
-  static constexpr std::size_t spare = 2;  // remembered beyond the depth
+  // The upcoming events remembered: the `depth` first are in flight; the
+  // `spare` after them keep the links they had, should an event due earlier
+  // push them back for a while.
+  static constexpr std::size_t spare = 2;
+  static constexpr std::size_t remembered = max_depth + spare;
+
+  // Cells x in xs, z in zs that an event scans, and for a cell crossing the
+  // cell it joins (the one it leaves is its particle's own).
+  struct Stencil {
+    std::array<std::int32_t, 3> xs{}, zs{};
+    std::uint8_t columns = 0, rows = 0;
+    bool crossing = false;
+    std::int32_t joins_x = 0, joins_z = 0;
+  };
+  // An upcoming event, and what the links so far found out about it.
+  struct Event {
+    std::uint32_t slot = 0;
+    std::uint8_t done = 0;     // links asked for
+    std::int32_t partner = -1; // of a collision (link 1 on)
+    Stencil own, partners;     // the cells it scans (link 1 on), its partner's (link 2 on)
+  };
 
   std::size_t depth = 0;  // upcoming events in flight; 0 = off
-  // The upcoming events and how many links of each have been asked for.
-  std::array<std::uint32_t, remembered> slot{};
-  std::array<std::uint8_t, remembered> done{};
+  // The remembered events, in the queue's order of the last round: their
+  // slots (searched every round) and their places in a pool that does not
+  // move (an event is not copied from round to round).
+  std::array<std::uint32_t, remembered> slots{};
+  std::array<std::uint8_t, remembered> places{};
   std::size_t count = 0;
+  std::array<Event, 2 * remembered> pool{};
   // Particle events by how many links of theirs had been asked for when they
-  // came due (0: not foreseen at all), and by depth 1 ... max_depth.
+  // came due (0: not foreseen at all).
   std::array<std::int64_t, links + 1> events_by_links{};
 
-  // Links asked for so far of slot s (0 when it is not in flight).
-  int links_done(std::uint32_t s) const {
-    for (std::size_t k = 0; k < count; ++k)
-      if (slot[k] == s) return done[k];
-    return 0;
+  // Where among the remembered events slot s is, looked for from `from` on
+  // (the order changes little from one round to the next); count if absent.
+  std::size_t find(std::uint32_t s, std::size_t from = 0) const {
+    for (std::size_t k = from; k < count; ++k)
+      if (slots[k] == s) return k;
+    for (std::size_t k = 0; k < std::min(from, count); ++k)
+      if (slots[k] == s) return k;
+    return count;
   }
 };
 
