@@ -16,6 +16,8 @@ target_include_directories(test_contact_times PRIVATE ${PROJECT_SOURCE_DIR}/sim/
 granmovie_add_test(test_sim_validation
   SOURCES sim/test_elastic.cpp sim/test_cooling.cpp sim/test_extremes.cpp sim/test_renumber.cpp
   LIBS granmovie::sim LABELS validation)
+# The look-ahead prefetch pipeline changes no bit at any depth.
+granmovie_add_test(test_look_ahead SOURCES sim/test_look_ahead.cpp LIBS granmovie::sim)
 granmovie_add_test(test_sim_long SOURCES sim/test_long.cpp LIBS granmovie::sim LABELS long)
 # Radius distributions: the drawn radii against their laws, simulations of
 # spread disks, scenes without a spread as before, the refusals.

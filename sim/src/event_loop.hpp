@@ -125,10 +125,14 @@ struct EventLoop {
   void set_tangential_law();
 
   // The prefetch pipeline over the next events (look_ahead.hpp): its depth
-  // as asked for (-1: chosen from N when a run starts), and its state. It
-  // is not part of a checkpoint: it changes no result.
-  static constexpr std::size_t look_ahead_from = 32768;  // disks
-  static constexpr std::size_t look_ahead_default = 4;   // events
+  // as asked for (-1: chosen from N when a run starts), and its state. It is
+  // not part of a checkpoint: it changes no result. Below look_ahead_from
+  // disks the engine's arrays sit in this machine's cache and the pipeline's
+  // own work would cost more than the waits it hides (measured: 0.87-0.91x
+  // at N = 12,960, 1.28-1.34x at 20,736, docs/performance.md); 3 events in
+  // flight beat 2 (by 1.2x) and 4 (by 1.04x) at N = 129,600.
+  static constexpr std::size_t look_ahead_from = 20000;  // disks
+  static constexpr std::size_t look_ahead_default = 3;   // events
   int look_ahead_asked = -1;
   LookAhead ahead;
 

@@ -454,6 +454,7 @@ void EventLoopOf<R>::prefetch_link(LookAhead::Event& e) {
       }
       queue.prefetch_neighbours(s);
       lines.prefetch(s);
+      if constexpr (R.rotation) prefetch_line(&spins.spin[s]);
       e.partner = coming_partner(s);
       if (e.partner >= 0) {
         const auto j = static_cast<std::size_t>(e.partner);
@@ -476,6 +477,7 @@ void EventLoopOf<R>::prefetch_link(LookAhead::Event& e) {
         prefetch_line(&p.last_contact[j]);
         queue.prefetch_neighbours(j);
         lines.prefetch(j);
+        if constexpr (R.rotation) prefetch_line(&spins.spin[j]);
       }
       break;
     case 3:

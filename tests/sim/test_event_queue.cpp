@@ -3,6 +3,7 @@
 // shifts and rebuilds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -68,4 +69,78 @@ TEST(EventQueue, AgreesWithBruteForceLikeAnEventLoop) {
       ASSERT_EQ(q.time(best), t[best]);
     }
   }
+}
+
+// Inserts into later buckets wait, pending, a few updates before they are
+// linked in (EventQueue::update); a slot updated again while pending, or due
+// before its bucket is linked, must still come out in order. Many slots with
+// times a few event intervals ahead, as at large N, and the same slot moved
+// again and again.
+TEST(EventQueue, PendingInsertsKeepTheOrder) {
+  const std::size_t slots = 5000;
+  EventQueue q(slots);
+  std::vector<double> t(slots);
+  granmovie::sim::Rng rng(17);
+  for (std::size_t s = 0; s < slots; ++s) q.update(s, t[s] = rng.uniform());
+  q.rebuild();
+  double now = 0;
+  for (int step = 0; step < 40000; ++step) {
+    const std::size_t best = brute_force_min(t);
+    ASSERT_EQ(q.top(), best) << "step " << step;
+    ASSERT_EQ(q.top_time(), t[best]);
+    now = t[best];
+    // A few intervals ahead (interval 1 / slots), sometimes at once, and the
+    // same slot moved up to three times in a row.
+    const int moves = 1 + static_cast<int>(3 * rng.uniform());
+    for (int m = 0; m < moves; ++m) q.update(best, t[best] = now + (m == 0 && rng.uniform() < 0.05 ? 0.0 : 10.0 * rng.uniform() / slots));
+    if (rng.uniform() < 0.5) {
+      const auto other = static_cast<std::size_t>(rng.uniform() * static_cast<double>(slots));
+      q.update(other, t[other] = now + (rng.uniform() < 0.1 ? inf : 3.0 * rng.uniform() / slots));
+    }
+    if (step % 10000 == 9999) {
+      q.shift(now);
+      for (auto& x : t) x -= now;
+      now = 0;
+    }
+  }
+}
+
+// peek: the slots due soon after the top, never the top itself, each once,
+// each pending, none earlier than the top; and (as the event loop's
+// look-ahead needs) the next top is among the slots it showed a step before,
+// most of the time.
+TEST(EventQueue, PeekShowsSlotsDueSoonAfterTheTop) {
+  const std::size_t slots = 20000;
+  EventQueue q(slots);
+  std::vector<double> t(slots);
+  granmovie::sim::Rng rng(23);
+  for (std::size_t s = 0; s < slots; ++s) q.update(s, t[s] = rng.uniform());
+  q.rebuild();
+  std::vector<std::uint32_t> shown;
+  int foreseen = 0;
+  const int steps = 20000;
+  for (int step = 0; step < steps; ++step) {
+    const std::size_t top = q.top();
+    const double now = q.top_time();
+    if (std::find(shown.begin(), shown.end(), top) != shown.end()) ++foreseen;
+    std::vector<std::uint32_t> out(8);
+    const std::size_t k = q.peek(out.data(), out.size());
+    ASSERT_LE(k, out.size());
+    out.resize(k);
+    for (std::size_t a = 0; a < k; ++a) {
+      ASSERT_LT(out[a], slots);
+      ASSERT_NE(out[a], top) << "step " << step;
+      ASSERT_LT(t[out[a]], inf);
+      ASSERT_GE(t[out[a]], now);
+      for (std::size_t b = 0; b < a; ++b) ASSERT_NE(out[a], out[b]);
+    }
+    shown = out;
+    q.update(top, t[top] = now + 2.0 * rng.uniform());
+  }
+  EXPECT_GT(static_cast<double>(foreseen) / steps, 0.6);
+  // Nothing pending: nothing to show.
+  EventQueue empty(4);
+  std::uint32_t out[4];
+  empty.top();
+  EXPECT_EQ(empty.peek(out, 4), 0u);
 }

@@ -200,7 +200,7 @@ TEST(RadiusLaws, SameSeedSameRadiiAndNoSpreadDrawsNothing) {
 TEST(SpreadSimulation, MassesFollowRadiiAndElasticRunsConserve) {
   sim::Scene s;
   s.width = s.height = 0.03;
-  s.species.push_back({"fixed", 2.5e-4, 300});
+  s.species.push_back({"fixed", 2.5e-4, 300, {}, {}});
   sim::SpeciesSpec spread{"spread", 4e-4, 200, 2.0};
   spread.radius_distribution = RadiusDistribution::Lognormal;
   spread.radius_spread = 0.5;
