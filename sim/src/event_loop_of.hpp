@@ -534,6 +534,7 @@ RunStatus EventLoopOf<R>::run(double until, const RunCallbacks& callbacks) {
   ahead.depth = look_ahead_asked >= 0 ? static_cast<std::size_t>(look_ahead_asked)
                                       : (n >= look_ahead_from ? look_ahead_default : 0);
   ahead.count = 0;
+  queue.defer_inserts(ahead.depth > 0);
   while (true) {
     // With nothing pending every slot's time is infinite, slot 0's too.
     const std::size_t s = queue.top();

@@ -37,21 +37,46 @@ void EventQueue::update(std::size_t slot, double time) {
   assert(slot < slot_.size());
   const auto s = static_cast<std::uint32_t>(slot);
   const std::int64_t b = time < infinity ? bucket_of(time) : 0;
-  if (time < infinity && b > current_ && b < current_ + static_cast<std::int64_t>(buckets_)) {
-    // A later bucket within the year: linked in a few updates from now
-    // (pending_), its head asked for now.
-    prefetch_line(&head_[static_cast<std::size_t>(b & static_cast<std::int64_t>(buckets_ - 1))]);
-    remove(s);
-    slot_[slot].time = time;
-    if (pending_count_ == pending_capacity) link_oldest_pending();
-    pending_[pending_count_++] = {s, b};
-    slot_[slot].where = pending;
-    ++in_lists_;
+  if (defer_inserts_) {
+    update_deferred(s, time, b);
     return;
   }
+  // The new bucket's head is a likely cache miss at large N: asked for now,
+  // it arrives while remove() unlinks the slot from its old place.
+  if (time < infinity && b > current_ && b < current_ + static_cast<std::int64_t>(buckets_))
+    prefetch_line(&head_[static_cast<std::size_t>(b & static_cast<std::int64_t>(buckets_ - 1))]);
   remove(s);
   slot_[slot].time = time;
   insert(s, b);
+}
+
+// With deferred inserts: a slot bound for a later bucket within the year is
+// linked in a few updates from now (pending_), its head asked for now.
+void EventQueue::update_deferred(std::uint32_t s, double time, std::int64_t b) {
+  const bool later = time < infinity && b > current_ && b < current_ + static_cast<std::int64_t>(buckets_);
+  if (later) prefetch_line(&head_[static_cast<std::size_t>(b & static_cast<std::int64_t>(buckets_ - 1))]);
+  if (slot_[s].where == pending) {
+    drop_pending(s);
+    --in_lists_;
+    slot_[s].where = none;
+  } else {
+    remove(s);
+  }
+  slot_[s].time = time;
+  if (!later) {
+    insert(s, b);
+    return;
+  }
+  if (pending_count_ == pending_capacity) link_oldest_pending();
+  pending_[pending_count_++] = {s, b};
+  slot_[s].where = pending;
+  ++in_lists_;
+}
+
+void EventQueue::defer_inserts(bool on) {
+  if (!on)
+    while (pending_count_ > 0) link_oldest_pending();
+  defer_inserts_ = on;
 }
 
 void EventQueue::link_oldest_pending() {
@@ -59,6 +84,20 @@ void EventQueue::link_oldest_pending() {
   std::copy(pending_.begin() + 1, pending_.begin() + static_cast<std::ptrdiff_t>(pending_count_), pending_.begin());
   --pending_count_;
   list_push(static_cast<std::int32_t>(oldest.bucket & static_cast<std::int64_t>(buckets_ - 1)), oldest.slot);
+}
+
+// The slots pending for the current bucket, straight into its heap.
+void EventQueue::pour_pending() {
+  for (std::size_t k = 0; k < pending_count_;) {
+    if (pending_[k].bucket != current_) {
+      ++k;
+      continue;
+    }
+    const std::uint32_t slot = pending_[k].slot;
+    drop_pending(slot);
+    --in_lists_;
+    heap_push(slot);
+  }
 }
 
 void EventQueue::drop_pending(std::uint32_t slot) {
@@ -94,9 +133,6 @@ void EventQueue::remove(std::uint32_t slot) {
   if (w == none) return;
   if (w == in_heap) {
     heap_remove(slot);
-  } else if (w == pending) {
-    drop_pending(slot);
-    --in_lists_;
   } else {
     list_remove(slot);
     if (w == overflow_) --in_overflow_;
@@ -144,17 +180,7 @@ void EventQueue::advance() {
       }
     }
   }
-  // The slots pending for this bucket straight into the heap.
-  for (std::size_t k = 0; k < pending_count_;) {
-    if (pending_[k].bucket != current_) {
-      ++k;
-      continue;
-    }
-    const std::uint32_t slot = pending_[k].slot;
-    drop_pending(slot);
-    --in_lists_;
-    heap_push(slot);
-  }
+  if (pending_count_ > 0) pour_pending();
   const auto list = static_cast<std::size_t>(current_ & static_cast<std::int64_t>(buckets_ - 1));
   for (std::int32_t s = head_[list]; s >= 0;) {
     const auto slot = static_cast<std::uint32_t>(s);

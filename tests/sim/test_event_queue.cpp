@@ -38,8 +38,10 @@ TEST(EventQueue, AgreesWithBruteForceLikeAnEventLoop) {
   // Pop the earliest, give it a later time (sometimes far later, sometimes
   // never), and now and then move another slot earlier or later, as the
   // simulation does.
+  for (const bool deferred : {false, true})
   for (std::size_t slots : {1u, 2u, 3u, 7u, 64u, 1000u}) {
     EventQueue q(slots);
+    q.defer_inserts(deferred);
     std::vector<double> t(slots);
     granmovie::sim::Rng rng(slots);
     for (std::size_t s = 0; s < slots; ++s) q.update(s, t[s] = rng.uniform());
@@ -79,6 +81,7 @@ TEST(EventQueue, AgreesWithBruteForceLikeAnEventLoop) {
 TEST(EventQueue, PendingInsertsKeepTheOrder) {
   const std::size_t slots = 5000;
   EventQueue q(slots);
+  q.defer_inserts(true);
   std::vector<double> t(slots);
   granmovie::sim::Rng rng(17);
   for (std::size_t s = 0; s < slots; ++s) q.update(s, t[s] = rng.uniform());
@@ -102,6 +105,7 @@ TEST(EventQueue, PendingInsertsKeepTheOrder) {
       for (auto& x : t) x -= now;
       now = 0;
     }
+    if (step % 7000 == 6999) q.defer_inserts(step % 14000 != 6999);  // off and on again, pending ones linked in
   }
 }
 
@@ -112,6 +116,7 @@ TEST(EventQueue, PendingInsertsKeepTheOrder) {
 TEST(EventQueue, PeekShowsSlotsDueSoonAfterTheTop) {
   const std::size_t slots = 20000;
   EventQueue q(slots);
+  q.defer_inserts(true);
   std::vector<double> t(slots);
   granmovie::sim::Rng rng(23);
   for (std::size_t s = 0; s < slots; ++s) q.update(s, t[s] = rng.uniform());

@@ -55,6 +55,10 @@ class EventQueue {
     if (s.prev >= 0) prefetch_line(&slot_[static_cast<std::size_t>(s.prev)]);
     if (s.next >= 0) prefetch_line(&slot_[static_cast<std::size_t>(s.next)]);
   }
+  // Inserts into later buckets deferred (below, pending_) or made at once;
+  // the order of the slots is the same either way. Off by default: below
+  // the cache's size deferring costs more than the wait it saves.
+  void defer_inserts(bool on);
   // Subtracts dt from every time (the clock re-origin) and rebuilds.
   void shift(double dt);
   // Re-buckets every slot with a bucket width fitted to the pending times.
@@ -67,10 +71,12 @@ class EventQueue {
   std::int64_t bucket_of(double t) const;
   void insert(std::uint32_t slot);
   void insert(std::uint32_t slot, std::int64_t bucket);  // bucket_of(its time), known
-  void remove(std::uint32_t slot);
+  void remove(std::uint32_t slot);  // not a pending slot
   void list_push(std::int32_t list, std::uint32_t slot);
   void list_remove(std::uint32_t slot);
   void advance();
+  void update_deferred(std::uint32_t slot, double time, std::int64_t bucket);
+  void pour_pending();
   void link_oldest_pending();
   void drop_pending(std::uint32_t slot);
   bool before(std::uint32_t a, std::uint32_t b) const {
@@ -111,6 +117,7 @@ class EventQueue {
   };
   std::array<Pending, pending_capacity> pending_{};
   std::size_t pending_count_ = 0;
+  bool defer_inserts_ = false;
 };
 
 }  // namespace granmovie::sim
