@@ -442,7 +442,7 @@ void EventLoopOf<R>::prefetch_link(LookAhead::Event& e) {
   switch (e.done++) {
     case 0:
       prefetch_line(&p.kin[s]);
-      prefetch_line(&p.pred[s]);
+      prefetch_object(p.pred[s]);
       queue.prefetch(s);
       break;
     case 1:
@@ -454,7 +454,7 @@ void EventLoopOf<R>::prefetch_link(LookAhead::Event& e) {
       }
       queue.prefetch_neighbours(s);
       lines.prefetch(s);
-      if constexpr (R.rotation) prefetch_line(&spins.spin[s]);
+      if constexpr (R.rotation) prefetch_object(spins.spin[s]);
       e.partner = coming_partner(s);
       if (e.partner >= 0) {
         const auto j = static_cast<std::size_t>(e.partner);
@@ -462,7 +462,7 @@ void EventLoopOf<R>::prefetch_link(LookAhead::Event& e) {
         queue.prefetch(j);
         prefetch_line(&p.mass[s]);
         prefetch_line(&p.last_collision[s]);
-        prefetch_line(&p.last_contact[s]);
+        prefetch_object(p.last_contact[s]);
       }
       break;
     case 2:
@@ -471,13 +471,13 @@ void EventLoopOf<R>::prefetch_link(LookAhead::Event& e) {
         const auto j = static_cast<std::size_t>(e.partner);
         e.partners = cells_around({p.kin[j].cx, p.kin[j].cz});
         prefetch_records(e.partners);
-        prefetch_line(&p.pred[j]);
+        prefetch_object(p.pred[j]);
         prefetch_line(&p.mass[j]);
         prefetch_line(&p.last_collision[j]);
-        prefetch_line(&p.last_contact[j]);
+        prefetch_object(p.last_contact[j]);
         queue.prefetch_neighbours(j);
         lines.prefetch(j);
-        if constexpr (R.rotation) prefetch_line(&spins.spin[j]);
+        if constexpr (R.rotation) prefetch_object(spins.spin[j]);
       }
       break;
     case 3:

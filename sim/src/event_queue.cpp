@@ -214,12 +214,12 @@ std::size_t EventQueue::peek(std::uint32_t* out, std::size_t count) const {
     const std::int32_t second = slot_[static_cast<std::size_t>(s)].next;
     if (second >= 0 && k < count) {
       out[k++] = static_cast<std::uint32_t>(second);
-      prefetch_line(&slot_[static_cast<std::size_t>(second)]);
+      prefetch_object(slot_[static_cast<std::size_t>(second)]);
     }
   }
   const std::int64_t beyond = std::min(b + peek_buckets / 4, current_ + year);
   for (; b <= beyond; ++b)
-    if (const std::int32_t s = head(b); s >= 0) prefetch_line(&slot_[static_cast<std::size_t>(s)]);
+    if (const std::int32_t s = head(b); s >= 0) prefetch_object(slot_[static_cast<std::size_t>(s)]);
   return k;
 }
 

@@ -37,6 +37,12 @@
 // crossings, reservoir line crossings and stale predictions (the cost of an
 // event is mostly its scan of neighbours, so these say where a change of the
 // cells or the lines moves the rate).
+// --look-ahead D,D,... measures each case at each depth of the event loop's
+// look-ahead (0: off; default: the engine's own choice), and the last column
+// gives the shares of the window's particle events by how many links of
+// their chain of loads the look-ahead had asked for when they came due (0:
+// not foreseen; 4: the particle, its cells and partner, its candidates and
+// the partner's cells, the partner's candidates).
 // With --repeat K the whole list is measured K times over, interleaved (every
 // gas and size once, then again), and a second table gives per gas and size
 // the median of the K rates, the slowest and fastest, and the median's ratio
@@ -49,7 +55,10 @@
 // through a random cycle of 64-byte lines) in a working set of 300 bytes per
 // particle for each N, about what the engine holds: the floor under the time
 // of an event whose reads of a particle, its cells and its neighbours each
-// wait for the one before.
+// wait for the one before. Beside it, the same with 2 to 16 chains advanced
+// in turn (how many misses the processor keeps in flight: what a look-ahead
+// can overlap), on huge pages (madvise), and a chain whose addresses are
+// known ahead, prefetched 0, 4 or 16 loads before use.
 
 #include <malloc.h>
 #include <sys/mman.h>
@@ -339,12 +348,16 @@ int main(int argc, char** argv) {
     }
   }
   if (latency) {
-    // One chain is the latency; more chains show how many misses overlap.
+    // One chain is the latency; more chains show how many misses overlap;
+    // a chain whose addresses are known ahead, prefetched d loads before
+    // use, shows what software prefetching recovers.
     const std::array<std::size_t, 5> chains{1, 2, 4, 8, 16};
+    const std::array<std::size_t, 3> distances{0, 4, 16};
     std::printf("| N | working set (300 bytes a particle) | pages |");
-    for (auto c : chains) std::printf(" ns per load, %zu chain%s |", c, c > 1 ? "s" : "");
+    for (auto c : chains) std::printf(" %zu chain%s |", c, c > 1 ? "s" : "");
+    for (auto d : distances) std::printf(" list, prefetched %zu ahead |", d);
     std::printf("\n|---:|---:|---|");
-    for (std::size_t k = 0; k < chains.size(); ++k) std::printf("---:|");
+    for (std::size_t k = 0; k < chains.size() + distances.size(); ++k) std::printf("---:|");
     std::printf("\n");
     for (auto n : sizes)
       for (const bool huge : {false, true}) {
@@ -352,11 +365,14 @@ int main(int argc, char** argv) {
         std::printf("| %lld | %.1f MB | %s |", static_cast<long long>(n), static_cast<double>(bytes) / 1e6,
                     huge ? "huge (madvise)" : "4 KiB");
         for (auto c : chains) std::printf(" %.1f |", dependent_load_ns(bytes, c, huge));
-        if (!huge)
-          for (std::size_t d : {0, 1, 2, 4, 8, 16}) std::printf(" pf%zu %.1f |", d, prefetched_load_ns(bytes, d));
+        for (auto d : distances) {
+          if (huge) std::printf(" |");
+          else std::printf(" %.1f |", prefetched_load_ns(bytes, d));
+        }
         std::printf("\n");
         std::fflush(stdout);
       }
+    std::printf("\n(ns per load)\n");
     return 0;
   }
   // The mixture's variants asked for (--gas walls is the vibrated one).

@@ -48,12 +48,12 @@ class EventQueue {
   // Prefetches a slot's record (its time and list links), and once that has
   // arrived, the records of its list neighbours, which its next update
   // writes.
-  void prefetch(std::size_t slot) const { prefetch_line(&slot_[slot]); }
+  void prefetch(std::size_t slot) const { prefetch_object(slot_[slot]); }
   void prefetch_neighbours(std::size_t slot) const {
     const Slot& s = slot_[slot];
     if (s.where < 0) return;
-    if (s.prev >= 0) prefetch_line(&slot_[static_cast<std::size_t>(s.prev)]);
-    if (s.next >= 0) prefetch_line(&slot_[static_cast<std::size_t>(s.next)]);
+    if (s.prev >= 0) prefetch_object(slot_[static_cast<std::size_t>(s.prev)]);
+    if (s.next >= 0) prefetch_object(slot_[static_cast<std::size_t>(s.next)]);
   }
   // Inserts into later buckets deferred (below, pending_) or made at once;
   // the order of the slots is the same either way. Off by default: below
