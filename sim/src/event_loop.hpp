@@ -14,7 +14,10 @@
 //  - a cell crossing keeps the particle's collision prediction and scans only
 //    the cells that came into its neighbourhood;
 //  - the clock is re-origined every few events per particle, so that times
-//    stay small and keep their precision in arbitrarily long runs.
+//    stay small and keep their precision in arbitrarily long runs;
+//  - from look_ahead_from disks on, a look-ahead (look_ahead.hpp) prefetches
+//    the chains of loads of the next few events one link per event, so that
+//    their waits for memory overlap; it only reads, and runs the same bits.
 // The rules of the model live in their own files: pair collisions and the TC
 // model (collision.hpp), the reservoir lines and Eqs. 2-4 (reservoir_lines),
 // the linked cells (cell_grid), the periodic box (periodic_box.hpp), walls
