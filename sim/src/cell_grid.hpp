@@ -134,6 +134,18 @@ class CellGrid {
       }
   }
 
+  // Calls f(member) for each member of the cells (x, z), x in xs and z in
+  // zs, in gather's order, without copying them out.
+  template <class F>
+  void for_each_member(std::span<const std::int32_t> xs, std::span<const std::int32_t> zs, F&& f) const {
+    for (const std::int32_t z : zs)
+      for (const std::int32_t x : xs) {
+        const std::int32_t* record = records_.data() + (static_cast<std::size_t>(z) * static_cast<std::size_t>(nx_) +
+                                                        static_cast<std::size_t>(x)) * stride_;
+        for (std::int32_t k = 1; k <= record[0]; ++k) f(record[k]);
+      }
+  }
+
   // Membership. insert returns the member's slot in its cell; remove moves the
   // cell's last member into the freed slot and returns that member (or -1).
   std::int32_t insert(std::int32_t member, std::int32_t cell);

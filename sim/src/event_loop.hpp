@@ -268,8 +268,7 @@ struct EventLoopOf final : EventLoop {
   LookAhead::Stencil cells_around(CellGrid::Cell c) const;
   std::int32_t coming_partner(std::size_t s) const;
   void prefetch_records(const LookAhead::Stencil& c) const;
-  void prefetch_members(const LookAhead::Stencil& c);
-  std::vector<std::int32_t> ahead_members;  // scratch for prefetch_members
+  void prefetch_members(const LookAhead::Stencil& c) const;
 };
 
 // The radii (m) that size the cell grid: the smallest and the largest disk

@@ -427,11 +427,9 @@ void EventLoopOf<R>::prefetch_records(const LookAhead::Stencil& c) const {
 }
 
 template <Rules R>
-void EventLoopOf<R>::prefetch_members(const LookAhead::Stencil& c) {
-  const std::size_t room = cells.gather_room(std::size_t{c.columns} * c.rows);
-  if (ahead_members.size() < room) ahead_members.resize(room);
-  const std::size_t count = cells.gather({c.xs.data(), c.columns}, {c.zs.data(), c.rows}, ahead_members.data());
-  for (std::size_t k = 0; k < count; ++k) prefetch_line(&p.kin[static_cast<std::size_t>(ahead_members[k])]);
+void EventLoopOf<R>::prefetch_members(const LookAhead::Stencil& c) const {
+  cells.for_each_member({c.xs.data(), c.columns}, {c.zs.data(), c.rows},
+                        [&](std::int32_t j) { prefetch_line(&p.kin[static_cast<std::size_t>(j)]); });
 }
 
 // The next link of an upcoming event's chain. Link k reads only what link
