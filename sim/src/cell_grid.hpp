@@ -125,12 +125,13 @@ class CellGrid {
   // Asks for the records of the cells (x, z), x in xs and z in zs, ahead of
   // a gather: their counts and first members.
   void prefetch(std::span<const std::int32_t> xs, std::span<const std::int32_t> zs) const {
+    const std::size_t last = records_.size() - 1;
     for (const std::int32_t z : zs)
       for (const std::int32_t x : xs) {
-        const std::int32_t* record = records_.data() + (static_cast<std::size_t>(z) * static_cast<std::size_t>(nx_) +
-                                                        static_cast<std::size_t>(x)) * stride_;
-        prefetch_line(record);
-        prefetch_line(record + 4);
+        const std::size_t at =
+            (static_cast<std::size_t>(z) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x)) * stride_;
+        prefetch_line(&records_[at]);
+        prefetch_line(&records_[std::min(at + 4, last)]);  // the end of gather's 16-byte copy
       }
   }
 

@@ -263,7 +263,9 @@ struct EventLoopOf final : EventLoop {
   void prefetch_link(LookAhead::Event& e);
   // The cells the coming event of slot s will scan, as resolve_particle will
   // choose them from its prediction as it stands (none for an event that
-  // scans nothing), and its partner if it is a collision (-1 if not).
+  // scans nothing; on a grid narrower than 3 cells, a crossing's cells
+  // around the cell it leaves, a superset's worth of fetching), and its
+  // partner if it is a collision (-1 if not).
   LookAhead::Stencil cells_scanned(std::size_t s) const;
   LookAhead::Stencil cells_around(CellGrid::Cell c) const;
   std::int32_t coming_partner(std::size_t s) const;

@@ -505,7 +505,9 @@ void EventLoopOf<R>::look_ahead(std::size_t s) {
       place = ahead.places[known];
       from = known + 1;
     } else {
+      // At most `remembered` places in use by each round: a free one exists.
       place = static_cast<std::uint8_t>(std::countr_zero(~(old_used | used)));
+      assert(place < ahead.pool.size());
       ahead.pool[place].slot = u;
       ahead.pool[place].done = 0;
     }
@@ -529,7 +531,7 @@ RunStatus EventLoopOf<R>::run(double until, const RunCallbacks& callbacks) {
   clock_events.stop_at(until);
   reschedule(Scheduled::End);
   RunStatus status = RunStatus::Completed;
-  ahead.depth = look_ahead_asked >= 0 ? static_cast<std::size_t>(look_ahead_asked)
+  ahead.depth = look_ahead_asked >= 0 ? std::min(static_cast<std::size_t>(look_ahead_asked), LookAhead::max_depth)
                                       : (n >= look_ahead_from ? look_ahead_default : 0);
   ahead.count = 0;
   queue.defer_inserts(ahead.depth > 0);

@@ -102,7 +102,9 @@ void EventQueue::pour_pending() {
 
 void EventQueue::drop_pending(std::uint32_t slot) {
   std::size_t k = 0;
-  while (pending_[k].slot != slot) ++k;
+  while (k < pending_count_ && pending_[k].slot != slot) ++k;
+  assert(k < pending_count_);  // where == pending exactly while the slot is in pending_
+  if (k == pending_count_) return;
   std::copy(pending_.begin() + static_cast<std::ptrdiff_t>(k) + 1,
             pending_.begin() + static_cast<std::ptrdiff_t>(pending_count_), pending_.begin() + static_cast<std::ptrdiff_t>(k));
   --pending_count_;
@@ -130,6 +132,7 @@ void EventQueue::insert(std::uint32_t slot, std::int64_t b) {
 
 void EventQueue::remove(std::uint32_t slot) {
   const std::int32_t w = slot_[slot].where;
+  assert(w != pending);  // pending slots leave through update_deferred or pour_pending
   if (w == none) return;
   if (w == in_heap) {
     heap_remove(slot);

@@ -61,6 +61,7 @@ struct LookAhead {
   std::array<std::uint8_t, remembered> places{};
   std::size_t count = 0;
   std::array<Event, 2 * remembered> pool{};
+  static_assert(2 * remembered <= 32, "pool places are bits of a 32-bit mask");
   // Particle events by how many links of theirs had been asked for when they
   // came due (0: not foreseen at all).
   std::array<std::int64_t, links + 1> events_by_links{};

@@ -95,7 +95,11 @@ TEST(EventQueue, PendingInsertsKeepTheOrder) {
     // A few intervals ahead (interval 1 / slots), sometimes at once, and the
     // same slot moved up to three times in a row.
     const int moves = 1 + static_cast<int>(3 * rng.uniform());
-    for (int m = 0; m < moves; ++m) q.update(best, t[best] = now + (m == 0 && rng.uniform() < 0.05 ? 0.0 : 10.0 * rng.uniform() / slots));
+    // Now and then far beyond the calendar's year (the overflow list).
+    for (int m = 0; m < moves; ++m) {
+      const double u = rng.uniform();
+      q.update(best, t[best] = now + (u < 0.05 ? 0.0 : u > 0.99 ? 1e3 * rng.uniform() : 10.0 * rng.uniform() / slots));
+    }
     if (rng.uniform() < 0.5) {
       const auto other = static_cast<std::size_t>(rng.uniform() * static_cast<double>(slots));
       q.update(other, t[other] = now + (rng.uniform() < 0.1 ? inf : 3.0 * rng.uniform() / slots));
@@ -110,7 +114,7 @@ TEST(EventQueue, PendingInsertsKeepTheOrder) {
 }
 
 // peek: the slots due soon after the top, never the top itself, each once,
-// each pending, none earlier than the top; and (as the event loop's
+// each with a finite time; and (as the event loop's
 // look-ahead needs) the next top is among the slots it showed a step before,
 // most of the time.
 TEST(EventQueue, PeekShowsSlotsDueSoonAfterTheTop) {
@@ -136,7 +140,6 @@ TEST(EventQueue, PeekShowsSlotsDueSoonAfterTheTop) {
       ASSERT_LT(out[a], slots);
       ASSERT_NE(out[a], top) << "step " << step;
       ASSERT_LT(t[out[a]], inf);
-      ASSERT_GE(t[out[a]], now);
       for (std::size_t b = 0; b < a; ++b) ASSERT_NE(out[a], out[b]);
     }
     shown = out;

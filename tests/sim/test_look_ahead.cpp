@@ -80,7 +80,7 @@ TEST(LookAhead, SameBitsAtEveryDepth) {
   for (const Case& c : cases()) {
     const Outcome off = run(c.scene, c.until, 0);
     ASSERT_GT(off.stats.collisions, 10000) << c.name;
-    EXPECT_EQ(foreseen_share(off.by_links), 0.0) << c.name << ": nothing is foreseen with the look-ahead off";
+    EXPECT_EQ(foreseen_share(off.by_links), 0.0) << c.name << ": depth 0 is off";
     for (const int depth : {1, 3, 8}) {
       const Outcome on = run(c.scene, c.until, depth);
       expect_same(off, on, c.name + ", depth " + std::to_string(depth));
@@ -113,4 +113,18 @@ TEST(LookAhead, LargeSystemsUseItByDefaultAndResumeTheSame) {
   restored->run_until(until);
   expect_same(off, {restored->frame(), restored->stats(), restored->look_ahead_events()}, "resumed");
   EXPECT_GT(foreseen_share(restored->look_ahead_events()), 0.6);
+}
+
+// Above 65,536 disks the particles are renumbered every second clock
+// re-origin (renumber.cpp): the look-ahead forgets its events then (their
+// numbers change) and goes on; the run stays the same bits as without it.
+TEST(LookAhead, RenumberedSystemsRunTheSame) {
+  const sim::Scene scene = test::monodisperse(66000, 0.2, 0.95, 13);
+  const double until = 0.025;
+  const Outcome off = run(scene, until, 0);
+  // At least two re-origins (every 8 N + 4096 events), so at least one renumbering.
+  ASSERT_GT(off.stats.events, 2 * (8 * 66000 + 4096));
+  const Outcome automatic = run(scene, until, -1);
+  expect_same(off, automatic, "renumbered, default depth");
+  EXPECT_GT(foreseen_share(automatic.by_links), 0.6);
 }

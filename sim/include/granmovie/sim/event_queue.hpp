@@ -38,8 +38,10 @@ class EventQueue {
   // next first: the rest of the current bucket's heap in its array order,
   // then the first two slots of each of the next peek_buckets buckets. A
   // hint for the event loop's look-ahead (look_ahead.hpp), not an order: the
-  // heap is sorted only at its root, and a bucket's third slot is found only
-  // when the bucket comes due. It reads only what is in cache (the heap, the
+  // heap is sorted only at its root, a bucket's third slot is found only
+  // when the bucket comes due, and slots still pending (deferred inserts,
+  // below: the last few updated, whose records are in cache anyway) are not
+  // shown. It reads only what is in cache (the heap, the
   // bucket heads, slot records it asked for in earlier calls), prefetches
   // the slot records the calls to come will read, and changes nothing. Call
   // after top().
@@ -107,9 +109,11 @@ class EventQueue {
   // Inserts into a later bucket wait here a few updates, their bucket's head
   // prefetched, so that linking them in (a read of that head, a random line
   // at large N) finds it in cache rather than waiting for it. Oldest first;
-  // counted in in_lists_. Results do not depend on it: the heap orders slots
-  // by (time, slot) whatever their order of arrival, and a pending slot is
-  // linked in before the calendar reaches its bucket.
+  // counted in in_lists_. A pending slot is linked into its bucket's list
+  // when 8 newer ones push it out, or poured straight into the heap when the
+  // calendar reaches its bucket first (advance), so every one is met in
+  // time. Results do not depend on it: the heap orders slots by (time, slot)
+  // whatever their order of arrival.
   static constexpr std::size_t pending_capacity = 8;
   struct Pending {
     std::uint32_t slot;
