@@ -84,7 +84,7 @@ TEST(LookAhead, SameBitsAtEveryDepth) {
     for (const int depth : {1, 3, 8}) {
       const Outcome on = run(c.scene, c.until, depth);
       expect_same(off, on, c.name + ", depth " + std::to_string(depth));
-      // In the benchmarks 81-92 % of the events were foreseen at depth 3
+      // In the benchmarks 92 % of the events were foreseen at depth 3
       // (docs/performance.md); far fewer would mean the queue's peek shows
       // the wrong slots.
       if (depth >= 3) {
