@@ -22,6 +22,12 @@ std::size_t brute_force_min(const std::vector<double>& t) {
     if (t[k] < t[best]) best = k;
   return best;
 }
+
+// Every slot at a random time in [0, 1), the calendar fitted to them.
+void fill(EventQueue& q, std::vector<double>& t, granmovie::sim::Rng& rng) {
+  for (std::size_t s = 0; s < t.size(); ++s) q.update(s, t[s] = rng.uniform());
+  q.rebuild();
+}
 }  // namespace
 
 TEST(EventQueue, EmptySlotsAreInfinite) {
@@ -44,8 +50,7 @@ TEST(EventQueue, AgreesWithBruteForceLikeAnEventLoop) {
     q.defer_inserts(deferred);
     std::vector<double> t(slots);
     granmovie::sim::Rng rng(slots);
-    for (std::size_t s = 0; s < slots; ++s) q.update(s, t[s] = rng.uniform());
-    q.rebuild();
+    fill(q, t, rng);
     double now = 0;
     for (int step = 0; step < 30000; ++step) {
       const std::size_t best = brute_force_min(t);
@@ -74,7 +79,7 @@ TEST(EventQueue, AgreesWithBruteForceLikeAnEventLoop) {
 }
 
 // Inserts into later buckets wait, pending, a few updates before they are
-// linked in (EventQueue::update); a slot updated again while pending, or due
+// linked in (EventQueue::update_deferred); a slot updated again while pending, or due
 // before its bucket is linked, must still come out in order. Many slots with
 // times a few event intervals ahead, as at large N, and the same slot moved
 // again and again.
@@ -84,18 +89,17 @@ TEST(EventQueue, PendingInsertsKeepTheOrder) {
   q.defer_inserts(true);
   std::vector<double> t(slots);
   granmovie::sim::Rng rng(17);
-  for (std::size_t s = 0; s < slots; ++s) q.update(s, t[s] = rng.uniform());
-  q.rebuild();
+  fill(q, t, rng);
   double now = 0;
   for (int step = 0; step < 40000; ++step) {
     const std::size_t best = brute_force_min(t);
     ASSERT_EQ(q.top(), best) << "step " << step;
     ASSERT_EQ(q.top_time(), t[best]);
     now = t[best];
-    // A few intervals ahead (interval 1 / slots), sometimes at once, and the
-    // same slot moved up to three times in a row.
+    // A few intervals ahead (interval 1 / slots), sometimes at once, now and
+    // then far beyond the calendar's year (the overflow list), and the same
+    // slot moved up to three times in a row.
     const int moves = 1 + static_cast<int>(3 * rng.uniform());
-    // Now and then far beyond the calendar's year (the overflow list).
     for (int m = 0; m < moves; ++m) {
       const double u = rng.uniform();
       q.update(best, t[best] = now + (u < 0.05 ? 0.0 : u > 0.99 ? 1e3 * rng.uniform() : 10.0 * rng.uniform() / slots));
@@ -123,8 +127,7 @@ TEST(EventQueue, PeekShowsSlotsDueSoonAfterTheTop) {
   q.defer_inserts(true);
   std::vector<double> t(slots);
   granmovie::sim::Rng rng(23);
-  for (std::size_t s = 0; s < slots; ++s) q.update(s, t[s] = rng.uniform());
-  q.rebuild();
+  fill(q, t, rng);
   std::vector<std::uint32_t> shown;
   int foreseen = 0;
   const int steps = 20000;
